@@ -1,0 +1,148 @@
+//! The road graph: the paper's input, road centre axes split into segments between junctions.
+
+use crate::{Diagnostics, Georef, Point2};
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct NodeId(pub u32);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct SegmentId(pub u32);
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct JunctionId(pub u32);
+
+/// Which end of a segment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum End {
+    Start,
+    End,
+}
+
+/// A graph node: the end of at least one segment, at a point shared by roads or at a dead end.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Node {
+    pub id: NodeId,
+    /// The input's node id (OSM id, or a synthetic id for coordinate-based formats).
+    pub source_id: i64,
+    pub pos: Point2,
+    /// `highway=traffic_signals` on this node.
+    pub traffic_signals: bool,
+    pub junction: JunctionId,
+}
+
+/// Road properties of a segment, from its tags with the typemap as fallback.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoadAttrs {
+    /// The road class (`highway` value).
+    pub class: String,
+    pub name: Option<String>,
+    #[serde(rename = "ref")]
+    pub reference: Option<String>,
+    /// Lanes along the segment's direction (start to end) and against it.
+    pub lanes_forward: u8,
+    pub lanes_backward: u8,
+    /// True when traffic runs only start to end (`oneway=-1` ways are reversed when read).
+    pub oneway: bool,
+    /// Carriageway width in metres (`width` tag, else lanes × lane width).
+    pub width: f64,
+    pub lane_width: f64,
+    /// Speed limit in km/h (`maxspeed`, else the typemap's default for the class).
+    pub speed_kmh: f64,
+    /// The paper's design speed v (km/h), side friction u and superelevation i for corner radii.
+    pub design_speed_kmh: f64,
+    pub side_friction: f64,
+    pub superelevation: f64,
+    /// Right-of-way rank of the class (larger wins), as SUMO's edge priority.
+    pub priority: i32,
+    /// `turn:lanes:forward` / `turn:lanes:backward` (or `turn:lanes` on one-ways), lanes left to right.
+    pub turn_lanes_forward: Option<String>,
+    pub turn_lanes_backward: Option<String>,
+    pub roundabout: bool,
+    pub bridge: bool,
+    pub tunnel: bool,
+    pub layer: i8,
+}
+
+/// A piece of road centre axis between two graph nodes, with no graph node inside.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Segment {
+    pub id: SegmentId,
+    /// The source way it was cut from.
+    pub way_id: i64,
+    pub from: NodeId,
+    pub to: NodeId,
+    /// Local coordinates, `from` first. At least two points, no two consecutive equal.
+    pub points: Vec<Point2>,
+    /// Indices into `points` of interior `highway=traffic_signals` nodes.
+    pub signals: Vec<u32>,
+    pub attrs: RoadAttrs,
+    /// Set when both ends lie in one joined junction: the segment is part of that junction's area.
+    pub internal_to: Option<JunctionId>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum JunctionKind {
+    /// One leg.
+    DeadEnd,
+    /// Two legs: roads meet end to end (a change of tags), no choice of way.
+    Continuation,
+    /// Three or more legs.
+    Junction,
+}
+
+/// A segment end at a junction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Leg {
+    pub segment: SegmentId,
+    pub end: End,
+}
+
+/// One physical junction: one graph node, or several joined (dual carriageways, short links).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Junction {
+    pub id: JunctionId,
+    /// Sorted.
+    pub nodes: Vec<NodeId>,
+    /// Mean of the nodes' positions.
+    pub centre: Point2,
+    /// Segment ends that lead out of the junction, counter-clockwise by their direction from the centre,
+    /// starting from east. Internal segments are not legs.
+    pub legs: Vec<Leg>,
+    pub kind: JunctionKind,
+    pub traffic_signals: bool,
+}
+
+/// The road graph in a local metric CRS.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoadGraph {
+    pub georef: Georef,
+    pub nodes: Vec<Node>,
+    pub segments: Vec<Segment>,
+    pub junctions: Vec<Junction>,
+    pub diagnostics: Diagnostics,
+}
+
+impl RoadGraph {
+    pub fn node(&self, id: NodeId) -> &Node {
+        &self.nodes[id.0 as usize]
+    }
+
+    pub fn segment(&self, id: SegmentId) -> &Segment {
+        &self.segments[id.0 as usize]
+    }
+
+    pub fn junction(&self, id: JunctionId) -> &Junction {
+        &self.junctions[id.0 as usize]
+    }
+
+    /// The junction a segment end belongs to.
+    pub fn junction_at(&self, leg: Leg) -> JunctionId {
+        let s = self.segment(leg.segment);
+        let node = match leg.end {
+            End::Start => s.from,
+            End::End => s.to,
+        };
+        self.node(node).junction
+    }
+}

@@ -1,0 +1,31 @@
+//! roadgen's format-neutral model.
+//!
+//! Readers (crates under `formats/`) turn their files into [`SourceData`]: ways with tags and nodes with
+//! coordinates in the source CRS, as close to the input as possible. The generation passes of the root
+//! crate turn that into a [`RoadGraph`] in a local metric CRS described by a [`Georef`], and later into
+//! the paper's semantic network (Links, Intersections, lanes) that the writers consume.
+//!
+//! This crate knows no file format: no XML, no PBF, no shapefile. It owns the types every format shares
+//! and a few rules that are not tied to one format (how source attributes map to tags, how problems are
+//! reported).
+
+mod builder;
+mod diag;
+mod error;
+mod geom;
+mod georef;
+mod graph;
+mod raster;
+mod source;
+
+pub use builder::LineSetBuilder;
+pub use diag::{Diagnostics, WarningKind};
+pub use error::{Location, ReadError};
+pub use geom::{BBox, Point2, polyline_length};
+pub use georef::Georef;
+pub use graph::{
+    End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph, Segment,
+    SegmentId,
+};
+pub use raster::Raster;
+pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

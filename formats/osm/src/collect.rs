@@ -1,0 +1,37 @@
+//! What both OSM readers share: which ways are roads, and keeping only the nodes they use.
+
+use roadgen_ir::{Diagnostics, SourceData, SourceNode, SourceWay};
+use std::collections::HashSet;
+
+pub(crate) fn is_road(tags: &roadgen_ir::Tags) -> bool {
+    tags.contains_key("highway")
+}
+
+/// Sorts ways and nodes by id, drops duplicates, and keeps only nodes that a way references.
+/// Missing nodes are left for the road graph to report, where it knows the way they belong to.
+pub(crate) fn finish(
+    mut ways: Vec<SourceWay>,
+    mut nodes: Vec<SourceNode>,
+    ways_in_file: u64,
+    nodes_in_file: u64,
+    mut diagnostics: Diagnostics,
+) -> SourceData {
+    ways.sort_by_key(|w| w.id);
+    let before = ways.len();
+    ways.dedup_by_key(|w| w.id);
+    for _ in ways.len()..before {
+        diagnostics.warn("duplicate way id (first kept)", String::new);
+    }
+    let used: HashSet<i64> = ways.iter().flat_map(|w| w.nodes.iter().copied()).collect();
+    nodes.retain(|n| used.contains(&n.id));
+    nodes.sort_by_key(|n| n.id);
+    nodes.dedup_by_key(|n| n.id);
+    SourceData {
+        crs: Some(roadgen_ir::SourceCrs::Wgs84),
+        nodes,
+        ways,
+        ways_in_file,
+        nodes_in_file,
+        diagnostics,
+    }
+}

@@ -1,0 +1,111 @@
+//! OSM PBF reader on osmpbf. Blobs are read in order, then decoded in parallel twice: once for the
+//! road ways, once for the nodes those ways use (PBF stores nodes before ways, so one pass cannot know
+//! which nodes to keep).
+
+use crate::collect::{finish, is_road};
+use osmpbf::{BlobDecode, BlobReader, Element, PrimitiveBlock};
+use rayon::prelude::*;
+use roadgen_ir::{Diagnostics, Location, ReadError, SourceData, SourceNode, SourceWay, Tags};
+use std::collections::HashSet;
+use std::path::Path;
+
+pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
+    let blobs = read_blobs(path)?;
+    let decode = |blob: &osmpbf::Blob| -> Result<Option<PrimitiveBlock>, ReadError> {
+        let offset = blob.offset().map_or(0, |o| o.0);
+        match blob.decode() {
+            Ok(BlobDecode::OsmData(block)) => Ok(Some(block)),
+            Ok(_) => Ok(None),
+            Err(e) => Err(ReadError::new(path, format!("cannot decode PBF blob: {e}"))
+                .at(Location::Byte(offset))),
+        }
+    };
+
+    // Pass 1: road ways, and how many elements the file holds.
+    let per_block: Vec<(Vec<SourceWay>, u64, u64)> = blobs
+        .par_iter()
+        .map(|blob| {
+            let Some(block) = decode(blob)? else { return Ok((Vec::new(), 0, 0)) };
+            let (mut ways, mut n_ways, mut n_nodes) = (Vec::new(), 0u64, 0u64);
+            block.for_each_element(|el| match el {
+                Element::Way(w) => {
+                    n_ways += 1;
+                    let tags: Tags = w.tags().map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+                    if is_road(&tags) {
+                        ways.push(SourceWay { id: w.id(), nodes: w.refs().collect(), tags });
+                    }
+                }
+                Element::Node(_) | Element::DenseNode(_) => n_nodes += 1,
+                Element::Relation(_) => {}
+            });
+            Ok((ways, n_ways, n_nodes))
+        })
+        .collect::<Result<_, ReadError>>()?;
+    let ways_in_file = per_block.iter().map(|b| b.1).sum();
+    let nodes_in_file = per_block.iter().map(|b| b.2).sum();
+    let ways: Vec<SourceWay> = per_block.into_iter().flat_map(|b| b.0).collect();
+    let used: HashSet<i64> = ways.iter().flat_map(|w| w.nodes.iter().copied()).collect();
+
+    // Pass 2: the nodes the ways use, with their tags.
+    let nodes: Vec<SourceNode> = blobs
+        .par_iter()
+        .map(|blob| {
+            let Some(block) = decode(blob)? else { return Ok(Vec::new()) };
+            let mut nodes = Vec::new();
+            let mut keep = |id: i64, lat: f64, lon: f64, tags: &mut dyn Iterator<Item = (&str, &str)>| {
+                if used.contains(&id) {
+                    let tags = tags.map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+                    nodes.push(SourceNode { id, x: lon, y: lat, tags });
+                }
+            };
+            block.for_each_element(|el| match el {
+                Element::DenseNode(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
+                Element::Node(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
+                _ => {}
+            });
+            Ok(nodes)
+        })
+        .collect::<Result<Vec<_>, ReadError>>()?
+        .into_iter()
+        .flatten()
+        .collect();
+
+    let mut diag = Diagnostics::default();
+    for n in &nodes {
+        if !(n.y.abs() <= 90.0 && n.x.abs() <= 180.0) {
+            return Err(ReadError::new(path, format!("coordinates out of range: lat {} lon {}", n.y, n.x))
+                .at(Location::Element { kind: "node", id: n.id }));
+        }
+    }
+    if blobs.is_empty() {
+        diag.warn("PBF file without data blobs", String::new);
+    }
+    Ok(finish(ways, nodes, ways_in_file, nodes_in_file, diag))
+}
+
+/// Reads every blob with its byte offset; a truncated or corrupt file fails here with the offset of
+/// the blob that could not be read.
+fn read_blobs(path: &Path) -> Result<Vec<osmpbf::Blob>, ReadError> {
+    let mut reader = BlobReader::seekable_from_path(path)
+        .map_err(|e| ReadError::new(path, format!("cannot open: {e}")))?;
+    let mut blobs = Vec::new();
+    let mut offset = 0u64;
+    let mut saw_header = false;
+    for blob in &mut reader {
+        let blob = blob.map_err(|e| {
+            ReadError::new(path, format!("truncated or corrupt PBF blob: {e}")).at(Location::Byte(offset))
+        })?;
+        if let Some(o) = blob.offset() {
+            offset = o.0;
+        }
+        match blob.get_type() {
+            osmpbf::BlobType::OsmHeader => saw_header = true,
+            osmpbf::BlobType::OsmData => blobs.push(blob),
+            osmpbf::BlobType::Unknown(_) => {}
+        }
+    }
+    if !saw_header {
+        return Err(ReadError::new(path, "not an OSM PBF file: no OSMHeader blob").at(Location::Byte(0)));
+    }
+    Ok(blobs)
+}
