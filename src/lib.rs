@@ -1,1 +1,45 @@
+//! roadgen: 3D road networks from open GIS data.
+//!
+//! The crate holds what sits between the readers and writers of `formats/`: the generation passes
+//! ([`passes`]), their invariants ([`validate`]), the typemap, the projection to a local metric CRS,
+//! the format registry, and the command line (feature `cli`).
 
+pub mod demo;
+pub mod options;
+pub mod output;
+pub mod passes;
+pub mod pipeline;
+pub mod projection;
+pub mod registry;
+pub mod summary;
+pub mod tags;
+pub mod typemap;
+pub mod validate;
+
+pub use options::BuildOptions;
+pub use pipeline::{Outcome, Progress, build};
+
+use std::path::PathBuf;
+
+/// Why a build failed. Input problems name the file and the element; invariant failures name the
+/// pass that broke them (a bug in roadgen).
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    #[error("{0}")]
+    Input(#[from] roadgen_ir::ReadError),
+    #[error("{}: no roads found: {detail}", file.display())]
+    NoRoads { file: PathBuf, detail: String },
+    #[error("{}: {source}", file.display())]
+    Projection {
+        file: PathBuf,
+        source: projection::ProjectionError,
+    },
+    #[error("internal error: pass '{pass}' broke {count} invariant(s): {}", listed.join("; "))]
+    Invariant {
+        pass: &'static str,
+        count: usize,
+        listed: Vec<String>,
+    },
+    #[error("{0}")]
+    Output(#[from] output::OutputError),
+}

@@ -1,1 +1,290 @@
-fn main(){}
+//! The `roadgen` command line.
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use roadgen::pipeline::{Outcome, Progress};
+use roadgen::{BuildOptions, output, registry, typemap::Typemap};
+use std::cell::RefCell;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(
+    name = "roadgen",
+    version,
+    about = "3D road networks from open GIS data: OSM, shapefile or GeoJSON road axes in; SUMO, OpenDRIVE, glTF, CityJSON and GeoJSON out."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+    /// No progress output on stderr (errors and the warning summary are still printed).
+    #[arg(long, short, global = true)]
+    quiet: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Build the network from INPUT and write the outputs.
+    #[command(after_help = "Examples:
+  roadgen build andorra.osm.pbf -o out
+  roadgen build roads.shp --crs 25831 --formats report -o out
+  roadgen build city.osm --typemap my-types.toml --classes track --name city -o out")]
+    Build {
+        /// Road axes: .osm, .osm.gz, .osm.pbf, .shp (with .dbf and .prj), .geojson.
+        input: PathBuf,
+        /// Output directory (created if missing).
+        #[arg(short, long, default_value = ".")]
+        output: PathBuf,
+        /// Output formats, comma-separated, or `all` (see `roadgen formats`).
+        #[arg(long, default_value = "all")]
+        formats: String,
+        /// Output file name stem (default: the input's name without extensions).
+        #[arg(long)]
+        name: Option<String>,
+        #[command(flatten)]
+        graph: GraphArgs,
+    },
+    /// Describe what INPUT holds: roads by class, nodes, junctions by legs, km, extent, CRS.
+    #[command(after_help = "Examples:
+  roadgen info andorra.osm.pbf
+  roadgen info roads.geojson --json")]
+    Info {
+        input: PathBuf,
+        /// Print the summary as JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        graph: GraphArgs,
+    },
+    /// Build the embedded sample town (no input files needed).
+    #[command(after_help = "Example:\n  roadgen demo -o out")]
+    Demo {
+        #[arg(short, long, default_value = "out")]
+        output: PathBuf,
+        #[arg(long, default_value = "all")]
+        formats: String,
+    },
+    /// List the input and output formats.
+    Formats,
+}
+
+#[derive(Args)]
+struct GraphArgs {
+    /// Typemap TOML merged over the built-in one (lane widths, lanes, speeds, design parameters).
+    #[arg(long, value_name = "FILE")]
+    typemap: Option<PathBuf>,
+    /// Road classes to include beyond the drivable ones, comma-separated (e.g. track,footway).
+    #[arg(long, value_delimiter = ',', value_name = "LIST")]
+    classes: Vec<String>,
+    /// Local metric CRS as an EPSG code (default: the UTM zone of the data's centre).
+    #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+    crs: Option<u32>,
+    /// CRS of the input coordinates, when the file does not say (or says wrongly).
+    #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+    source_crs: Option<u32>,
+    /// Join junction nodes connected by a road shorter than this many metres (0: never).
+    #[arg(long, default_value_t = 10.0, value_name = "METRES")]
+    junction_join: f64,
+    /// Cut ways at nodes missing from the file instead of failing (clipped extracts).
+    #[arg(long)]
+    allow_missing_nodes: bool,
+}
+
+fn parse_epsg(s: &str) -> Result<u32, String> {
+    let digits = s
+        .trim()
+        .trim_start_matches("EPSG:")
+        .trim_start_matches("epsg:");
+    digits
+        .parse()
+        .map_err(|_| format!("'{s}' is not an EPSG code (e.g. 32631 or EPSG:32631)"))
+}
+
+impl GraphArgs {
+    fn options(&self) -> Result<BuildOptions> {
+        let typemap = match &self.typemap {
+            Some(p) => Typemap::load(p)?,
+            None => Typemap::built_in(),
+        };
+        for c in &self.classes {
+            if typemap.class(c).is_none() {
+                bail!("--classes: '{c}' is not a class of the typemap; add it to a --typemap file");
+            }
+        }
+        if !(self.junction_join.is_finite() && self.junction_join >= 0.0) {
+            bail!(
+                "--junction-join must be a distance in metres, not {}",
+                self.junction_join
+            );
+        }
+        Ok(BuildOptions {
+            typemap,
+            extra_classes: self.classes.clone(),
+            crs: self.crs,
+            source_crs: self.source_crs.map(roadgen_ir::SourceCrs::Epsg),
+            junction_join: self.junction_join,
+            allow_missing_nodes: self.allow_missing_nodes,
+        })
+    }
+}
+
+/// A spinner per step on stderr, with the time each step took.
+struct Spinners {
+    quiet: bool,
+    current: RefCell<Option<(ProgressBar, Instant)>>,
+}
+
+impl Progress for Spinners {
+    fn start(&self, step: &str) {
+        if self.quiet {
+            return;
+        }
+        let bar = ProgressBar::new_spinner().with_message(step.to_owned());
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} {msg} {elapsed}").expect("valid template"),
+        );
+        bar.enable_steady_tick(Duration::from_millis(100));
+        *self.current.borrow_mut() = Some((bar, Instant::now()));
+    }
+
+    fn finish(&self, step: &str) {
+        if let Some((bar, t)) = self.current.borrow_mut().take() {
+            bar.finish_and_clear();
+            eprintln!("  {step}: {:.2} s", t.elapsed().as_secs_f64());
+        }
+    }
+}
+
+fn stem(input: &Path) -> String {
+    let name = input
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "roads".into());
+    let lower = name.to_ascii_lowercase();
+    for ext in [
+        ".osm.pbf", ".osm.gz", ".osm", ".pbf", ".shp", ".dbf", ".shx", ".geojson", ".json", ".xml",
+    ] {
+        if lower.ends_with(ext) && name.len() > ext.len() {
+            return name[..name.len() - ext.len()].to_owned();
+        }
+    }
+    name
+}
+
+fn build_and_write(
+    input: &Path,
+    dir: &Path,
+    name: &str,
+    formats: &str,
+    options: &BuildOptions,
+    progress: &Spinners,
+) -> Result<Outcome> {
+    let formats = output::parse_formats(formats).map_err(anyhow::Error::msg)?;
+    let outcome = roadgen::build(input, options, progress)?;
+    progress.start("writing");
+    let written = output::write_outputs(dir, name, &formats, &outcome)?;
+    progress.finish("writing");
+    let g = &outcome.summary.graph;
+    if !progress.quiet {
+        eprintln!(
+            "built {} segments ({:.1} km), {} junctions from {} ways",
+            g.segments, g.km, g.junctions, g.ways_used
+        );
+        for path in &written {
+            eprintln!("wrote {}", path.display());
+        }
+    }
+    print_warnings(&outcome);
+    Ok(outcome)
+}
+
+fn print_warnings(outcome: &Outcome) {
+    let lines = outcome.summary.warning_lines();
+    if !lines.is_empty() {
+        eprintln!("warnings (repaired or skipped):");
+        for l in lines {
+            eprintln!("  {l}");
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    let progress = Spinners {
+        quiet: cli.quiet,
+        current: RefCell::new(None),
+    };
+    match cli.command {
+        Command::Build {
+            input,
+            output,
+            formats,
+            name,
+            graph,
+        } => {
+            let options = graph.options()?;
+            let name = name.unwrap_or_else(|| stem(&input));
+            build_and_write(&input, &output, &name, &formats, &options, &progress)?;
+        }
+        Command::Info { input, json, graph } => {
+            let options = graph.options()?;
+            let outcome = roadgen::build(&input, &options, &progress)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&outcome.summary)?);
+            } else {
+                print!("{}", roadgen::summary::table(&outcome.summary));
+            }
+            print_warnings(&outcome);
+        }
+        Command::Demo { output, formats } => {
+            std::fs::create_dir_all(&output).with_context(|| {
+                format!("{}: cannot create the output directory", output.display())
+            })?;
+            let input = output.join(format!("{}.osm", roadgen::demo::NAME));
+            std::fs::write(&input, roadgen::demo::HILLTOWN_OSM)
+                .with_context(|| format!("{}: cannot write the demo input", input.display()))?;
+            let outcome = build_and_write(
+                &input,
+                &output,
+                roadgen::demo::NAME,
+                &formats,
+                &BuildOptions::default(),
+                &progress,
+            )?;
+            let dem = roadgen::demo::dem(&outcome.graph.georef);
+            if let (Some((lo, hi)), false) = (dem.range(), cli.quiet) {
+                eprintln!(
+                    "demo DEM: {} x {} cells of {} m, {lo:.1}-{hi:.1} m (ready for the elevation passes, not yet used)",
+                    dem.cols, dem.rows, dem.dx
+                );
+            }
+        }
+        Command::Formats => {
+            println!("Inputs (recognised by content, then by extension):");
+            for f in registry::INPUTS {
+                println!(
+                    "  {:<10} {} [{}]",
+                    f.name,
+                    f.description,
+                    f.extensions.join(", ")
+                );
+            }
+            println!("Outputs (--formats):");
+            for f in output::OUTPUTS {
+                println!("  {:<10} NAME.{}: {}", f.name, f.extension, f.description);
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

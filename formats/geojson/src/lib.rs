@@ -20,18 +20,31 @@ pub fn read_geojson(path: &Path, mapping: &AttributeMapping) -> Result<SourceDat
         .map_err(|e| ReadError::new(path, format!("invalid GeoJSON: {e}")))?;
     let (features, crs) = match doc {
         GeoJson::FeatureCollection(fc) => {
-            let crs = fc.foreign_members.as_ref().and_then(|m| m.get("crs")).map(legacy_crs);
-            (fc.features, crs.transpose().map_err(|m| ReadError::new(path, m))?)
+            let crs = fc
+                .foreign_members
+                .as_ref()
+                .and_then(|m| m.get("crs"))
+                .map(legacy_crs);
+            (
+                fc.features,
+                crs.transpose().map_err(|m| ReadError::new(path, m))?,
+            )
         }
         GeoJson::Feature(f) => (vec![f], None),
         GeoJson::Geometry(_) => {
-            return Err(ReadError::new(path, "a bare GeoJSON geometry has no road attributes; wrap it in a Feature"));
+            return Err(ReadError::new(
+                path,
+                "a bare GeoJSON geometry has no road attributes; wrap it in a Feature",
+            ));
         }
     };
     let crs = crs.unwrap_or(SourceCrs::Wgs84);
     let mut lines = LineSetBuilder::new();
     for (index, feature) in features.iter().enumerate() {
-        let at = Location::Record { kind: "feature", index };
+        let at = Location::Record {
+            kind: "feature",
+            index,
+        };
         let tags = mapping.to_tags(&properties(feature.properties.as_ref()));
         if !tags.contains_key("highway") {
             continue;
@@ -41,9 +54,11 @@ pub fn read_geojson(path: &Path, mapping: &AttributeMapping) -> Result<SourceDat
             Some(GeometryValue::MultiLineString { coordinates }) => coordinates.iter().collect(),
             other => {
                 let kind = other.map_or("no geometry", |g| g.type_name());
-                lines.diagnostics.warn("road feature without line geometry (skipped)", || {
-                    format!("feature #{index}: {kind}")
-                });
+                lines
+                    .diagnostics
+                    .warn("road feature without line geometry (skipped)", || {
+                        format!("feature #{index}: {kind}")
+                    });
                 continue;
             }
         };
@@ -53,7 +68,11 @@ pub fn read_geojson(path: &Path, mapping: &AttributeMapping) -> Result<SourceDat
             for p in part {
                 let (x, y) = (p[0], p[1]);
                 if crs == SourceCrs::Wgs84 && !(x.abs() <= 180.0 && y.abs() <= 90.0) {
-                    return Err(ReadError::new(path, format!("coordinate out of range: [{x}, {y}]")).at(at));
+                    return Err(ReadError::new(
+                        path,
+                        format!("coordinate out of range: [{x}, {y}]"),
+                    )
+                    .at(at));
                 }
                 coords.push((x, y));
             }
@@ -65,7 +84,9 @@ pub fn read_geojson(path: &Path, mapping: &AttributeMapping) -> Result<SourceDat
 
 /// Feature properties as text, the way tags are: booleans become yes/no, nulls are dropped.
 fn properties(props: Option<&JsonObject>) -> Vec<(String, String)> {
-    let Some(props) = props else { return Vec::new() };
+    let Some(props) = props else {
+        return Vec::new();
+    };
     props
         .iter()
         .filter_map(|(k, v)| {
@@ -82,7 +103,11 @@ fn properties(props: Option<&JsonObject>) -> Vec<(String, String)> {
 
 /// The source id: a mapped id attribute, else the feature id, read as its digits (`w123`, `way/123`).
 fn feature_id(feature: &Feature, tags: &roadgen_ir::Tags) -> Option<i64> {
-    let digits = |s: &str| s.trim_start_matches(|c: char| !c.is_ascii_digit() && c != '-').parse().ok();
+    let digits = |s: &str| {
+        s.trim_start_matches(|c: char| !c.is_ascii_digit() && c != '-')
+            .parse()
+            .ok()
+    };
     if let Some(id) = tags.get("@id").and_then(|s| digits(s)) {
         return Some(id);
     }
@@ -94,7 +119,10 @@ fn feature_id(feature: &Feature, tags: &roadgen_ir::Tags) -> Option<i64> {
 
 /// The pre-RFC 7946 `crs` member: `{"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::25831"}}`.
 fn legacy_crs(value: &JsonValue) -> Result<SourceCrs, String> {
-    let name = value.pointer("/properties/name").and_then(JsonValue::as_str).unwrap_or_default();
+    let name = value
+        .pointer("/properties/name")
+        .and_then(JsonValue::as_str)
+        .unwrap_or_default();
     if name.contains("CRS84") || name.ends_with(":4326") {
         return Ok(SourceCrs::Wgs84);
     }
@@ -111,7 +139,10 @@ mod tests {
     use std::io::Write;
 
     fn read(text: &str) -> Result<SourceData, ReadError> {
-        let mut f = tempfile::Builder::new().suffix(".geojson").tempfile().unwrap();
+        let mut f = tempfile::Builder::new()
+            .suffix(".geojson")
+            .tempfile()
+            .unwrap();
         f.write_all(text.as_bytes()).unwrap();
         read_geojson(f.path(), &AttributeMapping::default())
     }
@@ -133,21 +164,31 @@ mod tests {
         assert_eq!(w5.tags["bridge"], "yes");
         assert_eq!(w5.tags["lanes"], "2");
         assert_eq!(d.nodes.len(), 5);
-        assert_eq!(d.diagnostics.count("road feature without line geometry (skipped)"), 1);
+        assert_eq!(
+            d.diagnostics
+                .count("road feature without line geometry (skipped)"),
+            1
+        );
     }
 
     #[test]
     fn out_of_range_coordinates_name_the_feature() {
-        let e = read(r#"{"type":"FeatureCollection","features":[
+        let e = read(
+            r#"{"type":"FeatureCollection","features":[
           {"type":"Feature","properties":{"highway":"primary"},
-           "geometry":{"type":"LineString","coordinates":[[1.5,42.5],[190.0,42.5]]}}]}"#)
+           "geometry":{"type":"LineString","coordinates":[[1.5,42.5],[190.0,42.5]]}}]}"#,
+        )
         .unwrap_err();
-        assert!(e.to_string().contains("feature #0") && e.to_string().contains("out of range"), "{e}");
+        assert!(
+            e.to_string().contains("feature #0") && e.to_string().contains("out of range"),
+            "{e}"
+        );
     }
 
     #[test]
     fn syntax_errors_give_the_line() {
-        let e = read("{\"type\":\"FeatureCollection\",\n\"features\":[\n{\"type\":}]}").unwrap_err();
+        let e =
+            read("{\"type\":\"FeatureCollection\",\n\"features\":[\n{\"type\":}]}").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");
     }
 

@@ -30,7 +30,12 @@ impl LineSetBuilder {
             let next = self.nodes.len() as i64 + 1;
             let nid = *self.node_ids.entry(key).or_insert(next);
             if nid == next {
-                self.nodes.push(SourceNode { id: nid, x, y, tags: Tags::new() });
+                self.nodes.push(SourceNode {
+                    id: nid,
+                    x,
+                    y,
+                    tags: Tags::new(),
+                });
             }
             nodes.push(nid);
         }
@@ -44,7 +49,8 @@ impl LineSetBuilder {
         for i in 1..self.ways.len() {
             if self.ways[i].id == self.ways[i - 1].id {
                 let old = self.ways[i].id;
-                self.diagnostics.warn("duplicate feature id (renumbered)", || format!("id {old}"));
+                self.diagnostics
+                    .warn("duplicate feature id (renumbered)", || format!("id {old}"));
                 self.ways[i].id = next;
                 next += 1;
             }

@@ -35,7 +35,11 @@ pub struct ReadError {
 
 impl ReadError {
     pub fn new(file: impl Into<PathBuf>, message: impl Into<String>) -> Self {
-        Self { file: file.into(), location: None, message: message.into() }
+        Self {
+            file: file.into(),
+            location: None,
+            message: message.into(),
+        }
     }
 
     pub fn at(mut self, location: Location) -> Self {

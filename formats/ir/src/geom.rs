@@ -59,7 +59,10 @@ impl BBox {
     }
 
     pub fn centre(&self) -> Point2 {
-        Point2::new((self.min_x + self.max_x) / 2.0, (self.min_y + self.max_y) / 2.0)
+        Point2::new(
+            (self.min_x + self.max_x) / 2.0,
+            (self.min_y + self.max_y) / 2.0,
+        )
     }
 
     pub fn diagonal(&self) -> f64 {

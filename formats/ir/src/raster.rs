@@ -23,9 +23,12 @@ impl Raster {
 
     /// Smallest and largest non-void value, or `None` when every cell is void.
     pub fn range(&self) -> Option<(f32, f32)> {
-        self.values.iter().filter(|v| !v.is_nan()).fold(None, |acc, &v| match acc {
-            None => Some((v, v)),
-            Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
-        })
+        self.values
+            .iter()
+            .filter(|v| !v.is_nan())
+            .fold(None, |acc, &v| match acc {
+                None => Some((v, v)),
+                Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+            })
     }
 }

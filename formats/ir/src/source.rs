@@ -53,7 +53,10 @@ pub struct SourceData {
 
 impl SourceData {
     pub fn node(&self, id: i64) -> Option<&SourceNode> {
-        self.nodes.binary_search_by_key(&id, |n| n.id).ok().map(|i| &self.nodes[i])
+        self.nodes
+            .binary_search_by_key(&id, |n| n.id)
+            .ok()
+            .map(|i| &self.nodes[i])
     }
 }
 
@@ -165,7 +168,9 @@ mod tests {
     use super::*;
 
     fn attrs(list: &[(&str, &str)]) -> Vec<(String, String)> {
-        list.iter().map(|(k, v)| ((*k).into(), (*v).into())).collect()
+        list.iter()
+            .map(|(k, v)| ((*k).into(), (*v).into()))
+            .collect()
     }
 
     #[test]

@@ -25,7 +25,11 @@ pub fn sniff(head: &[u8]) -> Option<Sniffed> {
     }
     // A PBF starts with a 4-byte big-endian BlobHeader length, then the BlobHeader whose first field
     // is the blob type string "OSMHeader".
-    if head.len() >= 16 && head[4..head.len().min(32)].windows(9).any(|w| w == b"OSMHeader") {
+    if head.len() >= 16
+        && head[4..head.len().min(32)]
+            .windows(9)
+            .any(|w| w == b"OSMHeader")
+    {
         return Some(Sniffed::Pbf);
     }
     let text = String::from_utf8_lossy(head);
@@ -42,10 +46,16 @@ mod tests {
 
     #[test]
     fn sniffs_each_kind() {
-        assert_eq!(sniff(b"<?xml version='1.0'?>\n<osm version=\"0.6\">"), Some(Sniffed::Xml));
+        assert_eq!(
+            sniff(b"<?xml version='1.0'?>\n<osm version=\"0.6\">"),
+            Some(Sniffed::Xml)
+        );
         assert_eq!(sniff(b"  <osm version=\"0.6\">"), Some(Sniffed::Xml));
         assert_eq!(sniff(&[0x1f, 0x8b, 8, 0]), Some(Sniffed::GzipXml));
-        assert_eq!(sniff(b"\0\0\0\x0d\x0a\x09OSMHeader\x18\x7c"), Some(Sniffed::Pbf));
+        assert_eq!(
+            sniff(b"\0\0\0\x0d\x0a\x09OSMHeader\x18\x7c"),
+            Some(Sniffed::Pbf)
+        );
         assert_eq!(sniff(b"<?xml version='1.0'?><kml>"), None);
         assert_eq!(sniff(b"{\"type\":"), None);
     }

@@ -25,14 +25,23 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
     let per_block: Vec<(Vec<SourceWay>, u64, u64)> = blobs
         .par_iter()
         .map(|blob| {
-            let Some(block) = decode(blob)? else { return Ok((Vec::new(), 0, 0)) };
+            let Some(block) = decode(blob)? else {
+                return Ok((Vec::new(), 0, 0));
+            };
             let (mut ways, mut n_ways, mut n_nodes) = (Vec::new(), 0u64, 0u64);
             block.for_each_element(|el| match el {
                 Element::Way(w) => {
                     n_ways += 1;
-                    let tags: Tags = w.tags().map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+                    let tags: Tags = w
+                        .tags()
+                        .map(|(k, v)| (k.to_owned(), v.to_owned()))
+                        .collect();
                     if is_road(&tags) {
-                        ways.push(SourceWay { id: w.id(), nodes: w.refs().collect(), tags });
+                        ways.push(SourceWay {
+                            id: w.id(),
+                            nodes: w.refs().collect(),
+                            tags,
+                        });
                     }
                 }
                 Element::Node(_) | Element::DenseNode(_) => n_nodes += 1,
@@ -50,14 +59,22 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
     let nodes: Vec<SourceNode> = blobs
         .par_iter()
         .map(|blob| {
-            let Some(block) = decode(blob)? else { return Ok(Vec::new()) };
-            let mut nodes = Vec::new();
-            let mut keep = |id: i64, lat: f64, lon: f64, tags: &mut dyn Iterator<Item = (&str, &str)>| {
-                if used.contains(&id) {
-                    let tags = tags.map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
-                    nodes.push(SourceNode { id, x: lon, y: lat, tags });
-                }
+            let Some(block) = decode(blob)? else {
+                return Ok(Vec::new());
             };
+            let mut nodes = Vec::new();
+            let mut keep =
+                |id: i64, lat: f64, lon: f64, tags: &mut dyn Iterator<Item = (&str, &str)>| {
+                    if used.contains(&id) {
+                        let tags = tags.map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+                        nodes.push(SourceNode {
+                            id,
+                            x: lon,
+                            y: lat,
+                            tags,
+                        });
+                    }
+                };
             block.for_each_element(|el| match el {
                 Element::DenseNode(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
                 Element::Node(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
@@ -73,8 +90,14 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
     let mut diag = Diagnostics::default();
     for n in &nodes {
         if !(n.y.abs() <= 90.0 && n.x.abs() <= 180.0) {
-            return Err(ReadError::new(path, format!("coordinates out of range: lat {} lon {}", n.y, n.x))
-                .at(Location::Element { kind: "node", id: n.id }));
+            return Err(ReadError::new(
+                path,
+                format!("coordinates out of range: lat {} lon {}", n.y, n.x),
+            )
+            .at(Location::Element {
+                kind: "node",
+                id: n.id,
+            }));
         }
     }
     if blobs.is_empty() {
@@ -93,7 +116,8 @@ fn read_blobs(path: &Path) -> Result<Vec<osmpbf::Blob>, ReadError> {
     let mut saw_header = false;
     for blob in &mut reader {
         let blob = blob.map_err(|e| {
-            ReadError::new(path, format!("truncated or corrupt PBF blob: {e}")).at(Location::Byte(offset))
+            ReadError::new(path, format!("truncated or corrupt PBF blob: {e}"))
+                .at(Location::Byte(offset))
         })?;
         if let Some(o) = blob.offset() {
             offset = o.0;
@@ -105,7 +129,9 @@ fn read_blobs(path: &Path) -> Result<Vec<osmpbf::Blob>, ReadError> {
         }
     }
     if !saw_header {
-        return Err(ReadError::new(path, "not an OSM PBF file: no OSMHeader blob").at(Location::Byte(0)));
+        return Err(
+            ReadError::new(path, "not an OSM PBF file: no OSMHeader blob").at(Location::Byte(0)),
+        );
     }
     Ok(blobs)
 }

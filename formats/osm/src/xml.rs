@@ -1,9 +1,9 @@
 //! Streaming OSM XML reader on quick-xml. Gzip-compressed files are read through flate2.
 
 use crate::collect::{finish, is_road};
-use roadgen_ir::{Diagnostics, Location, ReadError, SourceData, SourceNode, SourceWay, Tags};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
+use roadgen_ir::{Diagnostics, Location, ReadError, SourceData, SourceNode, SourceWay, Tags};
 use std::fs::File;
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
@@ -13,7 +13,13 @@ pub fn read_xml(path: &Path) -> Result<SourceData, ReadError> {
     let input = open(path)?;
     let mut parser = Parser::new(path, input);
     parser.run().map_err(|e| parser.locate(e))?;
-    Ok(finish(parser.ways, parser.nodes, parser.ways_in_file, parser.nodes_in_file, parser.diag))
+    Ok(finish(
+        parser.ways,
+        parser.nodes,
+        parser.ways_in_file,
+        parser.nodes_in_file,
+        parser.diag,
+    ))
 }
 
 fn open(path: &Path) -> Result<Box<dyn BufRead>, ReadError> {
@@ -21,7 +27,10 @@ fn open(path: &Path) -> Result<Box<dyn BufRead>, ReadError> {
     let mut file = BufReader::with_capacity(1 << 16, File::open(path).map_err(io)?);
     let gz = file.fill_buf().map_err(io)?.starts_with(&[0x1f, 0x8b]);
     Ok(if gz {
-        Box::new(BufReader::with_capacity(1 << 16, flate2::bufread::MultiGzDecoder::new(file)))
+        Box::new(BufReader::with_capacity(
+            1 << 16,
+            flate2::bufread::MultiGzDecoder::new(file),
+        ))
     } else {
         Box::new(file)
     })
@@ -71,11 +80,21 @@ impl<'p> Parser<'p> {
 
     fn fail(&self, message: impl Into<String>) -> ParseError {
         let element = match &self.current {
-            Current::Node(n) => Some(Location::Element { kind: "node", id: n.id }),
-            Current::Way(w) => Some(Location::Element { kind: "way", id: w.id }),
+            Current::Node(n) => Some(Location::Element {
+                kind: "node",
+                id: n.id,
+            }),
+            Current::Way(w) => Some(Location::Element {
+                kind: "way",
+                id: w.id,
+            }),
             _ => None,
         };
-        ParseError { byte: self.reader.buffer_position(), element, message: message.into() }
+        ParseError {
+            byte: self.reader.buffer_position(),
+            element,
+            message: message.into(),
+        }
     }
 
     fn run(&mut self) -> Result<(), ParseError> {
@@ -88,7 +107,11 @@ impl<'p> Parser<'p> {
                 Ok(e) => e,
                 Err(e) => {
                     let byte = self.reader.error_position();
-                    return Err(ParseError { byte, element: None, message: format!("invalid XML: {e}") });
+                    return Err(ParseError {
+                        byte,
+                        element: None,
+                        message: format!("invalid XML: {e}"),
+                    });
                 }
             };
             match event {
@@ -135,12 +158,21 @@ impl<'p> Parser<'p> {
             (1, "node") => {
                 self.nodes_in_file += 1;
                 let (id, lat, lon) = self.node_attrs(e)?;
-                self.current = Current::Node(SourceNode { id, x: lon, y: lat, tags: Tags::new() });
+                self.current = Current::Node(SourceNode {
+                    id,
+                    x: lon,
+                    y: lat,
+                    tags: Tags::new(),
+                });
             }
             (1, "way") => {
                 self.ways_in_file += 1;
                 let id = self.required_i64(e, "id")?;
-                self.current = Current::Way(SourceWay { id, nodes: Vec::new(), tags: Tags::new() });
+                self.current = Current::Way(SourceWay {
+                    id,
+                    nodes: Vec::new(),
+                    tags: Tags::new(),
+                });
             }
             (1, _) => self.current = Current::Other,
             (2, "tag") => {
@@ -180,7 +212,9 @@ impl<'p> Parser<'p> {
         for a in e.attributes() {
             let a = a.map_err(|err| self.fail(format!("invalid attribute: {err}")))?;
             if a.key.as_ref() == name {
-                let v = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map_err(|err| self.fail(format!("invalid attribute value: {err}")))?;
+                let v = a
+                    .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                    .map_err(|err| self.fail(format!("invalid attribute value: {err}")))?;
                 return Ok(Some(v.into_owned()));
             }
         }
@@ -189,21 +223,25 @@ impl<'p> Parser<'p> {
 
     fn required_str(&self, e: &BytesStart, name: &str) -> Result<String, ParseError> {
         let tag = e.local_name().as_ref().to_owned();
-        self.attr(e, name)?.ok_or_else(|| {
-            self.fail(format!("<{tag}> without the '{}' attribute", name))
-        })
+        self.attr(e, name)?
+            .ok_or_else(|| self.fail(format!("<{tag}> without the '{}' attribute", name)))
     }
 
     fn required_i64(&self, e: &BytesStart, name: &str) -> Result<i64, ParseError> {
         let text = self.required_str(e, name)?;
-        text.trim().parse().map_err(|_| {
-            self.fail(format!("'{}' is not an integer: {text:?}", name))
-        })
+        text.trim()
+            .parse()
+            .map_err(|_| self.fail(format!("'{}' is not an integer: {text:?}", name)))
     }
 
     fn node_attrs(&mut self, e: &BytesStart) -> Result<(i64, f64, f64), ParseError> {
         let id = self.required_i64(e, "id")?;
-        self.current = Current::Node(SourceNode { id, x: 0.0, y: 0.0, tags: Tags::new() });
+        self.current = Current::Node(SourceNode {
+            id,
+            x: 0.0,
+            y: 0.0,
+            tags: Tags::new(),
+        });
         let coord = |s: &Self, name: &str, limit: f64| -> Result<f64, ParseError> {
             let text = s.required_str(e, name)?;
             match text.trim().parse::<f64>() {
@@ -220,7 +258,8 @@ impl<'p> Parser<'p> {
     /// Turns a parse error into a `ReadError` that names the file, line, byte and element.
     fn locate(&self, e: ParseError) -> ReadError {
         let line = line_at(self.path, e.byte);
-        let mut err = ReadError::new(self.path, e.message).at(Location::Line { line, byte: e.byte });
+        let mut err =
+            ReadError::new(self.path, e.message).at(Location::Line { line, byte: e.byte });
         if let Some(el) = e.element {
             err.message = format!("in {el}: {}", err.message);
         }
@@ -276,7 +315,10 @@ mod tests {
         assert_eq!(d.ways.len(), 1);
         assert_eq!(d.ways[0].nodes, vec![1, 2, 3]);
         assert_eq!(d.ways[0].tags["name"], "A & B");
-        assert_eq!(d.nodes.iter().map(|n| n.id).collect::<Vec<_>>(), vec![1, 2, 3]);
+        assert_eq!(
+            d.nodes.iter().map(|n| n.id).collect::<Vec<_>>(),
+            vec![1, 2, 3]
+        );
         assert_eq!(d.node(2).unwrap().tags["highway"], "traffic_signals");
         assert_eq!((d.ways_in_file, d.nodes_in_file), (2, 4));
     }
@@ -291,14 +333,23 @@ mod tests {
 
     #[test]
     fn bad_coordinate_names_node() {
-        let e = read_str(&SMALL.replace("lat=\"42.501\"", "lat=\"142.5\"")).unwrap_err().to_string();
-        assert!(e.contains("node 2") && e.contains("line 4") && e.contains("lat"), "{e}");
+        let e = read_str(&SMALL.replace("lat=\"42.501\"", "lat=\"142.5\""))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("node 2") && e.contains("line 4") && e.contains("lat"),
+            "{e}"
+        );
     }
 
     #[test]
     fn mismatched_tag_is_invalid_xml() {
-        let e = read_str(&SMALL.replace("</way>\n  <way id=\"11\">", "</wy>\n  <way id=\"11\">")).unwrap_err();
+        let e = read_str(&SMALL.replace("</way>\n  <way id=\"11\">", "</wy>\n  <way id=\"11\">"))
+            .unwrap_err();
         assert!(e.to_string().contains("invalid XML"), "{e}");
-        assert!(matches!(e.location, Some(Location::Line { line: 7, .. })), "{e}");
+        assert!(
+            matches!(e.location, Some(Location::Line { line: 7, .. })),
+            "{e}"
+        );
     }
 }

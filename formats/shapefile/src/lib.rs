@@ -17,7 +17,12 @@ pub fn sniff(head: &[u8]) -> bool {
 
 /// The `.shp` that belongs to `path`, which may name the `.shp` itself or one of its side files.
 pub fn main_file(path: &Path) -> PathBuf {
-    match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+    match path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
         Some("dbf" | "shx" | "prj" | "cpg") => path.with_extension("shp"),
         _ => path.to_owned(),
     }
@@ -28,12 +33,18 @@ pub fn read_shapefile(path: &Path, mapping: &AttributeMapping) -> Result<SourceD
     if !shp.is_file() {
         return Err(ReadError::new(
             &shp,
-            format!("the shapefile's geometry (.shp) is missing{}", sibling_note(path, &shp)),
+            format!(
+                "the shapefile's geometry (.shp) is missing{}",
+                sibling_note(path, &shp)
+            ),
         ));
     }
     let dbf = shp.with_extension("dbf");
     if !dbf.is_file() {
-        return Err(ReadError::new(&dbf, "missing: a shapefile's .dbf holds the road attributes (road class, lanes, ...)"));
+        return Err(ReadError::new(
+            &dbf,
+            "missing: a shapefile's .dbf holds the road attributes (road class, lanes, ...)",
+        ));
     }
     let crs = read_prj(&shp)?;
     let err = |e: shapefile::Error| ReadError::new(&shp, format!("invalid shapefile: {e}"));
@@ -44,33 +55,64 @@ pub fn read_shapefile(path: &Path, mapping: &AttributeMapping) -> Result<SourceD
 
     let mut lines = LineSetBuilder::new();
     for (index, item) in reader.iter_shapes_and_records().enumerate() {
-        let at = Location::Record { kind: "record", index };
+        let at = Location::Record {
+            kind: "record",
+            index,
+        };
         let (shape, record) = item.map_err(|e| err(e).at(at.clone()))?;
-        let attributes: Vec<(String, String)> =
-            record.into_iter().filter_map(|(name, value)| Some((name, text(value)?))).collect();
+        let attributes: Vec<(String, String)> = record
+            .into_iter()
+            .filter_map(|(name, value)| Some((name, text(value)?)))
+            .collect();
         let tags = mapping.to_tags(&attributes);
         if !tags.contains_key("highway") {
             continue;
         }
         let parts: Vec<Vec<(f64, f64)>> = match shape {
-            Shape::Polyline(p) => p.parts().iter().map(|part| part.iter().map(|q| (q.x, q.y)).collect()).collect(),
-            Shape::PolylineM(p) => p.parts().iter().map(|part| part.iter().map(|q| (q.x, q.y)).collect()).collect(),
-            Shape::PolylineZ(p) => p.parts().iter().map(|part| part.iter().map(|q| (q.x, q.y)).collect()).collect(),
+            Shape::Polyline(p) => p
+                .parts()
+                .iter()
+                .map(|part| part.iter().map(|q| (q.x, q.y)).collect())
+                .collect(),
+            Shape::PolylineM(p) => p
+                .parts()
+                .iter()
+                .map(|part| part.iter().map(|q| (q.x, q.y)).collect())
+                .collect(),
+            Shape::PolylineZ(p) => p
+                .parts()
+                .iter()
+                .map(|part| part.iter().map(|q| (q.x, q.y)).collect())
+                .collect(),
             Shape::NullShape => {
-                lines.diagnostics.warn("record without geometry (skipped)", || format!("record #{index}"));
+                lines
+                    .diagnostics
+                    .warn("record without geometry (skipped)", || {
+                        format!("record #{index}")
+                    });
                 continue;
             }
             other => {
                 return Err(ReadError::new(
                     &shp,
-                    format!("not a line shapefile: found a {} shape; road axes must be Polyline", other.shapetype()),
+                    format!(
+                        "not a line shapefile: found a {} shape; road axes must be Polyline",
+                        other.shapetype()
+                    ),
                 )
                 .at(at));
             }
         };
-        let id = tags.get("@id").and_then(|s| s.parse().ok()).unwrap_or(index as i64 + 1);
+        let id = tags
+            .get("@id")
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(index as i64 + 1);
         for part in parts {
-            if crs == SourceCrs::Wgs84 && part.iter().any(|(x, y)| !(x.abs() <= 180.0 && y.abs() <= 90.0)) {
+            if crs == SourceCrs::Wgs84
+                && part
+                    .iter()
+                    .any(|(x, y)| !(x.abs() <= 180.0 && y.abs() <= 90.0))
+            {
                 return Err(ReadError::new(
                     &shp,
                     "coordinates outside ±180/±90 in a lon/lat shapefile (is the .prj wrong or missing?)",
@@ -84,7 +126,11 @@ pub fn read_shapefile(path: &Path, mapping: &AttributeMapping) -> Result<SourceD
 }
 
 fn sibling_note(given: &Path, shp: &Path) -> String {
-    if given != shp { format!(" (given {})", given.display()) } else { String::new() }
+    if given != shp {
+        format!(" (given {})", given.display())
+    } else {
+        String::new()
+    }
 }
 
 /// The CRS from the `.prj` beside the `.shp`; without one, lon/lat is assumed (and checked later by

@@ -14,7 +14,11 @@ pub fn crs_from_prj(wkt: &str) -> Result<SourceCrs, String> {
         let digits: String = code.chars().take_while(char::is_ascii_digit).collect();
         let tail = rest.split_once(']').map_or("", |(_, t)| t);
         if let (Ok(code), true) = (digits.parse::<u32>(), tail.trim().chars().all(|c| c == ']')) {
-            return Ok(if code == 4326 { SourceCrs::Wgs84 } else { SourceCrs::Epsg(code) });
+            return Ok(if code == 4326 {
+                SourceCrs::Wgs84
+            } else {
+                SourceCrs::Epsg(code)
+            });
         }
     }
     if wkt.starts_with("GEOGCS") || wkt.starts_with("GEOGCRS") {
@@ -24,20 +28,27 @@ pub fn crs_from_prj(wkt: &str) -> Result<SourceCrs, String> {
     if let Some(i) = upper.find("UTM_ZONE_") {
         let rest = &upper[i + 9..];
         let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
-        let zone: u32 = digits.parse().map_err(|_| format!("cannot read the UTM zone in the .prj: {wkt}"))?;
+        let zone: u32 = digits
+            .parse()
+            .map_err(|_| format!("cannot read the UTM zone in the .prj: {wkt}"))?;
         let north = !rest[digits.len()..].starts_with('S');
         let base = if upper.contains("ETRS") {
             25800
         } else if upper.contains("NAD_1983") || upper.contains("NAD83") {
             26900
-        } else if upper.contains("WGS_1984") || upper.contains("WGS84") || upper.contains("WGS_84") {
+        } else if upper.contains("WGS_1984") || upper.contains("WGS84") || upper.contains("WGS_84")
+        {
             if north { 32600 } else { 32700 }
         } else {
-            return Err(format!("a UTM zone on an unknown datum in the .prj; pass --source-crs EPSG:<code>: {wkt}"));
+            return Err(format!(
+                "a UTM zone on an unknown datum in the .prj; pass --source-crs EPSG:<code>: {wkt}"
+            ));
         };
         return Ok(SourceCrs::Epsg(base + zone));
     }
-    Err(format!("cannot tell the CRS from the .prj; pass --source-crs EPSG:<code>: {wkt}"))
+    Err(format!(
+        "cannot tell the CRS from the .prj; pass --source-crs EPSG:<code>: {wkt}"
+    ))
 }
 
 #[cfg(test)]
@@ -54,6 +65,10 @@ mod tests {
         assert_eq!(crs_from_prj(utm_s), Ok(SourceCrs::Epsg(32747)));
         let with_authority = r#"PROJCS["RGF93 / Lambert-93",GEOGCS["RGF93",AUTHORITY["EPSG","4171"]],UNIT["metre",1,AUTHORITY["EPSG","9001"]],AUTHORITY["EPSG","2154"]]"#;
         assert_eq!(crs_from_prj(with_authority), Ok(SourceCrs::Epsg(2154)));
-        assert!(crs_from_prj(r#"PROJCS["Local grid",UNIT["Meter",1.0]]"#).unwrap_err().contains("--source-crs"));
+        assert!(
+            crs_from_prj(r#"PROJCS["Local grid",UNIT["Meter",1.0]]"#)
+                .unwrap_err()
+                .contains("--source-crs")
+        );
     }
 }

@@ -1,0 +1,38 @@
+use crate::typemap::Typemap;
+use roadgen_ir::SourceCrs;
+
+/// Everything the generation can be told, with netconvert-like defaults.
+#[derive(Clone, Debug)]
+pub struct BuildOptions {
+    pub typemap: Typemap,
+    /// Classes to include even where the typemap says they are not drivable (`--classes`).
+    pub extra_classes: Vec<String>,
+    /// EPSG code of the local metric CRS; `None`: the UTM zone of the data's centre.
+    pub crs: Option<u32>,
+    /// Overrides the CRS the reader found (shapefiles with an unreadable `.prj`).
+    pub source_crs: Option<SourceCrs>,
+    /// Junction nodes joined by a road shorter than this (metres) form one junction; 0 disables.
+    pub junction_join: f64,
+    /// Ways that reference nodes missing from the file are cut at them instead of failing.
+    pub allow_missing_nodes: bool,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        Self {
+            typemap: Typemap::built_in(),
+            extra_classes: Vec::new(),
+            crs: None,
+            source_crs: None,
+            junction_join: 10.0,
+            allow_missing_nodes: false,
+        }
+    }
+}
+
+impl BuildOptions {
+    pub fn is_included(&self, class: &str) -> bool {
+        self.typemap.class(class).is_some_and(|c| c.drivable)
+            || self.extra_classes.iter().any(|c| c == class)
+    }
+}

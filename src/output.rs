@@ -1,0 +1,108 @@
+//! Writers and how their files reach the output directory: every output is written to a temporary
+//! file beside its destination and renamed into place only after all of them succeeded, so a failed
+//! run leaves the directory as it was.
+
+use crate::pipeline::Outcome;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+pub struct OutputFormat {
+    pub name: &'static str,
+    /// Appended to the output name: `NAME.report.json`.
+    pub extension: &'static str,
+    pub description: &'static str,
+    pub write: fn(&Outcome, &mut dyn Write) -> io::Result<()>,
+}
+
+pub const OUTPUTS: &[OutputFormat] = &[OutputFormat {
+    name: "report",
+    extension: "report.json",
+    description: "what was read and built: counts, lengths, junctions by legs, warnings (JSON)",
+    write: write_report,
+}];
+
+fn write_report(outcome: &Outcome, out: &mut dyn Write) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, &outcome.summary)?;
+    out.write_all(b"\n")
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {message}", path.display())]
+pub struct OutputError {
+    pub path: PathBuf,
+    pub message: String,
+}
+
+/// `all`, or a comma-separated list of output format names.
+pub fn parse_formats(list: &str) -> Result<Vec<&'static OutputFormat>, String> {
+    if list.trim() == "all" {
+        return Ok(OUTPUTS.iter().collect());
+    }
+    let mut chosen = Vec::new();
+    for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        let f = OUTPUTS.iter().find(|f| f.name == name).ok_or_else(|| {
+            let known: Vec<&str> = OUTPUTS.iter().map(|f| f.name).collect();
+            format!(
+                "unknown output format '{name}'; known: {}, or all",
+                known.join(", ")
+            )
+        })?;
+        if !chosen.iter().any(|c: &&OutputFormat| c.name == f.name) {
+            chosen.push(f);
+        }
+    }
+    if chosen.is_empty() {
+        return Err("no output format given".into());
+    }
+    Ok(chosen)
+}
+
+/// Writes `NAME.<ext>` for each format into `dir` (created if missing). All or nothing.
+pub fn write_outputs(
+    dir: &Path,
+    name: &str,
+    formats: &[&OutputFormat],
+    outcome: &Outcome,
+) -> Result<Vec<PathBuf>, OutputError> {
+    let fail = |path: &Path, what: &str, e: io::Error| OutputError {
+        path: path.to_owned(),
+        message: format!("{what}: {e}"),
+    };
+    std::fs::create_dir_all(dir).map_err(|e| fail(dir, "cannot create the output directory", e))?;
+    let mut staged = Vec::with_capacity(formats.len());
+    for f in formats {
+        let target = dir.join(format!("{name}.{}", f.extension));
+        let tmp = tempfile::Builder::new()
+            .prefix(&format!(".{name}.{}.", f.extension))
+            .suffix(".tmp")
+            .tempfile_in(dir)
+            .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
+        let mut w = BufWriter::new(tmp);
+        (f.write)(outcome, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
+        let tmp = w
+            .into_inner()
+            .map_err(|e| fail(&target, "cannot write", e.into_error()))?;
+        tmp.as_file()
+            .sync_all()
+            .map_err(|e| fail(&target, "cannot write", e))?;
+        // Temporary files are private (0600); outputs are ordinary files.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let perms = std::fs::Permissions::from_mode(0o644);
+            tmp.as_file()
+                .set_permissions(perms)
+                .map_err(|e| fail(&target, "cannot write", e))?;
+        }
+        staged.push((tmp, target));
+    }
+    // Every output is complete: move them into place. If dropped before this, the temporary files
+    // delete themselves.
+    let mut written = Vec::with_capacity(staged.len());
+    for (tmp, target) in staged {
+        tmp.persist(&target)
+            .map_err(|e| fail(&target, "cannot rename into place", e.error))?;
+        written.push(target);
+    }
+    Ok(written)
+}

@@ -1,0 +1,210 @@
+//! Pass `junctions`: groups graph nodes into physical junctions. Nodes of three or more legs that a
+//! short road joins (dual carriageways crossing, a short link inside a junction) become one
+//! junction, as netconvert's `--junctions.join` does; roundabout rings and roads on bridges or in
+//! tunnels are never joined, and a group never grows wider than `EXTENT_FACTOR` times the distance.
+
+use super::Build;
+use crate::BuildError;
+use roadgen_ir::{
+    End, Junction, JunctionId, JunctionKind, Leg, NodeId, Point2, RoadGraph, Segment, SegmentId,
+};
+
+/// A joined junction's nodes fit in a box whose diagonal is at most this many join distances.
+const EXTENT_FACTOR: f64 = 2.5;
+
+/// How far along a leg its direction is taken (metres), so a kink at the node does not count.
+const LEG_DIRECTION_DISTANCE: f64 = 10.0;
+
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let distance = b.options.junction_join;
+    let graph = b.graph_mut();
+    if distance > 0.0 {
+        let groups = join_groups(graph, distance);
+        rebuild(graph, Some(groups));
+    }
+    Ok(())
+}
+
+fn degree(graph: &RoadGraph) -> Vec<u32> {
+    let mut d = vec![0u32; graph.nodes.len()];
+    for s in &graph.segments {
+        d[s.from.0 as usize] += 1;
+        d[s.to.0 as usize] += 1;
+    }
+    d
+}
+
+/// Union-find over the nodes, shortest joining segment first (deterministic: ties by id).
+fn join_groups(graph: &RoadGraph, distance: f64) -> Vec<u32> {
+    let degree = degree(graph);
+    let n = graph.nodes.len();
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    let mut extent: Vec<roadgen_ir::BBox> = graph
+        .nodes
+        .iter()
+        .map(|n| std::iter::once(n.pos).collect())
+        .collect();
+    fn find(parent: &mut [u32], mut i: u32) -> u32 {
+        while parent[i as usize] != i {
+            parent[i as usize] = parent[parent[i as usize] as usize];
+            i = parent[i as usize];
+        }
+        i
+    }
+    let mut candidates: Vec<(f64, SegmentId)> = graph
+        .segments
+        .iter()
+        .filter(|s| joins(s, &degree, distance))
+        .map(|s| (roadgen_ir::polyline_length(&s.points), s.id))
+        .collect();
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for (_, id) in candidates {
+        let s = graph.segment(id);
+        let (a, b) = (find(&mut parent, s.from.0), find(&mut parent, s.to.0));
+        if a == b {
+            continue;
+        }
+        let merged = extent[a as usize].union(extent[b as usize]);
+        if merged.diagonal() > EXTENT_FACTOR * distance {
+            continue;
+        }
+        let (keep, gone) = (a.min(b), a.max(b));
+        parent[gone as usize] = keep;
+        extent[keep as usize] = merged;
+    }
+    (0..n as u32).map(|i| find(&mut parent, i)).collect()
+}
+
+fn joins(s: &Segment, degree: &[u32], distance: f64) -> bool {
+    !s.attrs.roundabout
+        && !s.attrs.bridge
+        && !s.attrs.tunnel
+        && degree[s.from.0 as usize] >= 3
+        && degree[s.to.0 as usize] >= 3
+        && roadgen_ir::polyline_length(&s.points) < distance
+}
+
+/// Rebuilds the junction list from a grouping of nodes (`group[node]` = any representative of its
+/// group), or one junction per node when `None`. Sets each node's junction, marks segments with both
+/// ends in one joined junction as internal to it, and orders each junction's legs by angle.
+pub fn rebuild(graph: &mut RoadGraph, group: Option<Vec<u32>>) {
+    let group = group.unwrap_or_else(|| (0..graph.nodes.len() as u32).collect());
+    // Junctions numbered by their smallest node id, which is the order of first appearance.
+    let mut junction_of_group = vec![u32::MAX; graph.nodes.len()];
+    let mut members: Vec<Vec<NodeId>> = Vec::new();
+    for (i, &g) in group.iter().enumerate() {
+        if junction_of_group[g as usize] == u32::MAX {
+            junction_of_group[g as usize] = members.len() as u32;
+            members.push(Vec::new());
+        }
+        let j = junction_of_group[g as usize];
+        members[j as usize].push(NodeId(i as u32));
+        graph.nodes[i].junction = JunctionId(j);
+    }
+    let mut legs: Vec<Vec<Leg>> = vec![Vec::new(); members.len()];
+    for s in &mut graph.segments {
+        let (jf, jt) = (
+            graph.nodes[s.from.0 as usize].junction,
+            graph.nodes[s.to.0 as usize].junction,
+        );
+        if jf == jt && members[jf.0 as usize].len() > 1 {
+            s.internal_to = Some(jf);
+        } else {
+            s.internal_to = None;
+            legs[jf.0 as usize].push(Leg {
+                segment: s.id,
+                end: End::Start,
+            });
+            legs[jt.0 as usize].push(Leg {
+                segment: s.id,
+                end: End::End,
+            });
+        }
+    }
+    graph.junctions = members
+        .into_iter()
+        .zip(legs)
+        .enumerate()
+        .map(|(j, (nodes, mut legs))| {
+            let centre = mean(nodes.iter().map(|n| graph.nodes[n.0 as usize].pos));
+            let mut keyed: Vec<(f64, Leg)> = legs
+                .drain(..)
+                .map(|l| {
+                    (
+                        leg_angle(&graph.segments[l.segment.0 as usize], l.end, centre),
+                        l,
+                    )
+                })
+                .collect();
+            keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.segment.cmp(&b.1.segment)));
+            let legs: Vec<Leg> = keyed.into_iter().map(|(_, l)| l).collect();
+            let kind = match legs.len() {
+                0 | 1 => JunctionKind::DeadEnd,
+                2 => JunctionKind::Continuation,
+                _ => JunctionKind::Junction,
+            };
+            let traffic_signals = nodes
+                .iter()
+                .any(|n| graph.nodes[n.0 as usize].traffic_signals);
+            Junction {
+                id: JunctionId(j as u32),
+                nodes,
+                centre,
+                legs,
+                kind,
+                traffic_signals,
+            }
+        })
+        .collect();
+}
+
+fn mean(points: impl Iterator<Item = Point2>) -> Point2 {
+    let (mut x, mut y, mut n) = (0.0, 0.0, 0.0);
+    for p in points {
+        x += p.x;
+        y += p.y;
+        n += 1.0;
+    }
+    Point2::new(x / n, y / n)
+}
+
+/// Direction in [0, 2π) counter-clockwise from east, from the junction centre to the point
+/// `LEG_DIRECTION_DISTANCE` along the leg (or its middle, if shorter).
+fn leg_angle(s: &Segment, end: End, centre: Point2) -> f64 {
+    let pts: Vec<Point2> = match end {
+        End::Start => s.points.clone(),
+        End::End => s.points.iter().rev().copied().collect(),
+    };
+    let total = roadgen_ir::polyline_length(&pts);
+    let target = LEG_DIRECTION_DISTANCE.min(total / 2.0);
+    let p = point_along(&pts, target);
+    // For a one-node junction the centre is the node itself; for a joined one, the leg's own node
+    // lies off-centre, so the direction from the centre is the one that orders legs around it.
+    let origin = if p.distance(centre) < 1e-9 {
+        pts[0]
+    } else {
+        centre
+    };
+    let a = (p.y - origin.y).atan2(p.x - origin.x);
+    if a < 0.0 {
+        a + std::f64::consts::TAU
+    } else {
+        a
+    }
+}
+
+fn point_along(pts: &[Point2], distance: f64) -> Point2 {
+    let mut left = distance;
+    for w in pts.windows(2) {
+        let d = w[0].distance(w[1]);
+        if d >= left {
+            let t = if d > 0.0 { left / d } else { 0.0 };
+            return Point2::new(
+                w[0].x + t * (w[1].x - w[0].x),
+                w[0].y + t * (w[1].y - w[0].y),
+            );
+        }
+        left -= d;
+    }
+    *pts.last().expect("segments have points")
+}

@@ -1,0 +1,62 @@
+//! Read, run the passes with their checks, summarise.
+
+use crate::passes::{Build, PASSES};
+use crate::summary::Summary;
+use crate::{BuildError, BuildOptions, registry, validate};
+use roadgen_ir::RoadGraph;
+use std::path::Path;
+
+/// Told when each step starts and ends, so a front end can show progress. The library prints nothing.
+pub trait Progress {
+    fn start(&self, _step: &str) {}
+    fn finish(&self, _step: &str) {}
+}
+
+/// No progress reporting.
+pub struct Silent;
+impl Progress for Silent {}
+
+/// What a build produces: the validated graph and its summary.
+pub struct Outcome {
+    pub graph: RoadGraph,
+    pub summary: Summary,
+}
+
+/// Reads `input` (format by content, then extension) and runs every pass.
+pub fn build(
+    input: &Path,
+    options: &BuildOptions,
+    progress: &dyn Progress,
+) -> Result<Outcome, BuildError> {
+    let format = registry::detect_input(input)?;
+    let step = format!("reading {} ({})", input.display(), format.name);
+    progress.start(&step);
+    let source = (format.read)(input, options)?;
+    progress.finish(&step);
+    let source_summary = crate::summary::SourceSummary::of(input, format.name, &source);
+    let mut b = Build {
+        input,
+        options,
+        source,
+        graph: None,
+    };
+    for pass in PASSES {
+        progress.start(pass.name);
+        (pass.run)(&mut b)?;
+        let v = validate::check_graph(b.graph.as_ref().expect("topology builds the graph"));
+        if v.count > 0 {
+            return Err(BuildError::Invariant {
+                pass: pass.name,
+                count: v.count,
+                listed: v.listed,
+            });
+        }
+        progress.finish(pass.name);
+    }
+    let mut graph = b.graph.take().expect("built");
+    let mut diagnostics = b.source.diagnostics;
+    diagnostics.merge(std::mem::take(&mut graph.diagnostics));
+    graph.diagnostics = diagnostics;
+    let summary = Summary::new(source_summary, &graph);
+    Ok(Outcome { graph, summary })
+}

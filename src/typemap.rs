@@ -1,0 +1,246 @@
+//! The typemap: per road class defaults (lanes, widths, speeds, design parameters), zone speed codes,
+//! and the attribute mapping for shapefile/GeoJSON input. A built-in TOML file, optionally merged with
+//! the user's own.
+
+use roadgen_ir::AttributeMapping;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+const BUILT_IN: &str = include_str!("typemap.toml");
+
+/// What a class means, resolved (no missing fields).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClassSpec {
+    pub drivable: bool,
+    pub priority: i32,
+    pub lanes: u8,
+    pub oneway: bool,
+    pub lane_width: f64,
+    pub speed: f64,
+    pub design_speed: f64,
+    pub side_friction: f64,
+    pub superelevation: f64,
+}
+
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PartialClass {
+    drivable: Option<bool>,
+    priority: Option<i32>,
+    lanes: Option<u8>,
+    oneway: Option<bool>,
+    lane_width: Option<f64>,
+    speed: Option<f64>,
+    design_speed: Option<f64>,
+    side_friction: Option<f64>,
+    superelevation: Option<f64>,
+}
+
+impl PartialClass {
+    /// Fields of `self` where set, else those of `base`.
+    fn over(&self, base: &PartialClass) -> PartialClass {
+        PartialClass {
+            drivable: self.drivable.or(base.drivable),
+            priority: self.priority.or(base.priority),
+            lanes: self.lanes.or(base.lanes),
+            oneway: self.oneway.or(base.oneway),
+            lane_width: self.lane_width.or(base.lane_width),
+            speed: self.speed.or(base.speed),
+            design_speed: self.design_speed.or(base.design_speed),
+            side_friction: self.side_friction.or(base.side_friction),
+            superelevation: self.superelevation.or(base.superelevation),
+        }
+    }
+
+    fn resolve(&self, class: &str) -> Result<ClassSpec, String> {
+        let missing =
+            |f: &str| format!("class '{class}': '{f}' is not set and [defaults] has none");
+        let spec = ClassSpec {
+            drivable: self.drivable.ok_or_else(|| missing("drivable"))?,
+            priority: self.priority.ok_or_else(|| missing("priority"))?,
+            lanes: self.lanes.ok_or_else(|| missing("lanes"))?,
+            oneway: self.oneway.ok_or_else(|| missing("oneway"))?,
+            lane_width: self.lane_width.ok_or_else(|| missing("lane_width"))?,
+            speed: self.speed.ok_or_else(|| missing("speed"))?,
+            design_speed: self.design_speed.ok_or_else(|| missing("design_speed"))?,
+            side_friction: self.side_friction.ok_or_else(|| missing("side_friction"))?,
+            superelevation: self
+                .superelevation
+                .ok_or_else(|| missing("superelevation"))?,
+        };
+        let positive = [
+            ("lane_width", spec.lane_width),
+            ("speed", spec.speed),
+            ("design_speed", spec.design_speed),
+            ("side_friction", spec.side_friction),
+        ];
+        if let Some((f, v)) = positive.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
+            return Err(format!(
+                "class '{class}': '{f}' must be a positive number, not {v}"
+            ));
+        }
+        if spec.lanes == 0 {
+            return Err(format!("class '{class}': 'lanes' must be at least 1"));
+        }
+        if !(0.0..0.5).contains(&spec.superelevation) {
+            return Err(format!(
+                "class '{class}': 'superelevation' is a fraction in [0, 0.5)"
+            ));
+        }
+        Ok(spec)
+    }
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(default)]
+    replace: bool,
+    #[serde(default)]
+    defaults: PartialClass,
+    #[serde(default)]
+    classes: BTreeMap<String, PartialClass>,
+    #[serde(default)]
+    maxspeed: BTreeMap<String, f64>,
+    attributes: Option<AttributeMapping>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Typemap {
+    pub classes: BTreeMap<String, ClassSpec>,
+    /// Zone codes (`FR:urban`, `none`) to km/h.
+    pub maxspeed: BTreeMap<String, f64>,
+    pub attributes: AttributeMapping,
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {message}")]
+pub struct TypemapError {
+    pub file: String,
+    pub message: String,
+}
+
+impl Typemap {
+    /// The built-in typemap.
+    pub fn built_in() -> Typemap {
+        Self::merge(parse("<built-in typemap>", BUILT_IN).expect("valid"), None).expect("valid")
+    }
+
+    /// The built-in typemap with a user file merged over it.
+    pub fn load(path: &Path) -> Result<Typemap, TypemapError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| TypemapError {
+            file: name.clone(),
+            message: format!("cannot read: {e}"),
+        })?;
+        Self::from_user_str(&name, &text)
+    }
+
+    pub fn from_user_str(name: &str, text: &str) -> Result<Typemap, TypemapError> {
+        let user = parse(name, text)?;
+        let base = parse("<built-in typemap>", BUILT_IN).expect("valid");
+        Self::merge(base, Some(user)).map_err(|message| TypemapError {
+            file: name.into(),
+            message,
+        })
+    }
+
+    fn merge(base: File, user: Option<File>) -> Result<Typemap, String> {
+        let user = user.unwrap_or_default();
+        let defaults = user.defaults.over(&base.defaults);
+        let mut classes = BTreeMap::new();
+        let base_classes = if user.replace {
+            BTreeMap::new()
+        } else {
+            base.classes
+        };
+        for (name, c) in &base_classes {
+            let merged = user
+                .classes
+                .get(name)
+                .map_or_else(|| c.clone(), |u| u.over(c));
+            classes.insert(name.clone(), merged.over(&defaults).resolve(name)?);
+        }
+        for (name, c) in &user.classes {
+            if !classes.contains_key(name) {
+                classes.insert(name.clone(), c.over(&defaults).resolve(name)?);
+            }
+        }
+        let mut maxspeed = base.maxspeed;
+        maxspeed.extend(user.maxspeed);
+        if let Some((code, v)) = maxspeed.iter().find(|(_, v)| !(v.is_finite() && **v > 0.0)) {
+            return Err(format!(
+                "maxspeed '{code}' must be a positive number of km/h, not {v}"
+            ));
+        }
+        let attributes = user.attributes.or(base.attributes).unwrap_or_default();
+        Ok(Typemap {
+            classes,
+            maxspeed,
+            attributes,
+        })
+    }
+
+    pub fn class(&self, name: &str) -> Option<&ClassSpec> {
+        self.classes.get(name)
+    }
+}
+
+fn parse(name: &str, text: &str) -> Result<File, TypemapError> {
+    toml::from_str(text).map_err(|e| TypemapError {
+        file: name.into(),
+        message: e.to_string(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn built_in_has_the_usual_classes() {
+        let t = Typemap::built_in();
+        assert!(t.class("motorway").unwrap().oneway);
+        assert!(t.class("residential").unwrap().drivable);
+        assert!(!t.class("footway").unwrap().drivable);
+        assert_eq!(t.class("unclassified").unwrap().lane_width, 3.0);
+        assert_eq!(t.maxspeed["FR:urban"], 50.0);
+    }
+
+    #[test]
+    fn user_file_merges_per_field() {
+        let t = Typemap::from_user_str(
+            "user.toml",
+            "[classes.residential]\nlane_width = 2.5\n[classes.track]\ndrivable = true\n[classes.farm]\nspeed = 30.0\n[maxspeed]\n\"XX:urban\" = 40.0\n",
+        )
+        .unwrap();
+        let r = t.class("residential").unwrap();
+        assert_eq!((r.lane_width, r.speed), (2.5, 50.0));
+        assert!(t.class("track").unwrap().drivable);
+        assert_eq!(t.class("farm").unwrap().lanes, 1);
+        assert_eq!(t.maxspeed["XX:urban"], 40.0);
+        assert_eq!(t.maxspeed["FR:urban"], 50.0);
+    }
+
+    #[test]
+    fn replace_starts_from_no_classes() {
+        let t = Typemap::from_user_str("u.toml", "replace = true\n[classes.primary]\n").unwrap();
+        assert_eq!(t.classes.keys().collect::<Vec<_>>(), vec!["primary"]);
+    }
+
+    #[test]
+    fn bad_user_files_name_the_file_and_problem() {
+        let e =
+            Typemap::from_user_str("u.toml", "[classes.primary]\nlanes = \"two\"\n").unwrap_err();
+        assert!(
+            e.to_string().starts_with("u.toml:") && e.to_string().contains("lanes"),
+            "{e}"
+        );
+        let e =
+            Typemap::from_user_str("u.toml", "[classes.primary]\nlane_widht = 3.0\n").unwrap_err();
+        assert!(e.to_string().contains("lane_widht"), "{e}");
+        let e = Typemap::from_user_str("u.toml", "[classes.primary]\nspeed = -5.0\n").unwrap_err();
+        assert!(e.to_string().contains("speed"), "{e}");
+    }
+}
