@@ -25,7 +25,7 @@ use std::path::PathBuf;
 /// pass that broke them (a bug in roadgen).
 #[derive(Debug, thiserror::Error)]
 pub enum BuildError {
-    #[error("{0}")]
+    #[error(transparent)]
     Input(#[from] roadgen_ir::ReadError),
     #[error("{}: no roads found: {detail}", file.display())]
     NoRoads { file: PathBuf, detail: String },
@@ -40,6 +40,6 @@ pub enum BuildError {
         count: usize,
         listed: Vec<String>,
     },
-    #[error("{0}")]
+    #[error(transparent)]
     Output(#[from] output::OutputError),
 }

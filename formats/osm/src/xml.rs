@@ -107,10 +107,14 @@ impl<'p> Parser<'p> {
                 Ok(e) => e,
                 Err(e) => {
                     let byte = self.reader.error_position();
+                    // Every syntax error but one is "X not closed before the end of input".
+                    let truncated = matches!(&e, quick_xml::Error::Syntax(s)
+                        if *s != quick_xml::errors::SyntaxError::InvalidBangMarkup);
+                    let hint = if truncated { " (the file ends early: truncated?)" } else { "" };
                     return Err(ParseError {
                         byte,
                         element: None,
-                        message: format!("invalid XML: {e}"),
+                        message: format!("invalid XML: {e}{hint}"),
                     });
                 }
             };
