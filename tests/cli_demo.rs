@@ -9,17 +9,29 @@ fn demo_runs_and_is_deterministic() {
     let dir = tempfile::tempdir().unwrap();
     let run = |name: &str| {
         let out = dir.path().join(name);
-        let assert = Command::cargo_bin("roadgen").unwrap().arg("demo").arg("-o").arg(&out).assert().success();
+        let assert = Command::cargo_bin("roadgen")
+            .unwrap()
+            .arg("demo")
+            .arg("-o")
+            .arg(&out)
+            .assert()
+            .success();
         let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
         (out, stderr)
     };
     let (a, stderr) = run("a");
     assert!(stderr.contains("built 21 segments"), "{stderr}");
     assert!(stderr.contains("demo DEM: "), "{stderr}");
-    assert_eq!(common::listing(&a), vec!["hilltown.osm", "hilltown.report.json"]);
+    assert_eq!(
+        common::listing(&a),
+        vec!["hilltown.osm", "hilltown.report.json"]
+    );
     let (b, _) = run("b");
     let report = std::fs::read(a.join("hilltown.report.json")).unwrap();
-    assert_eq!(report, std::fs::read(b.join("hilltown.report.json")).unwrap());
+    assert_eq!(
+        report,
+        std::fs::read(b.join("hilltown.report.json")).unwrap()
+    );
     let json: serde_json::Value = serde_json::from_slice(&report).unwrap();
     assert_eq!(json["graph"]["junctions_by_legs"]["5"], 1);
     assert_eq!(json["graph"]["bridge_segments"], 1);
@@ -30,18 +42,38 @@ fn info_prints_a_table_and_json() {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("hilltown.osm");
     std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
-    let out = Command::cargo_bin("roadgen").unwrap().arg("info").arg(&input).arg("-q").assert().success();
+    let out = Command::cargo_bin("roadgen")
+        .unwrap()
+        .arg("info")
+        .arg(&input)
+        .arg("-q")
+        .assert()
+        .success();
     let table = String::from_utf8_lossy(&out.get_output().stdout).into_owned();
     assert!(table.contains("highway ways     17"), "{table}");
     assert!(table.contains("local CRS        EPSG:32632"), "{table}");
-    let out = Command::cargo_bin("roadgen").unwrap().arg("info").arg(&input).arg("--json").arg("-q").assert().success();
+    let out = Command::cargo_bin("roadgen")
+        .unwrap()
+        .arg("info")
+        .arg(&input)
+        .arg("--json")
+        .arg("-q")
+        .assert()
+        .success();
     let json: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
     assert_eq!(json["input"]["highway_ways"], 17);
 }
 
 #[test]
 fn help_has_examples() {
-    let out = Command::cargo_bin("roadgen").unwrap().args(["build", "--help"]).assert().success();
+    let out = Command::cargo_bin("roadgen")
+        .unwrap()
+        .args(["build", "--help"])
+        .assert()
+        .success();
     let help = String::from_utf8_lossy(&out.get_output().stdout).into_owned();
-    assert!(help.contains("Examples:") && help.contains("--typemap"), "{help}");
+    assert!(
+        help.contains("Examples:") && help.contains("--typemap"),
+        "{help}"
+    );
 }

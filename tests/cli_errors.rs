@@ -25,11 +25,25 @@ fn build_fails(input: &Path, out: &Path, extra: &[&str]) -> Failure {
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
-    assert!(!output.status.success(), "expected a failure, got success: {stderr}");
+    assert!(
+        !output.status.success(),
+        "expected a failure, got success: {stderr}"
+    );
     assert!(!stderr.contains("panicked"), "panic: {stderr}");
-    assert!(stderr.starts_with("error: ") && stderr.lines().filter(|l| l.starts_with("error: ")).count() == 1, "{stderr}");
-    assert_eq!(listing(out), Vec::<String>::new(), "the output directory must stay empty");
-    Failure { stderr, code: output.status.code() }
+    assert!(
+        stderr.starts_with("error: ")
+            && stderr.lines().filter(|l| l.starts_with("error: ")).count() == 1,
+        "{stderr}"
+    );
+    assert_eq!(
+        listing(out),
+        Vec::<String>::new(),
+        "the output directory must stay empty"
+    );
+    Failure {
+        stderr,
+        code: output.status.code(),
+    }
 }
 
 fn write(dir: &Path, name: &str, bytes: &[u8]) -> std::path::PathBuf {
@@ -51,21 +65,35 @@ const GOOD: &str = r#"<?xml version='1.0' encoding='UTF-8'?>
 fn truncated_xml_names_the_line() {
     let dir = tempfile::tempdir().unwrap();
     let cut = &GOOD[..GOOD.find("<nd ref=\"3\"").unwrap() + 6];
-    let f = build_fails(&write(dir.path(), "cut.osm", cut.as_bytes()), &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("cut.osm: line 6 (byte 218)"), "{}", f.stderr);
+    let f = build_fails(
+        &write(dir.path(), "cut.osm", cut.as_bytes()),
+        &dir.path().join("out"),
+        &[],
+    );
+    assert!(
+        f.stderr.contains("cut.osm: line 6 (byte 218)"),
+        "{}",
+        f.stderr
+    );
     assert!(f.stderr.contains("truncated?"), "{}", f.stderr);
     assert_eq!(f.code, Some(1));
 }
 
 #[test]
 fn truncated_real_xml_clip() {
-    let Some(clip) = shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else { return };
+    let Some(clip) = shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else {
+        return;
+    };
     let dir = tempfile::tempdir().unwrap();
     let bytes = std::fs::read(clip).unwrap();
     let input = write(dir.path(), "clip.osm", &bytes[..2_000_000]);
     let f = build_fails(&input, &dir.path().join("out"), &[]);
     // The cut falls on line 22,498 of the clip.
-    assert!(f.stderr.contains("clip.osm: line 22498 (byte 1999932)"), "{}", f.stderr);
+    assert!(
+        f.stderr.contains("clip.osm: line 22498 (byte 1999932)"),
+        "{}",
+        f.stderr
+    );
     assert!(f.stderr.contains("truncated?"), "{}", f.stderr);
 }
 
@@ -73,20 +101,30 @@ fn truncated_real_xml_clip() {
 fn invalid_xml_names_line_and_byte() {
     let dir = tempfile::tempdir().unwrap();
     let bad = GOOD.replace("</way>", "</wya>");
-    let f = build_fails(&write(dir.path(), "bad.osm", bad.as_bytes()), &dir.path().join("out"), &[]);
+    let f = build_fails(
+        &write(dir.path(), "bad.osm", bad.as_bytes()),
+        &dir.path().join("out"),
+        &[],
+    );
     assert!(f.stderr.contains("bad.osm: line 6 (byte"), "{}", f.stderr);
     assert!(f.stderr.contains("invalid XML"), "{}", f.stderr);
 }
 
 #[test]
 fn truncated_pbf_names_the_byte_offset() {
-    let Some(pbf) = shared_data("andorra/andorra-2021-06-22.osm.pbf") else { return };
+    let Some(pbf) = shared_data("andorra/andorra-2021-06-22.osm.pbf") else {
+        return;
+    };
     let dir = tempfile::tempdir().unwrap();
     let bytes = std::fs::read(pbf).unwrap();
     let input = write(dir.path(), "cut.osm.pbf", &bytes[..bytes.len() / 2]);
     let f = build_fails(&input, &dir.path().join("out"), &[]);
     assert!(f.stderr.contains("cut.osm.pbf: byte "), "{}", f.stderr);
-    assert!(f.stderr.contains("truncated or corrupt PBF"), "{}", f.stderr);
+    assert!(
+        f.stderr.contains("truncated or corrupt PBF"),
+        "{}",
+        f.stderr
+    );
 }
 
 #[test]
@@ -95,20 +133,44 @@ fn way_with_a_missing_node_is_named() {
     let bad = GOOD.replace("<nd ref=\"3\"/>", "<nd ref=\"3\"/><nd ref=\"77\"/>");
     let input = write(dir.path(), "missing.osm", bad.as_bytes());
     let f = build_fails(&input, &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("missing.osm: way 10: references node 77"), "{}", f.stderr);
+    assert!(
+        f.stderr.contains("missing.osm: way 10: references node 77"),
+        "{}",
+        f.stderr
+    );
     // The same file builds when asked to cut such ways, with the repair counted.
     let out = dir.path().join("ok");
-    let ok = Command::cargo_bin("roadgen").unwrap().arg("build").arg(&input).arg("-o").arg(&out).arg("--allow-missing-nodes").assert().success();
+    let ok = Command::cargo_bin("roadgen")
+        .unwrap()
+        .arg("build")
+        .arg(&input)
+        .arg("-o")
+        .arg(&out)
+        .arg("--allow-missing-nodes")
+        .assert()
+        .success();
     let stderr = String::from_utf8_lossy(&ok.get_output().stderr).into_owned();
-    assert!(stderr.contains("1 × way cut at a node missing from the file (way 10 at node 77)"), "{stderr}");
+    assert!(
+        stderr.contains("1 × way cut at a node missing from the file (way 10 at node 77)"),
+        "{stderr}"
+    );
 }
 
 #[test]
 fn shapefile_without_its_shp() {
     let dir = tempfile::tempdir().unwrap();
-    let dbf = write(dir.path(), "roads.dbf", b"\x03\x7d\x01\x01\0\0\0\0\x21\0\x01\0");
+    let dbf = write(
+        dir.path(),
+        "roads.dbf",
+        b"\x03\x7d\x01\x01\0\0\0\0\x21\0\x01\0",
+    );
     let f = build_fails(&dbf, &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("roads.shp: the shapefile's geometry (.shp) is missing (given "), "{}", f.stderr);
+    assert!(
+        f.stderr
+            .contains("roads.shp: the shapefile's geometry (.shp) is missing (given "),
+        "{}",
+        f.stderr
+    );
     let f = build_fails(&dir.path().join("roads.shp"), &dir.path().join("out"), &[]);
     assert!(f.stderr.contains("roads.shp: cannot open"), "{}", f.stderr);
 }
@@ -117,22 +179,65 @@ fn shapefile_without_its_shp() {
 fn no_roads_says_what_there_was() {
     let dir = tempfile::tempdir().unwrap();
     let paths = GOOD.replace("v=\"residential\"", "v=\"footway\"");
-    let f = build_fails(&write(dir.path(), "paths.osm", paths.as_bytes()), &dir.path().join("out"), &[]);
+    let f = build_fails(
+        &write(dir.path(), "paths.osm", paths.as_bytes()),
+        &dir.path().join("out"),
+        &[],
+    );
     assert!(f.stderr.contains("paths.osm: no roads found: road classes present but not drivable: footway 1; --classes adds them"), "{}", f.stderr);
-    let buildings = GOOD.replace("k=\"highway\" v=\"residential\"", "k=\"building\" v=\"yes\"");
-    let f = build_fails(&write(dir.path(), "b.osm", buildings.as_bytes()), &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("b.osm: no roads found: the file has 1 ways, none with a road class"), "{}", f.stderr);
+    let buildings = GOOD.replace(
+        "k=\"highway\" v=\"residential\"",
+        "k=\"building\" v=\"yes\"",
+    );
+    let f = build_fails(
+        &write(dir.path(), "b.osm", buildings.as_bytes()),
+        &dir.path().join("out"),
+        &[],
+    );
+    assert!(
+        f.stderr
+            .contains("b.osm: no roads found: the file has 1 ways, none with a road class"),
+        "{}",
+        f.stderr
+    );
 }
 
 #[test]
 fn unknown_format_lists_the_known_ones() {
     let dir = tempfile::tempdir().unwrap();
-    let f = build_fails(&write(dir.path(), "roads.bin", b"\x89PNG\r\n\x1a\nsomething else"), &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("roads.bin: unknown input format; known formats: osm-pbf (osm.pbf, pbf); osm ("), "{}", f.stderr);
-    let f = build_fails(&write(dir.path(), "fake.osm.pbf", b"<html>not a pbf</html>"), &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("fake.osm.pbf: the name says osm-pbf but the content is not"), "{}", f.stderr);
-    let f = build_fails(&write(dir.path(), "empty.osm", b""), &dir.path().join("out"), &[]);
-    assert!(f.stderr.contains("empty.osm: the file is empty"), "{}", f.stderr);
+    let f = build_fails(
+        &write(dir.path(), "roads.bin", b"\x89PNG\r\n\x1a\nsomething else"),
+        &dir.path().join("out"),
+        &[],
+    );
+    assert!(
+        f.stderr.contains(
+            "roads.bin: unknown input format; known formats: osm-pbf (osm.pbf, pbf); osm ("
+        ),
+        "{}",
+        f.stderr
+    );
+    let f = build_fails(
+        &write(dir.path(), "fake.osm.pbf", b"<html>not a pbf</html>"),
+        &dir.path().join("out"),
+        &[],
+    );
+    assert!(
+        f.stderr
+            .contains("fake.osm.pbf: the name says osm-pbf but the content is not"),
+        "{}",
+        f.stderr
+    );
+    let f = build_fails(
+        &write(dir.path(), "empty.osm", b""),
+        &dir.path().join("out"),
+        &[],
+    );
+    assert!(
+        f.stderr.contains("empty.osm: the file is empty"),
+        "{}",
+        f.stderr
+    );
 }
 
 #[test]
@@ -142,7 +247,12 @@ fn unwritable_output_directory() {
     // A regular file where the output directory should be: even root cannot create a directory in it.
     let blocker = write(dir.path(), "blocker", b"keep me");
     let f = build_fails(&input, &blocker.join("out"), &[]);
-    assert!(f.stderr.contains("blocker/out: cannot create the output directory"), "{}", f.stderr);
+    assert!(
+        f.stderr
+            .contains("blocker/out: cannot create the output directory"),
+        "{}",
+        f.stderr
+    );
     assert_eq!(std::fs::read(&blocker).unwrap(), b"keep me");
 }
 
@@ -150,11 +260,33 @@ fn unwritable_output_directory() {
 fn unknown_output_format_and_bad_typemap() {
     let dir = tempfile::tempdir().unwrap();
     let input = write(dir.path(), "good.osm", GOOD.as_bytes());
-    let f = build_fails(&input, &dir.path().join("out"), &["--formats", "report,dxf"]);
-    assert!(f.stderr.contains("unknown output format 'dxf'; known: report"), "{}", f.stderr);
-    let tm = write(dir.path(), "types.toml", b"[classes.residential]\nlanes = 0\n");
-    let f = build_fails(&input, &dir.path().join("out"), &["--typemap", tm.to_str().unwrap()]);
-    assert!(f.stderr.contains("types.toml: class 'residential': 'lanes' must be at least 1"), "{}", f.stderr);
+    let f = build_fails(
+        &input,
+        &dir.path().join("out"),
+        &["--formats", "report,dxf"],
+    );
+    assert!(
+        f.stderr
+            .contains("unknown output format 'dxf'; known: report"),
+        "{}",
+        f.stderr
+    );
+    let tm = write(
+        dir.path(),
+        "types.toml",
+        b"[classes.residential]\nlanes = 0\n",
+    );
+    let f = build_fails(
+        &input,
+        &dir.path().join("out"),
+        &["--typemap", tm.to_str().unwrap()],
+    );
+    assert!(
+        f.stderr
+            .contains("types.toml: class 'residential': 'lanes' must be at least 1"),
+        "{}",
+        f.stderr
+    );
 }
 
 #[test]
@@ -162,12 +294,23 @@ fn a_good_build_writes_only_its_outputs() {
     let dir = tempfile::tempdir().unwrap();
     let input = write(dir.path(), "good.osm", GOOD.as_bytes());
     let out = dir.path().join("out");
-    Command::cargo_bin("roadgen").unwrap().arg("build").arg(&input).arg("-o").arg(&out).arg("-q").assert().success();
+    Command::cargo_bin("roadgen")
+        .unwrap()
+        .arg("build")
+        .arg(&input)
+        .arg("-o")
+        .arg(&out)
+        .arg("-q")
+        .assert()
+        .success();
     assert_eq!(listing(&out), vec!["good.report.json"]);
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        let mode = std::fs::metadata(out.join("good.report.json")).unwrap().permissions().mode();
+        let mode = std::fs::metadata(out.join("good.report.json"))
+            .unwrap()
+            .permissions()
+            .mode();
         assert_eq!(mode & 0o777, 0o644);
     }
 }

@@ -23,7 +23,9 @@ fn demo_summary() {
 
 #[test]
 fn andorra_clip_summary() {
-    let Some(clip) = common::shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else { return };
+    let Some(clip) = common::shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else {
+        return;
+    };
     let outcome = build(&clip, &BuildOptions::default(), &Silent).unwrap();
     settings().bind(|| insta::assert_yaml_snapshot!("andorra_clip_summary", outcome.summary));
 }

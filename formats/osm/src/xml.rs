@@ -110,7 +110,11 @@ impl<'p> Parser<'p> {
                     // Every syntax error but one is "X not closed before the end of input".
                     let truncated = matches!(&e, quick_xml::Error::Syntax(s)
                         if *s != quick_xml::errors::SyntaxError::InvalidBangMarkup);
-                    let hint = if truncated { " (the file ends early: truncated?)" } else { "" };
+                    let hint = if truncated {
+                        " (the file ends early: truncated?)"
+                    } else {
+                        ""
+                    };
                     return Err(ParseError {
                         byte,
                         element: None,
