@@ -185,7 +185,7 @@ fn build_and_write(
     progress.start("writing");
     let written = output::write_outputs(dir, name, &formats, &outcome)?;
     progress.finish("writing");
-    let g = &outcome.summary.graph;
+    let g = &outcome.summary().graph;
     if !progress.quiet {
         eprintln!(
             "built {} segments ({:.1} km), {} junctions from {} ways",
@@ -200,7 +200,7 @@ fn build_and_write(
 }
 
 fn print_warnings(outcome: &Outcome) {
-    let lines = outcome.summary.warning_lines();
+    let lines = outcome.summary().warning_lines();
     if !lines.is_empty() {
         eprintln!("warnings (repaired or skipped):");
         for l in lines {
@@ -230,9 +230,9 @@ fn run(cli: Cli) -> Result<()> {
             let options = graph.options()?;
             let outcome = roadgen::build(&input, &options, &progress)?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&outcome.summary)?);
+                println!("{}", serde_json::to_string_pretty(&outcome.summary())?);
             } else {
-                print!("{}", roadgen::summary::table(&outcome.summary));
+                print!("{}", roadgen::summary::table(&outcome.summary()));
             }
             print_warnings(&outcome);
         }
@@ -251,7 +251,7 @@ fn run(cli: Cli) -> Result<()> {
                 &BuildOptions::default(),
                 &progress,
             )?;
-            let dem = roadgen::demo::dem(&outcome.graph.georef);
+            let dem = roadgen::demo::dem(&outcome.graph().georef);
             if let (Some((lo, hi)), false) = (dem.range(), cli.quiet) {
                 eprintln!(
                     "demo DEM: {} x {} cells of {} m, {lo:.1}-{hi:.1} m (ready for the elevation passes, not yet used)",

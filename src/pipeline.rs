@@ -16,10 +16,21 @@ pub trait Progress {
 pub struct Silent;
 impl Progress for Silent {}
 
-/// What a build produces: the validated graph and its summary.
+/// What a build produces: the graph, checked after every pass, and its summary. Only [`build`]
+/// makes one, so a writer that takes an `Outcome` only ever sees a validated network.
 pub struct Outcome {
-    pub graph: RoadGraph,
-    pub summary: Summary,
+    graph: RoadGraph,
+    summary: Summary,
+}
+
+impl Outcome {
+    pub fn graph(&self) -> &RoadGraph {
+        &self.graph
+    }
+
+    pub fn summary(&self) -> &Summary {
+        &self.summary
+    }
 }
 
 /// Reads `input` (format by content, then extension) and runs every pass.

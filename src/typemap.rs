@@ -224,6 +224,26 @@ mod tests {
     }
 
     #[test]
+    fn attribute_mapping_comes_from_the_typemap() {
+        let t = Typemap::from_user_str(
+            "u.toml",
+            "[attributes]\nclass = [\"ROAD_TYPE\"]\nlanes = [\"NUM_LANES\"]\n",
+        )
+        .unwrap();
+        let tags = t.attributes.to_tags(&[
+            ("ROAD_TYPE".into(), "primary".into()),
+            ("NUM_LANES".into(), "4".into()),
+        ]);
+        assert_eq!(
+            (tags["highway"].as_str(), tags["lanes"].as_str()),
+            ("primary", "4")
+        );
+        // Fields the file leaves out take their defaults.
+        assert_eq!(t.attributes.oneway, AttributeMapping::default().oneway);
+        assert!(Typemap::from_user_str("u.toml", "[attributes]\nlanez = [\"x\"]\n").is_err());
+    }
+
+    #[test]
     fn replace_starts_from_no_classes() {
         let t = Typemap::from_user_str("u.toml", "replace = true\n[classes.primary]\n").unwrap();
         assert_eq!(t.classes.keys().collect::<Vec<_>>(), vec!["primary"]);

@@ -52,7 +52,7 @@ fn ways_split_at_shared_nodes_and_legs_go_counter_clockwise() {
         &[(1, &[1, 2, 3], RES), (2, &[4, 2, 5], RES)],
     );
     let o = run(&text, &BuildOptions::default());
-    let g = &o.graph;
+    let g = &o.graph();
     assert_eq!(g.segments.len(), 4);
     let centre = g.junctions.iter().find(|j| j.legs.len() == 4).unwrap();
     assert_eq!(centre.kind, JunctionKind::Junction);
@@ -67,7 +67,7 @@ fn ways_split_at_shared_nodes_and_legs_go_counter_clockwise() {
         })
         .collect();
     assert_eq!(far_ends, vec![3, 5, 1, 4]);
-    assert_eq!(o.summary.graph.junctions_by_legs, [(1, 4), (4, 1)].into());
+    assert_eq!(o.summary().graph.junctions_by_legs, [(1, 4), (4, 1)].into());
 }
 
 #[test]
@@ -93,14 +93,14 @@ fn dual_carriageway_crossing_is_one_junction() {
     );
     let o = run(&text, &BuildOptions::default());
     let joined: Vec<_> = o
-        .graph
+        .graph()
         .junctions
         .iter()
         .filter(|j| j.nodes.len() > 1)
         .collect();
     assert_eq!(joined.len(), 1);
     assert_eq!(joined[0].legs.len(), 6);
-    assert_eq!(o.summary.graph.internal_segments, 1);
+    assert_eq!(o.summary().graph.internal_segments, 1);
     // With joining off, the two nodes stay apart.
     let apart = run(
         &text,
@@ -110,7 +110,7 @@ fn dual_carriageway_crossing_is_one_junction() {
         },
     );
     assert_eq!(
-        apart.summary.graph.junctions_by_legs,
+        apart.summary().graph.junctions_by_legs,
         [(1, 6), (4, 2)].into()
     );
 }
@@ -138,10 +138,10 @@ fn roundabout_ring_nodes_are_not_joined() {
         ],
     );
     let o = run(&text, &BuildOptions::default());
-    assert_eq!(o.summary.graph.joined_junctions, 0);
-    assert_eq!(o.summary.graph.junctions_by_legs[&3], 3);
+    assert_eq!(o.summary().graph.joined_junctions, 0);
+    assert_eq!(o.summary().graph.junctions_by_legs[&3], 3);
     assert!(
-        o.graph
+        o.graph()
             .segments
             .iter()
             .filter(|s| s.attrs.roundabout)
@@ -164,9 +164,12 @@ fn reversed_oneway_runs_from_its_last_node() {
         )],
     );
     let o = run(&text, &BuildOptions::default());
-    let s = &o.graph.segments[0];
+    let s = &o.graph().segments[0];
     assert_eq!(
-        (o.graph.node(s.from).source_id, o.graph.node(s.to).source_id),
+        (
+            o.graph().node(s.from).source_id,
+            o.graph().node(s.to).source_id
+        ),
         (3, 1)
     );
     assert_eq!(
@@ -206,7 +209,7 @@ fn repairs_are_counted_not_fatal() {
             ..BuildOptions::default()
         },
     );
-    let w = &o.summary.warnings;
+    let w = &o.summary().warnings;
     assert_eq!(w["way repeats a node in a row (repeat removed)"].count, 1);
     assert_eq!(w["way with fewer than two nodes (dropped)"].count, 1);
     assert_eq!(
@@ -215,9 +218,9 @@ fn repairs_are_counted_not_fatal() {
     );
     assert_eq!(w["highway area, not a road axis (way skipped)"].count, 1);
     // Way 3 is split at 1 and 3 (shared with way 1): no self-loop appears.
-    assert!(o.graph.segments.iter().all(|s| s.from != s.to));
+    assert!(o.graph().segments.iter().all(|s| s.from != s.to));
     // Way 1 is one segment 1-3 (node 2 is shared with nobody); way 3 is cut at 1: 3-4-5-1 and 1-3.
-    assert_eq!(o.graph.segments.len(), 3);
+    assert_eq!(o.graph().segments.len(), 3);
 }
 
 #[test]
@@ -236,8 +239,8 @@ fn same_input_same_summary() {
     let once = || build(f.path(), &BuildOptions::default(), &Silent).unwrap();
     let (a, b) = (once(), once());
     assert_eq!(
-        serde_json::to_string(&a.summary).unwrap(),
-        serde_json::to_string(&b.summary).unwrap()
+        serde_json::to_string(&a.summary()).unwrap(),
+        serde_json::to_string(&b.summary()).unwrap()
     );
-    assert_eq!(a.graph, b.graph);
+    assert_eq!(a.graph(), b.graph());
 }

@@ -143,8 +143,8 @@ fn geojson_export_builds_the_same_network() {
         build(&clip, &opts, &Silent).unwrap(),
         build(&geojson, &opts, &Silent).unwrap(),
     );
-    assert_eq!(b.summary.input.format, "geojson");
-    let (ga, gb) = (&a.summary.graph, &b.summary.graph);
+    assert_eq!(b.summary().input.format, "geojson");
+    let (ga, gb) = (&a.summary().graph, &b.summary().graph);
     assert_eq!(
         (ga.segments, ga.junctions, ga.ways_used),
         (gb.segments, gb.junctions, gb.ways_used)
@@ -152,7 +152,7 @@ fn geojson_export_builds_the_same_network() {
     assert_eq!(ga.junctions_by_legs, gb.junctions_by_legs);
     assert_eq!(ga.km_by_class, gb.km_by_class);
     let ids = |o: &roadgen::Outcome| {
-        o.graph
+        o.graph()
             .segments
             .iter()
             .map(|s| s.way_id)
@@ -246,9 +246,9 @@ fn shapefile_of_the_clip_builds_the_same_network() {
         build(&clip, &opts, &Silent).unwrap(),
         build(&shp, &opts, &Silent).unwrap(),
     );
-    assert_eq!(b.summary.input.format, "shapefile");
-    assert_eq!(b.summary.input.highway_ways, 882);
-    let (ga, gb) = (&a.summary.graph, &b.summary.graph);
+    assert_eq!(b.summary().input.format, "shapefile");
+    assert_eq!(b.summary().input.highway_ways, 882);
+    let (ga, gb) = (&a.summary().graph, &b.summary().graph);
     assert_eq!(
         (
             ga.segments,
@@ -270,7 +270,7 @@ fn shapefile_of_the_clip_builds_the_same_network() {
     let way_tags: BTreeMap<i64, &roadgen_ir::Tags> =
         data.ways.iter().map(|w| (w.id, &w.tags)).collect();
     let mut compared = 0;
-    for (sa, sb) in a.graph.segments.iter().zip(&b.graph.segments) {
+    for (sa, sb) in a.graph().segments.iter().zip(&b.graph().segments) {
         assert_eq!(sa.way_id, sb.way_id);
         if !way_tags[&sa.way_id].keys().any(|k| k.starts_with("lanes:")) {
             assert_eq!(

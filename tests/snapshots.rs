@@ -18,7 +18,7 @@ fn demo_summary() {
     let input = dir.path().join("hilltown.osm");
     std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
     let outcome = build(&input, &BuildOptions::default(), &Silent).unwrap();
-    settings().bind(|| insta::assert_yaml_snapshot!("demo_summary", outcome.summary));
+    settings().bind(|| insta::assert_yaml_snapshot!("demo_summary", outcome.summary()));
 }
 
 #[test]
@@ -27,5 +27,5 @@ fn andorra_clip_summary() {
         return;
     };
     let outcome = build(&clip, &BuildOptions::default(), &Silent).unwrap();
-    settings().bind(|| insta::assert_yaml_snapshot!("andorra_clip_summary", outcome.summary));
+    settings().bind(|| insta::assert_yaml_snapshot!("andorra_clip_summary", outcome.summary()));
 }

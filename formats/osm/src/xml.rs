@@ -332,6 +332,16 @@ mod tests {
     }
 
     #[test]
+    fn gzip_is_read_by_content() {
+        use flate2::{Compression, write::GzEncoder};
+        let mut f = tempfile::Builder::new().suffix(".osm").tempfile().unwrap();
+        let mut gz = GzEncoder::new(Vec::new(), Compression::default());
+        gz.write_all(SMALL.as_bytes()).unwrap();
+        f.write_all(&gz.finish().unwrap()).unwrap();
+        assert_eq!(read_xml(f.path()).unwrap(), read_str(SMALL).unwrap());
+    }
+
+    #[test]
     fn truncated_file_names_line_and_element() {
         let cut = &SMALL[..SMALL.find("<nd ref=\"3\"").unwrap()];
         let e = read_str(cut).unwrap_err().to_string();
