@@ -230,9 +230,9 @@ fn run(cli: Cli) -> Result<()> {
             let options = graph.options()?;
             let outcome = roadgen::build(&input, &options, &progress)?;
             if json {
-                println!("{}", serde_json::to_string_pretty(&outcome.summary())?);
+                println!("{}", serde_json::to_string_pretty(outcome.summary())?);
             } else {
-                print!("{}", roadgen::summary::table(&outcome.summary()));
+                print!("{}", roadgen::summary::table(outcome.summary()));
             }
             print_warnings(&outcome);
         }

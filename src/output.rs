@@ -22,7 +22,7 @@ pub const OUTPUTS: &[OutputFormat] = &[OutputFormat {
 }];
 
 fn write_report(outcome: &Outcome, out: &mut dyn Write) -> io::Result<()> {
-    serde_json::to_writer_pretty(&mut *out, &outcome.summary())?;
+    serde_json::to_writer_pretty(&mut *out, outcome.summary())?;
     out.write_all(b"\n")
 }
 
