@@ -168,7 +168,8 @@ pub fn parse_width(v: &str) -> Option<f64> {
     } else {
         v.trim_end_matches('m').trim().parse::<f64>().ok()?
     };
-    (metres.is_finite() && metres > 0.5 && metres < 100.0).then_some(metres)
+    // Footpaths can be 0.3 m wide; nothing is 100 m.
+    (metres.is_finite() && (0.3..100.0).contains(&metres)).then_some(metres)
 }
 
 /// `50`, `30 mph`, `10 knots`, `50;30` (first), zone codes (`FR:urban`, `none`, `DE:zone30`) from the
@@ -243,6 +244,7 @@ mod tests {
         assert!((parse_width("12'6\"").unwrap() - 3.81).abs() < 1e-9);
         assert_eq!(parse_width("wide"), None);
         assert_eq!(parse_width("0"), None);
+        assert_eq!(parse_width("0.5"), Some(0.5));
     }
 
     #[test]

@@ -246,12 +246,9 @@ fn split(
             if splits(run[i]) {
                 let piece = run[start..=i].to_vec();
                 if piece[0] == piece[piece.len() - 1] {
-                    // A loop closing on itself: cut it in two at its middle node so no segment
-                    // starts and ends at the same node.
+                    // A loop closing on itself (a turning loop, a ring with one exit): cut it in
+                    // two at its middle node so no segment starts and ends at the same node.
                     let mid = piece.len() / 2;
-                    diag.warn("closed loop cut in two", || {
-                        format!("way {} at node {}", w.way.id, piece[mid])
-                    });
                     pieces.push((w, piece[..=mid].to_vec()));
                     pieces.push((w, piece[mid..].to_vec()));
                 } else {
