@@ -5,6 +5,7 @@
 //! the format registry, and the command line (feature `cli`).
 
 pub mod demo;
+pub mod geometry;
 pub mod options;
 pub mod output;
 pub mod passes;

@@ -89,6 +89,9 @@ struct GraphArgs {
     /// Cut ways at nodes missing from the file instead of failing (clipped extracts).
     #[arg(long)]
     allow_missing_nodes: bool,
+    /// Douglas–Peucker tolerance for Link boundaries, in metres.
+    #[arg(long, default_value_t = 0.05, value_name = "METRES")]
+    simplify: f64,
 }
 
 fn parse_epsg(s: &str) -> Result<u32, String> {
@@ -112,6 +115,12 @@ impl GraphArgs {
                 bail!("--classes: '{c}' is not a class of the typemap; add it to a --typemap file");
             }
         }
+        if !(self.simplify.is_finite() && self.simplify >= 0.0) {
+            bail!(
+                "--simplify must be a distance in metres, not {}",
+                self.simplify
+            );
+        }
         if !(self.junction_join.is_finite() && self.junction_join >= 0.0) {
             bail!(
                 "--junction-join must be a distance in metres, not {}",
@@ -125,6 +134,7 @@ impl GraphArgs {
             source_crs: self.source_crs.map(roadgen_ir::SourceCrs::Epsg),
             junction_join: self.junction_join,
             allow_missing_nodes: self.allow_missing_nodes,
+            simplify_tolerance: self.simplify,
         })
     }
 }

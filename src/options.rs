@@ -15,6 +15,8 @@ pub struct BuildOptions {
     pub junction_join: f64,
     /// Ways that reference nodes missing from the file are cut at them instead of failing.
     pub allow_missing_nodes: bool,
+    /// Douglas–Peucker tolerance for Link boundaries (metres).
+    pub simplify_tolerance: f64,
 }
 
 impl Default for BuildOptions {
@@ -26,6 +28,7 @@ impl Default for BuildOptions {
             source_crs: None,
             junction_join: 10.0,
             allow_missing_nodes: false,
+            simplify_tolerance: 0.05,
         }
     }
 }

@@ -1,9 +1,9 @@
 //! Read, run the passes with their checks, summarise.
 
-use crate::passes::{Build, PASSES};
+use crate::passes::{Build, PASSES, Stats};
 use crate::summary::Summary;
 use crate::{BuildError, BuildOptions, registry, validate};
-use roadgen_ir::RoadGraph;
+use roadgen_ir::{Network, RoadGraph};
 use std::path::Path;
 
 /// Told when each step starts and ends, so a front end can show progress. The library prints nothing.
@@ -16,16 +16,22 @@ pub trait Progress {
 pub struct Silent;
 impl Progress for Silent {}
 
-/// What a build produces: the graph, checked after every pass, and its summary. Only [`build`]
-/// makes one, so a writer that takes an `Outcome` only ever sees a validated network.
+/// What a build produces: the graph and the semantic network, checked after every pass, and their
+/// summary. Only [`build`] makes one, so a writer that takes an `Outcome` only ever sees a
+/// validated network.
 pub struct Outcome {
     graph: RoadGraph,
+    network: Network,
     summary: Summary,
 }
 
 impl Outcome {
     pub fn graph(&self) -> &RoadGraph {
         &self.graph
+    }
+
+    pub fn network(&self) -> &Network {
+        &self.network
     }
 
     pub fn summary(&self) -> &Summary {
@@ -50,11 +56,17 @@ pub fn build(
         options,
         source,
         graph: None,
+        network: None,
+        stats: Stats::default(),
     };
-    for pass in PASSES {
+    for (index, pass) in PASSES.iter().enumerate() {
         progress.start(pass.name);
         (pass.run)(&mut b)?;
-        let v = validate::check_graph(b.graph.as_ref().expect("topology builds the graph"));
+        let graph = b.graph.as_ref().expect("topology builds the graph");
+        let mut v = validate::check_graph(graph);
+        if let Some(net) = &b.network {
+            v.merge(validate::check_network(net, graph, index));
+        }
         if v.count > 0 {
             return Err(BuildError::Invariant {
                 pass: pass.name,
@@ -65,9 +77,17 @@ pub fn build(
         progress.finish(pass.name);
     }
     let mut graph = b.graph.take().expect("built");
+    let network = b.network.take().expect("built");
+    progress.start("measuring");
+    let quality = validate::measure(&network);
+    progress.finish("measuring");
     let mut diagnostics = b.source.diagnostics;
     diagnostics.merge(std::mem::take(&mut graph.diagnostics));
     graph.diagnostics = diagnostics;
-    let summary = Summary::new(source_summary, &graph);
-    Ok(Outcome { graph, summary })
+    let summary = Summary::new(source_summary, &graph, &network, &b.stats, quality);
+    Ok(Outcome {
+        graph,
+        network,
+        summary,
+    })
 }

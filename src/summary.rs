@@ -13,7 +13,23 @@ pub struct Summary {
     pub input: SourceSummary,
     pub crs: CrsSummary,
     pub graph: GraphSummary,
+    pub network: NetworkSummary,
     pub warnings: BTreeMap<String, WarningKind>,
+}
+
+/// The semantic network: counts, what the passes measured, and the geometric quality checks.
+#[derive(Clone, Debug, Serialize)]
+pub struct NetworkSummary {
+    pub roads: u64,
+    pub links: u64,
+    pub intersections: u64,
+    pub lanes: u64,
+    pub ilanes: u64,
+    pub ilanes_by_turn: BTreeMap<String, u64>,
+    pub connectors: u64,
+    pub conflicts_by_kind: BTreeMap<String, u64>,
+    pub passes: crate::passes::Stats,
+    pub quality: crate::validate::Quality,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -129,7 +145,13 @@ fn bbox(b: &BBox, decimals: i32) -> [f64; 4] {
 }
 
 impl Summary {
-    pub fn new(input: SourceSummary, g: &RoadGraph) -> Self {
+    pub fn new(
+        input: SourceSummary,
+        g: &RoadGraph,
+        net: &roadgen_ir::Network,
+        stats: &crate::passes::Stats,
+        quality: crate::validate::Quality,
+    ) -> Self {
         let mut by_legs: BTreeMap<u32, u64> = BTreeMap::new();
         let (mut joined, mut in_joined, mut signals) = (0, 0, 0);
         for j in &g.junctions {
@@ -190,6 +212,7 @@ impl Summary {
                     .collect(),
                 lane_km: round(lane_km, 3),
             },
+            network: network_summary(net, stats, quality),
             warnings: g.diagnostics.warnings.clone(),
         }
     }
@@ -217,6 +240,49 @@ impl Summary {
                 }
             })
             .collect()
+    }
+}
+
+fn network_summary(
+    net: &roadgen_ir::Network,
+    stats: &crate::passes::Stats,
+    quality: crate::validate::Quality,
+) -> NetworkSummary {
+    let mut by_turn: BTreeMap<String, u64> = BTreeMap::new();
+    for il in &net.ilanes {
+        *by_turn
+            .entry(format!("{:?}", il.turn).to_lowercase())
+            .or_default() += 1;
+    }
+    let mut by_kind: BTreeMap<String, u64> = BTreeMap::new();
+    for c in &net.conflicts {
+        *by_kind
+            .entry(format!("{:?}", c.kind).to_lowercase())
+            .or_default() += 1;
+    }
+    let mut passes = stats.clone();
+    passes.max_smoothing_deviation = round(passes.max_smoothing_deviation, 3);
+    let mut quality = quality;
+    for v in [
+        &mut quality.max_link_overlap,
+        &mut quality.max_foreign_overlap,
+        &mut quality.intersection_area_median,
+        &mut quality.intersection_area_p95,
+        &mut quality.intersection_area_max,
+    ] {
+        *v = round(*v, 2);
+    }
+    NetworkSummary {
+        roads: net.roads.len() as u64,
+        links: net.links.len() as u64,
+        intersections: net.intersections.len() as u64,
+        lanes: net.lanes.len() as u64,
+        ilanes: net.ilanes.len() as u64,
+        ilanes_by_turn: by_turn,
+        connectors: net.connectors.len() as u64,
+        conflicts_by_kind: by_kind,
+        passes,
+        quality,
     }
 }
 

@@ -1,7 +1,7 @@
 //! Invariants of the road graph, checked after every pass. A violation is a bug in roadgen, not in
 //! the input: inputs are repaired (and counted) before they reach the graph.
 
-use roadgen_ir::{End, JunctionKind, RoadGraph};
+use roadgen_ir::{End, JunctionKind, Network, RoadGraph, Side};
 
 /// At most this many violations are listed; the count is still exact.
 const MAX_LISTED: usize = 20;
@@ -149,4 +149,306 @@ pub fn check_graph(g: &RoadGraph) -> Violations {
         }
     }
     v
+}
+
+impl Violations {
+    pub fn merge(&mut self, other: Violations) {
+        self.count += other.count;
+        for l in other.listed {
+            if self.listed.len() < MAX_LISTED {
+                self.listed.push(l);
+            }
+        }
+    }
+}
+
+/// Whether the pass at `index` in [`crate::passes::PASSES`] comes after the one named `name`.
+fn after(index: usize, name: &str) -> bool {
+    crate::passes::PASSES
+        .iter()
+        .position(|p| p.name == name)
+        .is_some_and(|p| index >= p)
+}
+
+/// Headings of I_Lane ends and their lanes agree within this (radians): 0.5°.
+const HEADING_TOLERANCE: f64 = 0.5 * std::f64::consts::PI / 180.0;
+/// I_Lane ends lie on their lanes' ends within this (metres).
+const POSITION_TOLERANCE: f64 = 1e-3;
+
+/// Structural invariants of the semantic network, for the passes that have run (`index`).
+pub fn check_network(net: &Network, g: &RoadGraph, index: usize) -> Violations {
+    use crate::geometry::{sub, unit};
+    let mut v = Violations::default();
+    for (i, r) in net.roads.iter().enumerate() {
+        if r.id.0 as usize != i || r.seg_axis.len() < 2 || r.cut_start >= r.cut_end {
+            v.add(|| {
+                format!(
+                    "road {i} (way {}): bad id, Seg_Axis or cuts {}..{}",
+                    r.way_id, r.cut_start, r.cut_end
+                )
+            });
+        }
+        let seg = g.segment(r.segment);
+        for (end, at) in [(r.start, seg.from), (r.end, seg.to)] {
+            let j = g.junction(g.node(at).junction);
+            let expect = j.legs.len() >= 2;
+            match end {
+                Some(id)
+                    if !expect
+                        || net
+                            .intersections
+                            .get(id.0 as usize)
+                            .is_none_or(|x| x.junction != j.id) =>
+                {
+                    v.add(|| format!("road {i}: end at the wrong Intersection"))
+                }
+                None if expect && after(index, "intersections") => {
+                    v.add(|| format!("road {i}: end without its Intersection"))
+                }
+                _ => {}
+            }
+        }
+        if after(index, "links") {
+            for (id, side) in [(r.left_link, Side::Left), (r.right_link, Side::Right)] {
+                match net.links.get(id.0 as usize) {
+                    Some(l) if l.road == r.id && l.side == side && l.polygon.len() >= 3 => {}
+                    _ => v.add(|| format!("road {i}: its {side:?} Link is missing or wrong")),
+                }
+            }
+        }
+    }
+    if after(index, "links") {
+        for inter in &net.intersections {
+            let legs = g.junction(inter.junction).legs.len();
+            if inter.links.len() != 2 * legs {
+                v.add(|| {
+                    format!(
+                        "intersection {}: {} Links for {legs} legs",
+                        inter.id.0,
+                        inter.links.len()
+                    )
+                });
+            }
+        }
+    }
+    for (i, l) in net.lanes.iter().enumerate() {
+        let r = &net.roads[l.road.0 as usize];
+        let (from, to) = if l.forward {
+            (r.start, r.end)
+        } else {
+            (r.end, r.start)
+        };
+        if l.id.0 as usize != i
+            || l.centre.len() < 2
+            || (from, to) != (l.from, l.to)
+            || ![r.left_link, r.right_link].contains(&l.link)
+        {
+            v.add(|| {
+                format!(
+                    "lane {i} (way {}): bad id, centre line, ends or Link",
+                    r.way_id
+                )
+            });
+        }
+    }
+    for (i, il) in net.ilanes.iter().enumerate() {
+        let (f, t) = (&net.lanes[il.from.0 as usize], &net.lanes[il.to.0 as usize]);
+        if f.to != Some(il.intersection) || t.from != Some(il.intersection) {
+            v.add(|| format!("I_Lane {i}: its lanes do not meet at its Intersection"));
+            continue;
+        }
+        let (fe, ts) = (*f.centre.last().expect("lane"), t.centre[0]);
+        let (ie, is) = (*il.centre.last().expect("curve"), il.centre[0]);
+        if fe.distance(is) > POSITION_TOLERANCE || ts.distance(ie) > POSITION_TOLERANCE {
+            v.add(|| {
+                format!(
+                    "I_Lane {i}: ends {:.4} m / {:.4} m from its lanes",
+                    fe.distance(is),
+                    ts.distance(ie)
+                )
+            });
+        }
+        let angle = |a: roadgen_ir::Point2, b: roadgen_ir::Point2| {
+            crate::geometry::signed_angle(a, b).abs()
+        };
+        let n = f.centre.len();
+        let f_dir = unit(sub(f.centre[n - 1], f.centre[n - 2]));
+        let t_dir = unit(sub(t.centre[1], t.centre[0]));
+        let i_start = unit(sub(il.control[1], il.control[0]));
+        let i_end = unit(sub(il.control[3], il.control[2]));
+        if angle(f_dir, i_start) > HEADING_TOLERANCE || angle(t_dir, i_end) > HEADING_TOLERANCE {
+            v.add(|| format!("I_Lane {i}: heading differs from its lanes by more than 0.5°"));
+        }
+    }
+    if after(index, "ilanes") {
+        let mut exits = vec![0u32; net.lanes.len()];
+        let mut entries = vec![0u32; net.lanes.len()];
+        for il in &net.ilanes {
+            exits[il.from.0 as usize] += 1;
+            entries[il.to.0 as usize] += 1;
+        }
+        // Per Intersection, the roads that lanes leave it on and arrive on.
+        let mut leaving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
+        let mut arriving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
+        for l in &net.lanes {
+            if let Some(i) = l.from {
+                leaving[i.0 as usize].push(l.road);
+            }
+            if let Some(i) = l.to {
+                arriving[i.0 as usize].push(l.road);
+            }
+        }
+        for l in &net.lanes {
+            // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
+            // Intersection on another road), and likewise for entries.
+            if let Some(i) = l.to
+                && exits[l.id.0 as usize] == 0
+                && leaving[i.0 as usize].iter().any(|r| *r != l.road)
+            {
+                v.add(|| {
+                    format!(
+                        "lane {} (way {}) has no I_Lane out of intersection {}",
+                        l.id.0, net.roads[l.road.0 as usize].way_id, i.0
+                    )
+                });
+            }
+            if let Some(i) = l.from
+                && entries[l.id.0 as usize] == 0
+                && arriving[i.0 as usize].iter().any(|r| *r != l.road)
+            {
+                v.add(|| {
+                    format!(
+                        "lane {} (way {}) is reached by no I_Lane in intersection {}",
+                        l.id.0, net.roads[l.road.0 as usize].way_id, i.0
+                    )
+                });
+            }
+        }
+    }
+    v
+}
+
+/// Overlaps below this area (m²) are rounding, not overlaps.
+pub const OVERLAP_TOLERANCE: f64 = 0.1;
+
+/// Geometric quality of the network: counted, reported, and held at zero by the tests on the demo
+/// and on real data (they are not fatal: a user's odd input should still give a network).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Quality {
+    pub invalid_link_polygons: u64,
+    pub invalid_intersection_polygons: u64,
+    /// Pairs of Links of one Intersection whose polygons overlap, and the largest such area (m²).
+    pub overlapping_links: u64,
+    pub max_link_overlap: f64,
+    /// Links overlapping an Intersection that is not at either end of their road (same layer).
+    pub links_overlapping_foreign_intersections: u64,
+    pub max_foreign_overlap: f64,
+    /// Link cut points that are not vertices of their Intersection's polygon.
+    pub seam_gaps: u64,
+    /// Intersection areas (m²): median, 95th percentile, largest.
+    pub intersection_area_median: f64,
+    pub intersection_area_p95: f64,
+    pub intersection_area_max: f64,
+}
+
+fn geo_polygon(ring: &[roadgen_ir::Point2]) -> geo::Polygon<f64> {
+    geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new())
+}
+
+fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
+    use geo::{Area, BooleanOps};
+    a.intersection(b).unsigned_area()
+}
+
+fn envelope(ring: &[roadgen_ir::Point2]) -> rstar::AABB<[f64; 2]> {
+    let b: roadgen_ir::BBox = ring.iter().copied().collect();
+    rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
+}
+
+pub fn measure(net: &Network) -> Quality {
+    use crate::geometry::polygon::{area, is_simple};
+    let mut q = Quality {
+        invalid_link_polygons: net.links.iter().filter(|l| !is_simple(&l.polygon)).count() as u64,
+        invalid_intersection_polygons: net
+            .intersections
+            .iter()
+            .filter(|i| !is_simple(&i.polygon))
+            .count() as u64,
+        ..Quality::default()
+    };
+    let link_polys: Vec<geo::Polygon<f64>> =
+        net.links.iter().map(|l| geo_polygon(&l.polygon)).collect();
+    for inter in &net.intersections {
+        let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.0 as usize).collect();
+        for (x, &a) in ids.iter().enumerate() {
+            for &b in &ids[x + 1..] {
+                if net.links[a].road == net.links[b].road {
+                    continue;
+                }
+                let o = overlap(&link_polys[a], &link_polys[b]);
+                if o > OVERLAP_TOLERANCE {
+                    q.overlapping_links += 1;
+                    q.max_link_overlap = q.max_link_overlap.max(o);
+                }
+            }
+        }
+        // Seams: every Link's two cut points at this Intersection are polygon vertices.
+        for &l in &ids {
+            let link = &net.links[l];
+            let r = &net.roads[link.road.0 as usize];
+            let at_end = r.end == Some(inter.id);
+            let (_, right, left) = crate::passes::intersections::cut_points(r, at_end);
+            for p in [right, left] {
+                if !inter.polygon.iter().any(|v| v.distance(p) < 1e-6) {
+                    q.seam_gaps += 1;
+                }
+            }
+        }
+    }
+    // Links against Intersections away from their own road's ends, on the same level.
+    let tree = rstar::RTree::bulk_load(
+        net.intersections
+            .iter()
+            .map(|i| {
+                rstar::primitives::GeomWithData::new(
+                    rstar::primitives::Rectangle::from_aabb(envelope(&i.polygon)),
+                    i.id,
+                )
+            })
+            .collect(),
+    );
+    let level = |r: &roadgen_ir::Road| (r.attrs.layer, r.attrs.bridge, r.attrs.tunnel);
+    for (li, link) in net.links.iter().enumerate() {
+        let r = &net.roads[link.road.0 as usize];
+        for hit in tree.locate_in_envelope_intersecting(envelope(&link.polygon)) {
+            let id = hit.data;
+            if r.start == Some(id) || r.end == Some(id) {
+                continue;
+            }
+            let inter = &net.intersections[id.0 as usize];
+            let same_level = inter.links.iter().any(|(l, _)| {
+                level(&net.roads[net.links[l.0 as usize].road.0 as usize]) == level(r)
+            });
+            if !same_level {
+                continue;
+            }
+            let o = overlap(&link_polys[li], &geo_polygon(&inter.polygon));
+            if o > OVERLAP_TOLERANCE {
+                q.links_overlapping_foreign_intersections += 1;
+                q.max_foreign_overlap = q.max_foreign_overlap.max(o);
+            }
+        }
+    }
+    let mut areas: Vec<f64> = net.intersections.iter().map(|i| area(&i.polygon)).collect();
+    areas.sort_by(f64::total_cmp);
+    let pick = |f: f64| {
+        areas
+            .get(((areas.len() as f64 - 1.0) * f).round() as usize)
+            .copied()
+            .unwrap_or(0.0)
+    };
+    q.intersection_area_median = pick(0.5);
+    q.intersection_area_p95 = pick(0.95);
+    q.intersection_area_max = areas.last().copied().unwrap_or(0.0);
+    q
 }

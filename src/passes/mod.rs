@@ -1,14 +1,34 @@
 //! The generation, as a list of named passes. Each pass takes the state the previous ones left and
-//! the pipeline checks the graph invariants ([`crate::validate`]) after every one of them, so a bug
-//! is caught at the pass that made it, not in a writer.
+//! the pipeline checks the invariants ([`crate::validate`]) after every one of them, so a bug is
+//! caught at the pass that made it, not in a writer.
 
+pub mod conflicts;
+pub mod ilanes;
+pub mod intersections;
 pub mod junctions;
+pub mod lanes;
+pub mod links;
+pub mod roads;
 pub mod topology;
 
 use crate::BuildError;
 use crate::options::BuildOptions;
-use roadgen_ir::{RoadGraph, SourceData};
+use roadgen_ir::{Network, RoadGraph, SourceData};
+use serde::Serialize;
 use std::path::Path;
+
+/// Figures the passes measure on the way, for the report.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Stats {
+    /// Largest distance from a smoothed axis to its input polyline (metres).
+    pub max_smoothing_deviation: f64,
+    /// Corner tangent distances shortened for very acute angles (or cuts shortened below them).
+    pub clamped_corners: u64,
+    /// Intersections drawn as the convex polygon of their cut points (rounded outline not simple).
+    pub convex_fallbacks: u64,
+    /// Roads too short for both of their cuts, whose cuts were shortened in proportion.
+    pub short_roads: u64,
+}
 
 /// What the passes work on.
 pub struct Build<'a> {
@@ -17,6 +37,9 @@ pub struct Build<'a> {
     pub source: SourceData,
     /// Set by the topology pass.
     pub graph: Option<RoadGraph>,
+    /// Set by the roads pass.
+    pub network: Option<Network>,
+    pub stats: Stats,
 }
 
 impl Build<'_> {
@@ -39,5 +62,29 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "junctions",
         run: junctions::run,
+    },
+    Pass {
+        name: "roads",
+        run: roads::run,
+    },
+    Pass {
+        name: "intersections",
+        run: intersections::run,
+    },
+    Pass {
+        name: "links",
+        run: links::run,
+    },
+    Pass {
+        name: "lanes",
+        run: lanes::run,
+    },
+    Pass {
+        name: "ilanes",
+        run: ilanes::run,
+    },
+    Pass {
+        name: "conflicts",
+        run: conflicts::run,
     },
 ];

@@ -16,6 +16,7 @@ mod geom;
 mod georef;
 mod graph;
 mod raster;
+mod semantic;
 mod source;
 
 pub use builder::LineSetBuilder;
@@ -28,4 +29,8 @@ pub use graph::{
     SegmentId,
 };
 pub use raster::Raster;
+pub use semantic::{
+    Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
+    Link, LinkId, Network, Road, RoadId, Side, Sign, Turn,
+};
 pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

@@ -1,0 +1,179 @@
+//! The paper's semantic structure (sections 3.1 and 4): Roads with their Seg_Axis, the two Links of
+//! each road, Intersections, lanes inside Links (L_Lanes), lanes through Intersections (I_Lanes),
+//! Connectors between Links, and the conflicts between I_Lanes that right of way is decided on.
+//!
+//! All geometry is in the local metric CRS of the network's [`Georef`].
+
+use crate::{Diagnostics, Georef, JunctionId, Point2, RoadAttrs, SegmentId};
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct RoadId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct LinkId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct IntersectionId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct LaneId(pub u32);
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct ILaneId(pub u32);
+
+/// Which half of a road, looking along its axis (start to end).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Side {
+    Left,
+    Right,
+}
+
+/// The paper's signed Link–Intersection (and L_Lane–Intersection) relation: `Plus` when traffic
+/// in the Link flows into the Intersection, `Minus` when it flows out of it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Sign {
+    Plus,
+    Minus,
+}
+
+/// One road segment between two junctions, as the generation sees it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Road {
+    pub id: RoadId,
+    pub segment: SegmentId,
+    pub way_id: i64,
+    pub attrs: RoadAttrs,
+    /// The smoothed centre axis of the whole segment, junction node to junction node.
+    pub axis: Vec<Point2>,
+    /// Where the Intersections cut the axis: arc lengths along `axis` (start cut < end cut).
+    pub cut_start: f64,
+    pub cut_end: f64,
+    /// The part of `axis` between the cuts: the paper's Seg_Axis.
+    pub seg_axis: Vec<Point2>,
+    /// Intersection at each end; `None` at a dead end.
+    pub start: Option<IntersectionId>,
+    pub end: Option<IntersectionId>,
+    pub left_link: LinkId,
+    pub right_link: LinkId,
+}
+
+/// Half a road: the area between its Seg_Axis and one outer boundary, closed by the two cut lines.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Link {
+    pub id: LinkId,
+    pub road: RoadId,
+    pub side: Side,
+    /// The outer boundary between the cuts, in the axis direction, compressed (Douglas–Peucker).
+    pub boundary: Vec<Point2>,
+    /// Closed ring (first point not repeated), counter-clockwise: the paper's
+    /// {q1..qM (Seg_Axis), q̃N..q̃1 (boundary)} up to orientation.
+    pub polygon: Vec<Point2>,
+    /// The lanes inside this Link.
+    pub lanes: Vec<LaneId>,
+}
+
+/// Where Links meet: one per junction of two or more legs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Intersection {
+    pub id: IntersectionId,
+    pub junction: JunctionId,
+    /// Closed ring (first point not repeated), counter-clockwise, kerb corners sampled round.
+    pub polygon: Vec<Point2>,
+    /// The Links that touch it with their signs, clockwise.
+    pub links: Vec<(LinkId, Sign)>,
+    /// Corner tangent distances that had to be shortened (very acute angles), and corners that
+    /// could not be rounded at all.
+    pub clamped_corners: u32,
+    /// The polygon fell back to the convex hull of the cut points (the paper's convex polygon).
+    pub convex_fallback: bool,
+    pub traffic_signals: bool,
+    /// Every leg is a roundabout ring or enters one.
+    pub roundabout: bool,
+    pub ilanes: Vec<ILaneId>,
+}
+
+/// A lane inside a Link (the paper's L_Lane), in its direction of travel.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Lane {
+    pub id: LaneId,
+    pub road: RoadId,
+    pub link: LinkId,
+    /// True when it runs along the road axis (start to end).
+    pub forward: bool,
+    /// 0 is the rightmost lane in its direction of travel (SUMO's index 0).
+    pub index_from_right: u8,
+    /// Signed offset of the lane centre from the axis, left positive (metres).
+    pub offset: f64,
+    pub width: f64,
+    /// Centre line in the direction of travel.
+    pub centre: Vec<Point2>,
+    /// Intersection it leaves (relation −) and enters (relation +); `None` at a dead end.
+    pub from: Option<IntersectionId>,
+    pub to: Option<IntersectionId>,
+    /// The lane's entry of `turn:lanes`, when tagged (`left`, `through;right`, ...).
+    pub turns: Option<String>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Turn {
+    Straight,
+    Right,
+    Left,
+    /// Back the way it came (only where asked for).
+    UTurn,
+}
+
+/// A lane through an Intersection (the paper's I_Lane): a cubic Bezier from the end of an incoming
+/// L_Lane to the start of an outgoing one, tangent to both.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ILane {
+    pub id: ILaneId,
+    pub intersection: IntersectionId,
+    pub from: LaneId,
+    pub to: LaneId,
+    pub turn: Turn,
+    /// The Bezier control points.
+    pub control: [Point2; 4],
+    /// The curve sampled for drawing and measuring.
+    pub centre: Vec<Point2>,
+    pub length: f64,
+}
+
+/// Two Links that an I_Lane joins (topology only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Connector {
+    pub intersection: IntersectionId,
+    pub from: LinkId,
+    pub to: LinkId,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum ConflictKind {
+    /// The two curves cross inside the Intersection.
+    Crossing,
+    /// They end on the same lane.
+    Merging,
+    /// They start from the same lane (no right of way needed, recorded for completeness).
+    Diverging,
+}
+
+/// A pair of I_Lanes of one Intersection that meet, and which of them gives way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Conflict {
+    pub a: ILaneId,
+    pub b: ILaneId,
+    pub kind: ConflictKind,
+    /// The I_Lane that yields; `None` for diverging pairs.
+    pub yields: Option<ILaneId>,
+}
+
+/// The semantic network every writer consumes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Network {
+    pub georef: Georef,
+    pub roads: Vec<Road>,
+    pub links: Vec<Link>,
+    pub intersections: Vec<Intersection>,
+    pub lanes: Vec<Lane>,
+    pub ilanes: Vec<ILane>,
+    pub connectors: Vec<Connector>,
+    pub conflicts: Vec<Conflict>,
+    pub diagnostics: Diagnostics,
+}

@@ -1,0 +1,132 @@
+//! One-sided offset of an open polyline (what `geo` does not have): each vertex moves along its
+//! mitred normal, then the loops that appear on the inside of tight bends are cut out.
+
+use super::{add, dot, left, scale, sub, unit};
+use roadgen_ir::Point2;
+
+/// Mitres longer than this many offset distances are cut back (very sharp corners).
+const MITRE_LIMIT: f64 = 4.0;
+/// How many pieces ahead a loop is looked for.
+const LOOP_WINDOW: usize = 40;
+
+/// A point of an offset line with the arc length of the axis point it came from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OffsetPoint {
+    pub p: Point2,
+    pub s: f64,
+}
+
+/// The normal direction at each vertex: the mean of the adjacent pieces' left normals, scaled so
+/// the offset keeps its distance from both pieces (a mitre).
+fn mitres(points: &[Point2]) -> Vec<Point2> {
+    let n = points.len();
+    let dirs: Vec<Point2> = points.windows(2).map(|w| unit(sub(w[1], w[0]))).collect();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (dirs[i.saturating_sub(1)], dirs[i.min(n - 2)]);
+            let na = left(a);
+            let m = unit(add(na, left(b)));
+            let c = dot(m, na);
+            if c.abs() < 1e-9 {
+                na
+            } else {
+                scale(m, (1.0 / c).min(MITRE_LIMIT))
+            }
+        })
+        .collect()
+}
+
+/// `distance` to the left (negative: right) of `points`, with loops removed.
+pub fn offset(points: &[Point2], distance: f64) -> Vec<OffsetPoint> {
+    let st = super::polyline::stations(points);
+    let raw: Vec<OffsetPoint> = points
+        .iter()
+        .zip(mitres(points))
+        .zip(&st)
+        .map(|((p, m), s)| OffsetPoint {
+            p: add(*p, scale(m, distance)),
+            s: *s,
+        })
+        .collect();
+    remove_loops(raw)
+}
+
+/// The offset of one point at arc length `s` of the axis, along the axis normal there: the point
+/// the cut lines and seams use, so that neighbours computing it get the same coordinates.
+pub fn point_at(points: &[Point2], s: f64, distance: f64) -> Point2 {
+    let p = super::polyline::point_at(points, s);
+    let t = super::polyline::tangent_at(points, s);
+    add(p, scale(left(t), distance))
+}
+
+/// Cuts out the loops of an offset line: where piece i crosses a later piece j, the vertices in
+/// between are replaced by the crossing point.
+fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
+    let mut i = 0;
+    while i + 3 < pts.len() {
+        let mut cut = None;
+        for j in (i + 2..(i + 2 + LOOP_WINDOW).min(pts.len() - 1)).rev() {
+            if let Some((t, u)) =
+                super::intersect::segments(pts[i].p, pts[i + 1].p, pts[j].p, pts[j + 1].p)
+            {
+                let p = super::lerp(pts[i].p, pts[i + 1].p, t);
+                let s = pts[j].s + u * (pts[j + 1].s - pts[j].s);
+                cut = Some((j, OffsetPoint { p, s }));
+                break;
+            }
+        }
+        if let Some((j, crossing)) = cut {
+            pts.splice(i + 1..=j, std::iter::once(crossing));
+        }
+        i += 1;
+    }
+    pts.dedup_by(|b, a| a.p.distance(b.p) < 1e-6);
+    pts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2 {
+        Point2::new(x, y)
+    }
+
+    #[test]
+    fn offsets_keep_their_distance() {
+        let l = [p(0.0, 0.0), p(10.0, 0.0), p(10.0, 10.0)];
+        let left = offset(&l, 2.0);
+        assert_eq!(
+            left.iter().map(|o| o.p).collect::<Vec<_>>(),
+            vec![p(0.0, 2.0), p(8.0, 2.0), p(8.0, 10.0)]
+        );
+        let right = offset(&l, -2.0);
+        assert_eq!(right[1].p, p(12.0, -2.0));
+        assert_eq!(point_at(&l, 5.0, 2.0), p(5.0, 2.0));
+    }
+
+    #[test]
+    fn inner_loops_are_removed() {
+        // A hairpin tighter than the offset: the inside offset would loop.
+        let l = [
+            p(0.0, 0.0),
+            p(10.0, 0.0),
+            p(11.0, 0.5),
+            p(11.0, 1.5),
+            p(10.0, 2.0),
+            p(0.0, 2.0),
+        ];
+        let inner = offset(&l, 3.0);
+        let pts: Vec<Point2> = inner.iter().map(|o| o.p).collect();
+        for a in 0..pts.len() - 1 {
+            for b in a + 2..pts.len() - 1 {
+                assert!(
+                    crate::geometry::intersect::segments(pts[a], pts[a + 1], pts[b], pts[b + 1])
+                        .is_none(),
+                    "{pts:?}"
+                );
+            }
+        }
+        assert!(inner.windows(2).all(|w| w[0].s <= w[1].s));
+    }
+}

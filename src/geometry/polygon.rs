@@ -1,0 +1,106 @@
+//! Simple polygon checks on closed rings (first point not repeated).
+
+use super::{cross, sub};
+use roadgen_ir::Point2;
+
+/// Twice the signed area: positive for counter-clockwise rings.
+pub fn signed_area2(ring: &[Point2]) -> f64 {
+    let n = ring.len();
+    (0..n).map(|i| cross(ring[i], ring[(i + 1) % n])).sum()
+}
+
+pub fn area(ring: &[Point2]) -> f64 {
+    signed_area2(ring).abs() / 2.0
+}
+
+/// Makes a ring counter-clockwise.
+pub fn make_ccw(ring: &mut [Point2]) {
+    if signed_area2(ring) < 0.0 {
+        ring.reverse();
+    }
+}
+
+/// A ring is simple when it has three or more distinct points, a non-zero area, and no two
+/// non-adjacent edges touch.
+pub fn is_simple(ring: &[Point2]) -> bool {
+    let n = ring.len();
+    if n < 3 || area(ring) < 1e-9 {
+        return false;
+    }
+    let edge = |i: usize| (ring[i], ring[(i + 1) % n]);
+    for i in 0..n {
+        let (a0, a1) = edge(i);
+        if a0.distance(a1) < 1e-9 {
+            return false;
+        }
+        for j in i + 1..n {
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            let (b0, b1) = edge(j);
+            if super::intersect::segments(a0, a1, b0, b1).is_some() {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// Convex hull (Andrew's monotone chain), counter-clockwise.
+pub fn convex_hull(points: &[Point2]) -> Vec<Point2> {
+    let mut pts = points.to_vec();
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup_by(|a, b| a.distance(*b) < 1e-9);
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut hull: Vec<Point2> = Vec::with_capacity(pts.len() * 2);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &Point2>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(
+                    sub(hull[hull.len() - 1], hull[hull.len() - 2]),
+                    sub(p, hull[hull.len() - 2]),
+                ) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ring(v: &[(f64, f64)]) -> Vec<Point2> {
+        v.iter().map(|&(x, y)| Point2::new(x, y)).collect()
+    }
+
+    #[test]
+    fn simple_and_not() {
+        let sq = ring(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
+        assert!(is_simple(&sq));
+        assert_eq!(area(&sq), 1.0);
+        let bow = ring(&[(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)]);
+        assert!(!is_simple(&bow));
+        let hull = convex_hull(&ring(&[
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (1.0, 0.5),
+            (2.0, 2.0),
+            (0.0, 2.0),
+        ]));
+        assert_eq!(hull.len(), 4);
+        assert!(signed_area2(&hull) > 0.0);
+    }
+}

@@ -1,0 +1,130 @@
+//! Arc-length queries on polylines.
+
+use super::{lerp, sub, unit};
+use roadgen_ir::Point2;
+
+/// Cumulative arc length at each vertex.
+pub fn stations(points: &[Point2]) -> Vec<f64> {
+    let mut s = Vec::with_capacity(points.len());
+    let mut acc = 0.0;
+    for (i, p) in points.iter().enumerate() {
+        if i > 0 {
+            acc += points[i - 1].distance(*p);
+        }
+        s.push(acc);
+    }
+    s
+}
+
+pub fn length(points: &[Point2]) -> f64 {
+    roadgen_ir::polyline_length(points)
+}
+
+/// Index `i` of the piece `[i, i+1]` that holds arc length `s` (clamped), and the fraction along it.
+fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
+    let n = points.len();
+    if s <= 0.0 {
+        return (0, 0.0);
+    }
+    let i = match st.binary_search_by(|v| v.total_cmp(&s)) {
+        Ok(i) => i.min(n - 2),
+        Err(i) => (i - 1).min(n - 2),
+    };
+    let d = st[i + 1] - st[i];
+    let t = if d > 0.0 {
+        ((s - st[i]) / d).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (i, t)
+}
+
+/// The point at arc length `s` (clamped to the ends).
+pub fn point_at(points: &[Point2], s: f64) -> Point2 {
+    let st = stations(points);
+    let (i, t) = locate(points, &st, s);
+    lerp(points[i], points[i + 1], t)
+}
+
+/// Unit tangent at arc length `s`: the direction of the piece that holds it.
+pub fn tangent_at(points: &[Point2], s: f64) -> Point2 {
+    let st = stations(points);
+    let (i, _) = locate(points, &st, s);
+    unit(sub(points[i + 1], points[i]))
+}
+
+/// The part of the polyline between arc lengths `s0 < s1`, with exact end points.
+pub fn slice(points: &[Point2], s0: f64, s1: f64) -> Vec<Point2> {
+    let st = stations(points);
+    let (i0, t0) = locate(points, &st, s0);
+    let (i1, t1) = locate(points, &st, s1);
+    let mut out = vec![lerp(points[i0], points[i0 + 1], t0)];
+    for (k, p) in points.iter().enumerate().take(i1 + 1).skip(i0 + 1) {
+        if st[k] > s0 && st[k] < s1 {
+            out.push(*p);
+        }
+    }
+    let end = lerp(points[i1], points[i1 + 1], t1);
+    if out.last().is_none_or(|p| p.distance(end) > 1e-9) || out.len() == 1 {
+        out.push(end);
+    }
+    dedup(&mut out);
+    out
+}
+
+/// Removes consecutive points closer than 1 µm.
+pub fn dedup(points: &mut Vec<Point2>) {
+    points.dedup_by(|b, a| a.distance(*b) < 1e-6);
+}
+
+/// Arc length of the point of the polyline nearest to `p`, and the distance to it.
+pub fn project(points: &[Point2], p: Point2) -> (f64, f64) {
+    let mut best = (0.0, f64::INFINITY);
+    let mut acc = 0.0;
+    for w in points.windows(2) {
+        let d = sub(w[1], w[0]);
+        let len2 = d.x * d.x + d.y * d.y;
+        let t = if len2 > 0.0 {
+            (super::dot(sub(p, w[0]), d) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let q = lerp(w[0], w[1], t);
+        let dist = q.distance(p);
+        if dist < best.1 {
+            best = (acc + t * len2.sqrt(), dist);
+        }
+        acc += len2.sqrt();
+    }
+    best
+}
+
+/// Distance from `p` to the polyline.
+pub fn distance_to(points: &[Point2], p: Point2) -> f64 {
+    project(points, p).1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2 {
+        Point2::new(x, y)
+    }
+
+    #[test]
+    fn arc_length_queries() {
+        let l = [p(0.0, 0.0), p(10.0, 0.0), p(10.0, 10.0)];
+        assert_eq!(length(&l), 20.0);
+        assert_eq!(point_at(&l, 15.0), p(10.0, 5.0));
+        assert_eq!(point_at(&l, 99.0), p(10.0, 10.0));
+        assert_eq!(tangent_at(&l, 12.0), p(0.0, 1.0));
+        assert_eq!(
+            slice(&l, 5.0, 15.0),
+            vec![p(5.0, 0.0), p(10.0, 0.0), p(10.0, 5.0)]
+        );
+        assert_eq!(slice(&l, 10.0, 12.0), vec![p(10.0, 0.0), p(10.0, 2.0)]);
+        let (s, d) = project(&l, p(12.0, 4.0));
+        assert!((s - 14.0).abs() < 1e-12 && (d - 2.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,360 @@
+//! Pass `intersections`: the paper's section 3.2, steps 2 to 4. For each pair of angularly
+//! neighbouring legs of a junction, a corner arc of radius R = v²/(127(u+i)) tangent to both road
+//! boundaries (the smaller design speed governs); each leg is cut across at the farthest tangent
+//! point of its two corners; the Intersection polygon runs along the cut lines, the boundaries and
+//! the corner arcs (sampled, so the kerb is round).
+//!
+//! Very acute corners would push the tangent points far out; tangent distances are limited to
+//! `MAX_CUT` from the junction (plus a joined junction's extent) and such corners are counted as
+//! clamped. Roads too short for both of their cuts have them shortened in proportion.
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::{self, bezier, intersect, offset, polygon, polyline};
+use roadgen_ir::{End, Intersection, IntersectionId, Junction, Point2, Road, RoadId};
+
+/// The paper's L_dis: the size an Intersection may reach from its junction (metres).
+pub const MAX_CUT: f64 = 30.0;
+/// Every leg is cut at least this far from its node, so an Intersection always has an area.
+pub const MIN_CUT: f64 = 1.0;
+/// Boundaries are extended behind the leg's node by this many metres, so that corners of joined
+/// junctions (legs from different nodes) are found too.
+const BACK: f64 = 20.0;
+/// Corners whose legs are more than this far apart (radians, on the corner's side) are not rounded:
+/// the kerb runs straight from one cut to the next.
+const REFLEX: f64 = std::f64::consts::PI * 0.97;
+/// Arc samples per corner.
+const ARC_SPACING: f64 = 1.0;
+
+/// One leg of a junction, seen from the junction: its road's axis oriented outward.
+struct Leg {
+    road: RoadId,
+    at_end: bool,
+    /// Outward axis, extended `BACK` metres behind the node.
+    axis: Vec<Point2>,
+    half_width: f64,
+    /// Direction from the junction centre (radians), as the junction pass ordered the legs.
+    angle: f64,
+    radius: f64,
+}
+
+impl Leg {
+    fn left(&self) -> Vec<Point2> {
+        offset::offset(&self.axis, self.half_width)
+            .into_iter()
+            .map(|o| o.p)
+            .collect()
+    }
+    fn right(&self) -> Vec<Point2> {
+        offset::offset(&self.axis, -self.half_width)
+            .into_iter()
+            .map(|o| o.p)
+            .collect()
+    }
+}
+
+/// The corner between leg `i`'s left boundary and the next leg's right boundary.
+#[derive(Clone, Debug)]
+struct Corner {
+    /// Arc lengths along the two outward axes (from the node) of the tangent points.
+    s_i: f64,
+    s_j: f64,
+    /// Tangent points and the arc between them (both ends included).
+    arc: Vec<Point2>,
+    clamped: bool,
+}
+
+/// Corner radius for two roads: the one with the smaller design speed governs.
+fn radius(r: &Road) -> f64 {
+    let a = &r.attrs;
+    a.design_speed_kmh.powi(2) / (127.0 * (a.side_friction + a.superelevation))
+}
+
+fn outward_axis(r: &Road, at_end: bool) -> Vec<Point2> {
+    let mut axis = r.axis.clone();
+    if at_end {
+        axis.reverse();
+    }
+    let dir = geometry::unit(geometry::sub(axis[1], axis[0]));
+    axis.insert(0, geometry::sub(axis[0], geometry::scale(dir, BACK)));
+    axis
+}
+
+fn legs_of(j: &Junction, road_of_segment: &[Option<RoadId>], roads: &[Road]) -> Vec<Leg> {
+    let n = j.legs.len() as f64;
+    j.legs
+        .iter()
+        .enumerate()
+        .map(|(k, l)| {
+            let road = road_of_segment[l.segment.0 as usize].expect("legs are roads");
+            let r = &roads[road.0 as usize];
+            let at_end = l.end == End::End;
+            let axis = outward_axis(r, at_end);
+            let d = geometry::sub(axis[2.min(axis.len() - 1)], j.centre);
+            let angle = if d.x == 0.0 && d.y == 0.0 {
+                k as f64 / n
+            } else {
+                d.y.atan2(d.x)
+            };
+            Leg {
+                road,
+                at_end,
+                axis,
+                half_width: r.attrs.width / 2.0,
+                angle,
+                radius: radius(r),
+            }
+        })
+        .collect()
+}
+
+/// The CCW angle from leg a to leg b in (0, 2π].
+fn gap(a: f64, b: f64) -> f64 {
+    let g = (b - a).rem_euclid(std::f64::consts::TAU);
+    if g <= 1e-12 { std::f64::consts::TAU } else { g }
+}
+
+fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
+    if gap(a.angle, b.angle) > REFLEX {
+        return None;
+    }
+    let (la, rb) = (a.left(), b.right());
+    let (_, sa, sb) = intersect::first_crossing(&la, &rb)?;
+    let ta = polyline::tangent_at(&la, sa);
+    let tb = polyline::tangent_at(&rb, sb);
+    let theta = geometry::dot(ta, tb).clamp(-1.0, 1.0).acos();
+    if theta < 1e-6 {
+        return None;
+    }
+    let radius = a.radius.min(b.radius);
+    let mut d = radius / (theta / 2.0).tan();
+    // Arc lengths along the boundaries from the node (the boundaries start BACK behind it).
+    let (na, nb) = (sa - BACK, sb - BACK);
+    let mut clamped = false;
+    if na + d > limit || nb + d > limit {
+        d = (limit - na).min(limit - nb).max(0.0);
+        clamped = true;
+    }
+    let (pa, pb) = (
+        polyline::point_at(&la, sa + d),
+        polyline::point_at(&rb, sb + d),
+    );
+    // A cubic Bezier close to the circular arc of the (possibly reduced) radius.
+    let r_eff = d * (theta / 2.0).tan();
+    let turn = std::f64::consts::PI - theta;
+    let h = 4.0 / 3.0 * (turn / 4.0).tan() * r_eff;
+    let (ta2, tb2) = (
+        polyline::tangent_at(&la, sa + d),
+        polyline::tangent_at(&rb, sb + d),
+    );
+    let control = [
+        pa,
+        geometry::sub(pa, geometry::scale(ta2, h)),
+        geometry::sub(pb, geometry::scale(tb2, h)),
+        pb,
+    ];
+    let arc = if d > 0.0 {
+        bezier::sample(&control, ARC_SPACING)
+    } else {
+        vec![pa, pb]
+    };
+    let (s_i, _) = polyline::project(&a.axis, pa);
+    let (s_j, _) = polyline::project(&b.axis, pb);
+    Some(Corner {
+        s_i: s_i - BACK,
+        s_j: s_j - BACK,
+        arc,
+        clamped,
+    })
+}
+
+/// Pass body.
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let graph = b.graph.as_ref().expect("graph");
+    let net = b.network.as_mut().expect("roads pass ran");
+    let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
+    for r in &net.roads {
+        road_of_segment[r.segment.0 as usize] = Some(r.id);
+    }
+
+    // Phase 1: corners and the cut each leg wants.
+    struct Work {
+        junction: usize,
+        legs: Vec<Leg>,
+        corners: Vec<Option<Corner>>,
+    }
+    let mut works = Vec::new();
+    let mut want_start = vec![0.0f64; net.roads.len()];
+    let mut want_end = vec![0.0f64; net.roads.len()];
+    for (ji, j) in graph.junctions.iter().enumerate() {
+        if j.legs.len() < 2 {
+            continue;
+        }
+        let legs = legs_of(j, &road_of_segment, &net.roads);
+        let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
+        let limit = MAX_CUT + extent.diagonal();
+        let k = legs.len();
+        let corners: Vec<Option<Corner>> = (0..k)
+            .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
+            .collect();
+        for (i, leg) in legs.iter().enumerate() {
+            let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
+            let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
+            let want = left.max(right).clamp(MIN_CUT, limit);
+            let slot = if leg.at_end {
+                &mut want_end
+            } else {
+                &mut want_start
+            };
+            slot[leg.road.0 as usize] = slot[leg.road.0 as usize].max(want);
+        }
+        works.push(Work {
+            junction: ji,
+            legs,
+            corners,
+        });
+    }
+
+    // Phase 2: reconcile the two cuts of each road.
+    for r in &mut net.roads {
+        let len = polyline::length(&r.axis);
+        let (a, z) = (want_start[r.id.0 as usize], want_end[r.id.0 as usize]);
+        let min_link = (0.2 * len).min(1.0);
+        let room = len - min_link;
+        let (a, z) = if a + z > room {
+            b.stats.short_roads += 1;
+            let k = room / (a + z);
+            (a * k, z * k)
+        } else {
+            (a, z)
+        };
+        r.cut_start = a;
+        r.cut_end = len - z;
+        r.seg_axis = polyline::slice(&r.axis, r.cut_start, r.cut_end);
+    }
+
+    // Phase 3: polygons with the final cuts.
+    let mut intersections = Vec::with_capacity(works.len());
+    for w in works {
+        let j = &graph.junctions[w.junction];
+        let id = IntersectionId(intersections.len() as u32);
+        let (polygon, clamped, fallback) = polygon_of(&w.legs, &w.corners, &net.roads);
+        for leg in &w.legs {
+            let r = &mut net.roads[leg.road.0 as usize];
+            if leg.at_end {
+                r.end = Some(id)
+            } else {
+                r.start = Some(id)
+            }
+        }
+        let roundabout = w
+            .legs
+            .iter()
+            .any(|l| net.roads[l.road.0 as usize].attrs.roundabout);
+        intersections.push(Intersection {
+            id,
+            junction: j.id,
+            polygon,
+            links: Vec::new(),
+            clamped_corners: clamped,
+            convex_fallback: fallback,
+            traffic_signals: j.traffic_signals,
+            roundabout,
+            ilanes: Vec::new(),
+        });
+    }
+    b.stats.clamped_corners = intersections
+        .iter()
+        .map(|i| u64::from(i.clamped_corners))
+        .sum();
+    b.stats.convex_fallbacks = intersections.iter().filter(|i| i.convex_fallback).count() as u64;
+    net.intersections = intersections;
+    Ok(())
+}
+
+/// The cut of a leg and its two cut points (right, left of the outward direction), computed on the
+/// road's own axis so the Links get the very same coordinates.
+pub fn cut_points(r: &Road, at_end: bool) -> (f64, Point2, Point2) {
+    let hw = r.attrs.width / 2.0;
+    if at_end {
+        let s = r.cut_end;
+        let outward_cut = polyline::length(&r.axis) - s;
+        (
+            outward_cut,
+            offset::point_at(&r.axis, s, hw),
+            offset::point_at(&r.axis, s, -hw),
+        )
+    } else {
+        let s = r.cut_start;
+        (
+            s,
+            offset::point_at(&r.axis, s, -hw),
+            offset::point_at(&r.axis, s, hw),
+        )
+    }
+}
+
+fn polygon_of(
+    legs: &[Leg],
+    corners: &[Option<Corner>],
+    roads: &[Road],
+) -> (Vec<Point2>, u32, bool) {
+    let k = legs.len();
+    let cuts: Vec<(f64, Point2, Point2)> = legs
+        .iter()
+        .map(|l| cut_points(&roads[l.road.0 as usize], l.at_end))
+        .collect();
+    let mut ring: Vec<Point2> = Vec::new();
+    let mut clamped = 0;
+    for i in 0..k {
+        let j = (i + 1) % k;
+        let (ci, ri, li) = cuts[i];
+        ring.push(ri);
+        ring.push(li);
+        if let Some(c) = &corners[i] {
+            clamped += u32::from(c.clamped);
+            let (cj, _, _) = cuts[j];
+            // A cut shortened below its tangent point: start the arc at the cut instead.
+            if c.s_i > ci + 1e-6 || c.s_j > cj + 1e-6 {
+                clamped += 1;
+                continue;
+            }
+            // Along leg i's left boundary from the cut back to the tangent point, the arc, then
+            // along leg j's right boundary out to its cut.
+            let la = legs[i].left();
+            let (sa_cut, _) = polyline::project(&la, li);
+            let (sa_t, _) = polyline::project(&la, c.arc[0]);
+            if sa_cut - sa_t > 1e-6 {
+                let mut back = polyline::slice(&la, sa_t, sa_cut);
+                back.reverse();
+                ring.extend(back.into_iter().skip(1));
+            }
+            ring.extend(c.arc.iter().copied());
+            let rb = legs[j].right();
+            let (_, _, rj) = cuts[j];
+            let (sb_t, _) = polyline::project(&rb, *c.arc.last().expect("arc"));
+            let (sb_cut, _) = polyline::project(&rb, rj);
+            if sb_cut - sb_t > 1e-6 {
+                let out = polyline::slice(&rb, sb_t, sb_cut);
+                ring.extend(
+                    out.into_iter()
+                        .skip(1)
+                        .take_while(|p| p.distance(rj) > 1e-6),
+                );
+            }
+        }
+    }
+    polyline::dedup(&mut ring);
+    while ring.len() > 1 && ring[0].distance(*ring.last().expect("ring")) < 1e-6 {
+        ring.pop();
+    }
+    polygon::make_ccw(&mut ring);
+    if polygon::is_simple(&ring) {
+        return (ring, clamped, false);
+    }
+    // The paper's convex polygon of the cut points, when the rounded outline is not simple.
+    let points: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
+    let mut hull = polygon::convex_hull(&points);
+    polygon::make_ccw(&mut hull);
+    (hull, clamped, true)
+}

@@ -1,0 +1,97 @@
+//! Pass `links`: the paper's step 5. The Seg_Axis of each road is its axis between the two cuts;
+//! its two Links are the halves between the Seg_Axis and each outer boundary, closed by the cut
+//! lines. Boundaries are compressed with Douglas–Peucker; the cut points are kept exactly, so the
+//! Links meet their Intersections without a gap. Each Intersection lists its Links clockwise with
+//! the paper's signs.
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::{offset, polygon, polyline, simplify};
+use roadgen_ir::{Link, LinkId, Point2, Road, Side, Sign};
+
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let tolerance = b.options.simplify_tolerance;
+    let net = b.network.as_mut().expect("network");
+    let mut links = Vec::with_capacity(2 * net.roads.len());
+    for r in &net.roads {
+        for side in [Side::Left, Side::Right] {
+            let id = if side == Side::Left {
+                r.left_link
+            } else {
+                r.right_link
+            };
+            debug_assert_eq!(id.0 as usize, links.len());
+            let boundary = simplify::douglas_peucker(&boundary(r, side), tolerance);
+            let mut ring: Vec<Point2> = match side {
+                // Seg_Axis forward, boundary backward: counter-clockwise.
+                Side::Left => r
+                    .seg_axis
+                    .iter()
+                    .copied()
+                    .chain(boundary.iter().rev().copied())
+                    .collect(),
+                Side::Right => boundary
+                    .iter()
+                    .copied()
+                    .chain(r.seg_axis.iter().rev().copied())
+                    .collect(),
+            };
+            polyline::dedup(&mut ring);
+            polygon::make_ccw(&mut ring);
+            links.push(Link {
+                id,
+                road: r.id,
+                side,
+                boundary,
+                polygon: ring,
+                lanes: Vec::new(),
+            });
+        }
+    }
+    // Clockwise around each Intersection: its legs are stored counter-clockwise, and at each leg the
+    // Link whose traffic flows in (+) comes first going clockwise (right-hand traffic).
+    let mut per: Vec<Vec<(LinkId, Sign)>> = vec![Vec::new(); net.intersections.len()];
+    let graph = b.graph.as_ref().expect("graph");
+    for inter in &net.intersections {
+        let j = graph.junction(inter.junction);
+        for leg in j.legs.iter().rev() {
+            let Some(r) = net.roads.iter().find(|r| r.segment == leg.segment) else {
+                continue;
+            };
+            let at_end = leg.end == roadgen_ir::End::End;
+            // Into the end: the right Link's traffic arrives; into the start: the left Link's.
+            let (plus, minus) = if at_end {
+                (r.right_link, r.left_link)
+            } else {
+                (r.left_link, r.right_link)
+            };
+            per[inter.id.0 as usize].push((plus, Sign::Plus));
+            per[inter.id.0 as usize].push((minus, Sign::Minus));
+        }
+    }
+    for (inter, list) in net.intersections.iter_mut().zip(per) {
+        inter.links = list;
+    }
+    net.links = links;
+    Ok(())
+}
+
+/// The outer boundary on `side` between the cuts, in the axis direction, with exact cut points.
+fn boundary(r: &Road, side: Side) -> Vec<Point2> {
+    let d = if side == Side::Left {
+        r.attrs.width / 2.0
+    } else {
+        -r.attrs.width / 2.0
+    };
+    let (s0, s1) = (r.cut_start, r.cut_end);
+    let mut out = vec![offset::point_at(&r.axis, s0, d)];
+    out.extend(
+        offset::offset(&r.axis, d)
+            .into_iter()
+            .filter(|o| o.s > s0 + 1e-6 && o.s < s1 - 1e-6)
+            .map(|o| o.p),
+    );
+    out.push(offset::point_at(&r.axis, s1, d));
+    polyline::dedup(&mut out);
+    out
+}

@@ -1,0 +1,50 @@
+//! Pass `roads`: one Road per segment that leads between junctions (segments inside a joined
+//! junction belong to its Intersection), with its axis smoothed (centripetal Catmull-Rom through
+//! the OSM vertices). Records the largest distance between a smoothed axis and its input.
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::{polyline, smooth};
+use roadgen_ir::{Diagnostics, LinkId, Network, Road, RoadId};
+
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let graph = b.graph.as_ref().expect("graph passes ran");
+    let mut roads = Vec::new();
+    let mut max_dev: f64 = 0.0;
+    for s in graph.segments.iter().filter(|s| s.internal_to.is_none()) {
+        let axis = smooth::catmull_rom(&s.points);
+        let dev = axis
+            .iter()
+            .map(|p| polyline::distance_to(&s.points, *p))
+            .fold(0.0, f64::max);
+        max_dev = max_dev.max(dev);
+        let id = RoadId(roads.len() as u32);
+        roads.push(Road {
+            id,
+            segment: s.id,
+            way_id: s.way_id,
+            attrs: s.attrs.clone(),
+            cut_start: 0.0,
+            cut_end: polyline::length(&axis),
+            seg_axis: axis.clone(),
+            axis,
+            start: None,
+            end: None,
+            left_link: LinkId(2 * id.0),
+            right_link: LinkId(2 * id.0 + 1),
+        });
+    }
+    b.stats.max_smoothing_deviation = max_dev;
+    b.network = Some(Network {
+        georef: graph.georef.clone(),
+        roads,
+        links: Vec::new(),
+        intersections: Vec::new(),
+        lanes: Vec::new(),
+        ilanes: Vec::new(),
+        connectors: Vec::new(),
+        conflicts: Vec::new(),
+        diagnostics: Diagnostics::default(),
+    });
+    Ok(())
+}
