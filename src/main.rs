@@ -44,6 +44,8 @@ enum Command {
         name: Option<String>,
         #[command(flatten)]
         graph: GraphArgs,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// Describe what INPUT holds: roads by class, nodes, junctions by legs, km, extent, CRS.
     #[command(after_help = "Examples:
@@ -64,9 +66,45 @@ enum Command {
         output: PathBuf,
         #[arg(long, default_value = "all")]
         formats: String,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// List the input and output formats.
     Formats,
+}
+
+#[derive(Args)]
+struct OutArgs {
+    /// Draw only this area in the preview: min lon, min lat, max lon, max lat.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "W,S,E,N",
+        allow_negative_numbers = true
+    )]
+    bbox: Option<Vec<f64>>,
+    /// The preview's larger side, in pixels.
+    #[arg(long, default_value_t = 2048, value_name = "PIXELS")]
+    preview_size: u32,
+}
+
+impl OutArgs {
+    fn options(&self) -> Result<output::OutputOptions> {
+        let preview_bbox = match self.bbox.as_deref() {
+            None => None,
+            Some([w, s, e, n]) if w < e && s < n => Some([*w, *s, *e, *n]),
+            Some(_) => bail!(
+                "--bbox takes min lon, min lat, max lon, max lat (west < east, south < north)"
+            ),
+        };
+        if !(16..=16384).contains(&self.preview_size) {
+            bail!("--preview-size must be 16 to 16384 pixels");
+        }
+        Ok(output::OutputOptions {
+            preview_bbox,
+            preview_size: self.preview_size,
+        })
+    }
 }
 
 #[derive(Args)]
@@ -188,12 +226,13 @@ fn build_and_write(
     name: &str,
     formats: &str,
     options: &BuildOptions,
+    out: &output::OutputOptions,
     progress: &Spinners,
 ) -> Result<Outcome> {
     let formats = output::parse_formats(formats).map_err(anyhow::Error::msg)?;
     let outcome = roadgen::build(input, options, progress)?;
     progress.start("writing");
-    let written = output::write_outputs(dir, name, &formats, &outcome)?;
+    let written = output::write_outputs(dir, name, &formats, &outcome, out)?;
     progress.finish("writing");
     let g = &outcome.summary().graph;
     if !progress.quiet {
@@ -231,10 +270,12 @@ fn run(cli: Cli) -> Result<()> {
             formats,
             name,
             graph,
+            out,
         } => {
             let options = graph.options()?;
+            let out = out.options()?;
             let name = name.unwrap_or_else(|| stem(&input));
-            build_and_write(&input, &output, &name, &formats, &options, &progress)?;
+            build_and_write(&input, &output, &name, &formats, &options, &out, &progress)?;
         }
         Command::Info { input, json, graph } => {
             let options = graph.options()?;
@@ -246,7 +287,12 @@ fn run(cli: Cli) -> Result<()> {
             }
             print_warnings(&outcome);
         }
-        Command::Demo { output, formats } => {
+        Command::Demo {
+            output,
+            formats,
+            out,
+        } => {
+            let out = out.options()?;
             std::fs::create_dir_all(&output).with_context(|| {
                 format!("{}: cannot create the output directory", output.display())
             })?;
@@ -259,6 +305,7 @@ fn run(cli: Cli) -> Result<()> {
                 roadgen::demo::NAME,
                 &formats,
                 &BuildOptions::default(),
+                &out,
                 &progress,
             )?;
             let dem = roadgen::demo::dem(&outcome.graph().georef);

@@ -6,24 +6,90 @@ use crate::pipeline::Outcome;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
+/// Settings some writers take.
+#[derive(Clone, Copy, Debug)]
+pub struct OutputOptions {
+    /// The preview's extent in lon/lat degrees (min lon, min lat, max lon, max lat); `None`: all.
+    pub preview_bbox: Option<[f64; 4]>,
+    /// The preview's larger side in pixels.
+    pub preview_size: u32,
+}
+
+impl Default for OutputOptions {
+    fn default() -> Self {
+        Self {
+            preview_bbox: None,
+            preview_size: 2048,
+        }
+    }
+}
+
 pub struct OutputFormat {
     pub name: &'static str,
     /// Appended to the output name: `NAME.report.json`.
     pub extension: &'static str,
     pub description: &'static str,
-    pub write: fn(&Outcome, &mut dyn Write) -> io::Result<()>,
+    pub write: fn(&Outcome, &OutputOptions, &mut dyn Write) -> io::Result<()>,
 }
 
-pub const OUTPUTS: &[OutputFormat] = &[OutputFormat {
-    name: "report",
-    extension: "report.json",
-    description: "what was read and built: counts, lengths, junctions by legs, warnings (JSON)",
-    write: write_report,
-}];
+pub const OUTPUTS: &[OutputFormat] = &[
+    OutputFormat {
+        name: "report",
+        extension: "report.json",
+        description: "what was read and built: counts, lengths, junctions, quality checks, warnings (JSON)",
+        write: write_report,
+    },
+    OutputFormat {
+        name: "geojson",
+        extension: "geojson",
+        description: "Links, Intersections, Seg_Axes, lanes, I_Lanes, Connectors as GeoJSON layers (WGS84)",
+        write: write_geojson,
+    },
+    OutputFormat {
+        name: "preview",
+        extension: "preview.png",
+        description: "a picture of the network: Intersections, Links, lanes, I_Lanes (PNG)",
+        write: write_preview,
+    },
+];
 
-fn write_report(outcome: &Outcome, out: &mut dyn Write) -> io::Result<()> {
+fn write_report(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, outcome.summary())?;
     out.write_all(b"\n")
+}
+
+fn projection(outcome: &Outcome) -> io::Result<crate::projection::LocalProjection> {
+    crate::projection::LocalProjection::from_georef(&outcome.network().georef)
+        .map_err(io::Error::other)
+}
+
+fn write_geojson(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
+    let proj = projection(outcome)?;
+    let g = &outcome.network().georef;
+    roadgen_geojson::write_geojson(outcome.network(), &|p| proj.local_to_lonlat(g, p), out)
+}
+
+fn write_preview(
+    outcome: &Outcome,
+    options: &OutputOptions,
+    out: &mut dyn Write,
+) -> io::Result<()> {
+    let bbox = match options.preview_bbox {
+        Some([w, s, e, n]) => {
+            let proj = projection(outcome)?;
+            let g = &outcome.network().georef;
+            let a = proj.lonlat_to_local(g, w, s).map_err(io::Error::other)?;
+            let b = proj.lonlat_to_local(g, e, n).map_err(io::Error::other)?;
+            Some([a, b].into_iter().collect())
+        }
+        None => None,
+    };
+    let view = roadgen_preview::View {
+        bbox,
+        size: options.preview_size,
+    };
+    let png = roadgen_preview::render_png(outcome.network(), view).map_err(io::Error::other)?;
+    out.write_all(&png)
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -63,6 +129,7 @@ pub fn write_outputs(
     name: &str,
     formats: &[&OutputFormat],
     outcome: &Outcome,
+    options: &OutputOptions,
 ) -> Result<Vec<PathBuf>, OutputError> {
     let fail = |path: &Path, what: &str, e: io::Error| OutputError {
         path: path.to_owned(),
@@ -78,7 +145,7 @@ pub fn write_outputs(
             .tempfile_in(dir)
             .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
         let mut w = BufWriter::new(tmp);
-        (f.write)(outcome, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
+        (f.write)(outcome, options, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
         let tmp = w
             .into_inner()
             .map_err(|e| fail(&target, "cannot write", e.into_error()))?;

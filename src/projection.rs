@@ -108,6 +108,33 @@ impl LocalProjection {
         })
     }
 
+    /// The projection a network was built in.
+    pub fn from_georef(g: &Georef) -> Result<Self, ProjectionError> {
+        Ok(Self {
+            wgs84: proj(WGS84)?,
+            target: proj(&g.proj)?,
+            proj: g.proj.clone(),
+            epsg: g.epsg,
+        })
+    }
+
+    /// Local coordinates of a network to lon/lat degrees.
+    pub fn local_to_lonlat(&self, g: &Georef, p: Point2) -> (f64, f64) {
+        self.inverse(Point2::new(p.x + g.origin.x, p.y + g.origin.y))
+            .unwrap_or((f64::NAN, f64::NAN))
+    }
+
+    /// Lon/lat degrees to local coordinates of a network.
+    pub fn lonlat_to_local(
+        &self,
+        g: &Georef,
+        lon: f64,
+        lat: f64,
+    ) -> Result<Point2, ProjectionError> {
+        let q = self.forward(lon, lat)?;
+        Ok(Point2::new(q.x - g.origin.x, q.y - g.origin.y))
+    }
+
     pub fn forward(&self, lon: f64, lat: f64) -> Result<Point2, ProjectionError> {
         let mut p = (lon.to_radians(), lat.to_radians(), 0.0);
         proj4rs::transform::transform(&self.wgs84, &self.target, &mut p).map_err(|e| {

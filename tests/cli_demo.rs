@@ -24,9 +24,21 @@ fn demo_runs_and_is_deterministic() {
     assert!(stderr.contains("demo DEM: "), "{stderr}");
     assert_eq!(
         common::listing(&a),
-        vec!["hilltown.osm", "hilltown.report.json"]
+        vec![
+            "hilltown.geojson",
+            "hilltown.osm",
+            "hilltown.preview.png",
+            "hilltown.report.json"
+        ]
     );
     let (b, _) = run("b");
+    for f in ["hilltown.geojson", "hilltown.preview.png"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f}"
+        );
+    }
     let report = std::fs::read(a.join("hilltown.report.json")).unwrap();
     assert_eq!(
         report,

@@ -303,7 +303,10 @@ fn a_good_build_writes_only_its_outputs() {
         .arg("-q")
         .assert()
         .success();
-    assert_eq!(listing(&out), vec!["good.report.json"]);
+    assert_eq!(
+        listing(&out),
+        vec!["good.geojson", "good.preview.png", "good.report.json"]
+    );
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;

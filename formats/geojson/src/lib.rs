@@ -1,11 +1,14 @@
 //! GeoJSON (RFC 7946) reader for road axes: LineString and MultiLineString features whose properties
 //! say they are roads (after [`AttributeMapping`]). Vertices with equal coordinates are connected.
 
+mod write;
+
 use geojson::{Feature, GeoJson, GeometryValue, JsonObject, JsonValue};
 use roadgen_ir::{AttributeMapping, LineSetBuilder, Location, ReadError, SourceCrs, SourceData};
 use std::fs::File;
 use std::io::BufReader;
 use std::path::Path;
+pub use write::{ToLonLat, write_geojson};
 
 /// Recognises GeoJSON from the first bytes of a file.
 pub fn sniff(head: &[u8]) -> bool {

@@ -1,0 +1,144 @@
+//! GeoJSON (RFC 7946, WGS84) of the semantic network: one FeatureCollection, each feature with a
+//! `layer` property (links, intersections, seg_axes, lanes, ilanes, connectors), its id and its
+//! relations, for checking in QGIS or geojson.io. Written feature by feature.
+
+use roadgen_ir::{Network, Point2, Sign};
+use serde_json::{Value, json};
+use std::io::{self, Write};
+
+/// Local coordinates to lon/lat degrees; the writer knows no projection.
+pub type ToLonLat<'a> = &'a dyn Fn(Point2) -> (f64, f64);
+
+fn coord(f: ToLonLat, p: Point2) -> Value {
+    let (lon, lat) = f(p);
+    // 7 decimals: about a centimetre, as OSM stores coordinates.
+    let r = |v: f64| (v * 1e7).round() / 1e7;
+    json!([r(lon), r(lat)])
+}
+
+fn line(f: ToLonLat, pts: &[Point2]) -> Value {
+    json!({"type": "LineString", "coordinates": pts.iter().map(|p| coord(f, *p)).collect::<Vec<_>>()})
+}
+
+fn polygon(f: ToLonLat, ring: &[Point2]) -> Value {
+    let mut c: Vec<Value> = ring.iter().map(|p| coord(f, *p)).collect();
+    if let Some(first) = c.first().cloned() {
+        c.push(first);
+    }
+    json!({"type": "Polygon", "coordinates": [c]})
+}
+
+fn sign(s: Sign) -> &'static str {
+    match s {
+        Sign::Plus => "+",
+        Sign::Minus => "-",
+    }
+}
+
+pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) -> io::Result<()> {
+    let f = to_lonlat;
+    out.write_all(b"{\"type\":\"FeatureCollection\",\"features\":[\n")?;
+    let mut first = true;
+    let mut feature = |out: &mut dyn Write, geometry: Value, properties: Value| -> io::Result<()> {
+        if !first {
+            out.write_all(b",\n")?;
+        }
+        first = false;
+        serde_json::to_writer(
+            &mut *out,
+            &json!({"type": "Feature", "geometry": geometry, "properties": properties}),
+        )?;
+        Ok(())
+    };
+    for i in &net.intersections {
+        let links: Vec<String> = i
+            .links
+            .iter()
+            .map(|(l, s)| format!("{}{}", l.0, sign(*s)))
+            .collect();
+        feature(
+            out,
+            polygon(f, &i.polygon),
+            json!({
+                "layer": "intersections", "id": i.id.0, "junction": i.junction.0, "links": links,
+                "clamped_corners": i.clamped_corners, "convex_fallback": i.convex_fallback,
+                "traffic_signals": i.traffic_signals, "roundabout": i.roundabout, "ilanes": i.ilanes.len(),
+            }),
+        )?;
+    }
+    for l in &net.links {
+        let r = &net.roads[l.road.0 as usize];
+        let lanes: Vec<u32> = l.lanes.iter().map(|x| x.0).collect();
+        feature(
+            out,
+            polygon(f, &l.polygon),
+            json!({
+                "layer": "links", "id": l.id.0, "road": r.id.0, "way_id": r.way_id, "side": format!("{:?}", l.side).to_lowercase(),
+                "class": r.attrs.class, "name": r.attrs.name, "lanes": lanes,
+                "start_intersection": r.start.map(|x| x.0), "end_intersection": r.end.map(|x| x.0),
+            }),
+        )?;
+    }
+    for r in &net.roads {
+        let a = &r.attrs;
+        feature(
+            out,
+            line(f, &r.seg_axis),
+            json!({
+                "layer": "seg_axes", "road": r.id.0, "way_id": r.way_id, "class": a.class, "name": a.name, "ref": a.reference,
+                "lanes_forward": a.lanes_forward, "lanes_backward": a.lanes_backward, "oneway": a.oneway,
+                "width": (a.width * 100.0).round() / 100.0, "speed_kmh": a.speed_kmh, "layer_index": a.layer,
+                "bridge": a.bridge, "tunnel": a.tunnel, "roundabout": a.roundabout,
+                "left_link": r.left_link.0, "right_link": r.right_link.0,
+                "start_intersection": r.start.map(|x| x.0), "end_intersection": r.end.map(|x| x.0),
+            }),
+        )?;
+    }
+    for l in &net.lanes {
+        feature(
+            out,
+            line(f, &l.centre),
+            json!({
+                "layer": "lanes", "id": l.id.0, "road": l.road.0, "link": l.link.0, "forward": l.forward,
+                "index": l.index_from_right, "width": (l.width * 100.0).round() / 100.0,
+                "from_intersection": l.from.map(|x| x.0), "to_intersection": l.to.map(|x| x.0), "turns": l.turns,
+            }),
+        )?;
+    }
+    for il in &net.ilanes {
+        feature(
+            out,
+            line(f, &il.centre),
+            json!({
+                "layer": "ilanes", "id": il.id.0, "intersection": il.intersection.0, "from_lane": il.from.0, "to_lane": il.to.0,
+                "turn": format!("{:?}", il.turn).to_lowercase(), "length": (il.length * 100.0).round() / 100.0,
+            }),
+        )?;
+    }
+    for c in &net.connectors {
+        // Drawn from the middle of one Link's cut line to the other's, across the Intersection.
+        let at = |link: roadgen_ir::LinkId| -> Point2 {
+            let l = &net.links[link.0 as usize];
+            let r = &net.roads[l.road.0 as usize];
+            let p = if r.end == Some(c.intersection) {
+                *l.boundary.last().expect("boundary")
+            } else {
+                l.boundary[0]
+            };
+            let q = if r.end == Some(c.intersection) {
+                *r.seg_axis.last().expect("axis")
+            } else {
+                r.seg_axis[0]
+            };
+            Point2::new((p.x + q.x) / 2.0, (p.y + q.y) / 2.0)
+        };
+        feature(
+            out,
+            line(f, &[at(c.from), at(c.to)]),
+            json!({
+                "layer": "connectors", "intersection": c.intersection.0, "from_link": c.from.0, "to_link": c.to.0,
+            }),
+        )?;
+    }
+    out.write_all(b"\n]}\n")
+}
