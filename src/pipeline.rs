@@ -57,6 +57,7 @@ pub fn build(
         source,
         graph: None,
         network: None,
+        axes: Vec::new(),
         stats: Stats::default(),
     };
     for (index, pass) in PASSES.iter().enumerate() {

@@ -101,7 +101,9 @@ fn dual_carriageway_crossing_is_one_junction() {
     assert_eq!(joined.len(), 1);
     assert_eq!(joined[0].legs.len(), 6);
     assert_eq!(o.summary().graph.internal_segments, 1);
-    // With joining off, the two nodes stay apart.
+    assert_eq!(o.summary().network.passes.merged_for_short_roads, 0);
+    // With joining off the junction pass leaves the two nodes apart, but the 8 m road between them
+    // cannot hold both Intersections, so the intersections pass merges them all the same.
     let apart = run(
         &text,
         &BuildOptions {
@@ -109,9 +111,19 @@ fn dual_carriageway_crossing_is_one_junction() {
             ..BuildOptions::default()
         },
     );
+    assert_eq!(apart.summary().network.passes.merged_for_short_roads, 1);
     assert_eq!(
         apart.summary().graph.junctions_by_legs,
-        [(1, 6), (4, 2)].into()
+        [(1, 6), (6, 1)].into()
+    );
+    // Farther apart (40 m), both junctions keep their own Intersection.
+    let far = text.replace("lat=\"42.500071", "lat=\"42.500359");
+    let far = run(&far, &BuildOptions::default());
+    assert_eq!(
+        far.summary().network.intersections,
+        2,
+        "{:?}",
+        far.summary().graph.junctions_by_legs
     );
 }
 

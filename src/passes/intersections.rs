@@ -11,10 +11,13 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{self, bezier, intersect, offset, polygon, polyline};
-use roadgen_ir::{End, Intersection, IntersectionId, Junction, Point2, Road, RoadId};
+use roadgen_ir::{End, Intersection, IntersectionId, Junction, Point2, Road, RoadGraph, RoadId};
 
 /// The paper's L_dis: the size an Intersection may reach from its junction (metres).
 pub const MAX_CUT: f64 = 30.0;
+/// Where two boundaries only part farther out than `MAX_CUT` (very acute forks), the legs are cut
+/// where they part, up to this far: the gore between them belongs to the Intersection.
+pub const GORE_MAX: f64 = 80.0;
 /// Every leg is cut at least this far from its node, so an Intersection always has an area.
 pub const MIN_CUT: f64 = 1.0;
 /// Boundaries are extended behind the leg's node by this many metres, so that corners of joined
@@ -168,29 +171,32 @@ fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
     })
 }
 
-/// Pass body.
-pub fn run(b: &mut Build) -> Result<(), BuildError> {
-    let graph = b.graph.as_ref().expect("graph");
-    let net = b.network.as_mut().expect("roads pass ran");
+/// Junctions merged because of a short road between them may span at most this (metres).
+const MAX_MERGED_EXTENT: f64 = 60.0;
+/// Rounds of merging before the remaining short roads are shortened instead.
+const MERGE_ROUNDS: usize = 4;
+
+/// The corners of one junction.
+struct Work {
+    junction: usize,
+    legs: Vec<Leg>,
+    corners: Vec<Option<Corner>>,
+}
+
+/// Phase 1: corners and the cut each leg wants (per road: at its start, at its end).
+fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
     let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
-    for r in &net.roads {
+    for r in roads {
         road_of_segment[r.segment.0 as usize] = Some(r.id);
     }
-
-    // Phase 1: corners and the cut each leg wants.
-    struct Work {
-        junction: usize,
-        legs: Vec<Leg>,
-        corners: Vec<Option<Corner>>,
-    }
     let mut works = Vec::new();
-    let mut want_start = vec![0.0f64; net.roads.len()];
-    let mut want_end = vec![0.0f64; net.roads.len()];
+    let mut want_start = vec![0.0f64; roads.len()];
+    let mut want_end = vec![0.0f64; roads.len()];
     for (ji, j) in graph.junctions.iter().enumerate() {
         if j.legs.len() < 2 {
             continue;
         }
-        let legs = legs_of(j, &road_of_segment, &net.roads);
+        let legs = legs_of(j, &road_of_segment, roads);
         let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
         let limit = MAX_CUT + extent.diagonal();
         let k = legs.len();
@@ -200,7 +206,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         for (i, leg) in legs.iter().enumerate() {
             let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
             let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
-            let want = left.max(right).clamp(MIN_CUT, limit);
+            let want = left.max(right).clamp(MIN_CUT, limit.max(GORE_MAX));
             let slot = if leg.at_end {
                 &mut want_end
             } else {
@@ -214,6 +220,107 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             corners,
         });
     }
+    (works, want_start, want_end)
+}
+
+/// Room a road leaves for its two cuts: its length less a minimal Link.
+fn room(r: &Road) -> f64 {
+    let len = polyline::length(&r.axis);
+    len - (0.2 * len).min(1.0)
+}
+
+/// Roads too short for the Intersections at both ends whose junctions may be merged into one
+/// (not on roundabout rings, which keep an Intersection per entry, nor on bridges or in tunnels).
+fn merge_groups(
+    graph: &RoadGraph,
+    roads: &[Road],
+    ws: &[f64],
+    we: &[f64],
+) -> Option<(Vec<u32>, u64)> {
+    let mut parent: Vec<u32> = (0..graph.junctions.len() as u32).collect();
+    let mut extent: Vec<roadgen_ir::BBox> = graph
+        .junctions
+        .iter()
+        .map(|j| j.nodes.iter().map(|n| graph.node(*n).pos).collect())
+        .collect();
+    fn find(p: &mut [u32], mut i: u32) -> u32 {
+        while p[i as usize] != i {
+            p[i as usize] = p[p[i as usize] as usize];
+            i = p[i as usize];
+        }
+        i
+    }
+    let mut merged = 0;
+    for r in roads {
+        let a = &r.attrs;
+        if ws[r.id.0 as usize] + we[r.id.0 as usize] <= room(r)
+            || a.roundabout
+            || a.bridge
+            || a.tunnel
+        {
+            continue;
+        }
+        let s = graph.segment(r.segment);
+        let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
+        if graph.junction(ja).legs.len() < 2 || graph.junction(jb).legs.len() < 2 {
+            continue;
+        }
+        let (x, y) = (find(&mut parent, ja.0), find(&mut parent, jb.0));
+        let both = extent[x as usize].union(extent[y as usize]);
+        if x == y || both.diagonal() > MAX_MERGED_EXTENT {
+            continue;
+        }
+        let (keep, gone) = (x.min(y), x.max(y));
+        parent[gone as usize] = keep;
+        extent[keep as usize] = both;
+        merged += 1;
+    }
+    if merged == 0 {
+        return None;
+    }
+    let group = graph
+        .nodes
+        .iter()
+        .map(|n| find(&mut parent, n.junction.0))
+        .collect::<Vec<_>>();
+    // `rebuild` wants a node id as each group's representative.
+    let mut first_node = vec![u32::MAX; graph.junctions.len()];
+    for (i, g) in group.iter().enumerate() {
+        if first_node[*g as usize] == u32::MAX {
+            first_node[*g as usize] = i as u32;
+        }
+    }
+    Some((
+        group.iter().map(|g| first_node[*g as usize]).collect(),
+        merged,
+    ))
+}
+
+/// Pass body.
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let (works, want_start, want_end) = {
+        let mut round = 0;
+        loop {
+            let graph = b.graph.as_ref().expect("graph");
+            let roads = &b.network.as_ref().expect("roads pass ran").roads;
+            let (works, ws, we) = plan(graph, roads);
+            let merge = if round < MERGE_ROUNDS {
+                merge_groups(graph, roads, &ws, &we)
+            } else {
+                None
+            };
+            let Some((groups, merged)) = merge else {
+                break (works, ws, we);
+            };
+            b.stats.merged_for_short_roads += merged;
+            let graph = b.graph.as_mut().expect("graph");
+            super::junctions::rebuild(graph, Some(groups));
+            b.network.as_mut().expect("network").roads = super::roads::roads_of(graph, &b.axes);
+            round += 1;
+        }
+    };
+    let graph = b.graph.as_ref().expect("graph");
+    let net = b.network.as_mut().expect("roads pass ran");
 
     // Phase 2: reconcile the two cuts of each road.
     for r in &mut net.roads {
@@ -294,6 +401,16 @@ pub fn cut_points(r: &Road, at_end: bool) -> (f64, Point2, Point2) {
     }
 }
 
+/// The ring closed, deduplicated, counter-clockwise, if it is a simple polygon.
+fn closed_simple(mut ring: Vec<Point2>) -> Option<Vec<Point2>> {
+    polyline::dedup(&mut ring);
+    while ring.len() > 1 && ring[0].distance(*ring.last().expect("ring")) < 1e-6 {
+        ring.pop();
+    }
+    polygon::make_ccw(&mut ring);
+    polygon::is_simple(&ring).then_some(ring)
+}
+
 fn polygon_of(
     legs: &[Leg],
     corners: &[Option<Corner>],
@@ -344,16 +461,16 @@ fn polygon_of(
             }
         }
     }
-    polyline::dedup(&mut ring);
-    while ring.len() > 1 && ring[0].distance(*ring.last().expect("ring")) < 1e-6 {
-        ring.pop();
-    }
-    polygon::make_ccw(&mut ring);
-    if polygon::is_simple(&ring) {
+    if let Some(ring) = closed_simple(ring) {
         return (ring, clamped, false);
     }
-    // The paper's convex polygon of the cut points, when the rounded outline is not simple.
-    let points: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
+    // Without the kerb arcs: straight from cut to cut, which keeps the seams with the Links.
+    let straight: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
+    if let Some(ring) = closed_simple(straight.clone()) {
+        return (ring, clamped + k as u32, false);
+    }
+    // The paper's convex polygon of the cut points, when neither outline is simple.
+    let points = straight;
     let mut hull = polygon::convex_hull(&points);
     polygon::make_ccw(&mut hull);
     (hull, clamped, true)

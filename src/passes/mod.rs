@@ -28,6 +28,8 @@ pub struct Stats {
     pub convex_fallbacks: u64,
     /// Roads too short for both of their cuts, whose cuts were shortened in proportion.
     pub short_roads: u64,
+    /// Junctions merged because the road between them was too short for both Intersections.
+    pub merged_for_short_roads: u64,
 }
 
 /// What the passes work on.
@@ -37,7 +39,8 @@ pub struct Build<'a> {
     pub source: SourceData,
     /// Set by the topology pass.
     pub graph: Option<RoadGraph>,
-    /// Set by the roads pass.
+    /// Set by the roads pass: the smoothed axis of every segment, and the network.
+    pub axes: Vec<Vec<roadgen_ir::Point2>>,
     pub network: Option<Network>,
     pub stats: Stats,
 }

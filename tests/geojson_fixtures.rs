@@ -1,0 +1,157 @@
+//! Snapshot tests of the GeoJSON of small fixture junctions (T, X, Y, 5-leg, skewed, roundabout),
+//! so any change to the shapes, lanes or relations shows up as a reviewable diff. The preview of
+//! each is written next to the snapshots' temporary files for a look when one changes.
+
+use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
+use roadgen::{BuildOptions, build, pipeline::Silent};
+
+fn node(id: u32, x: f64, y: f64) -> String {
+    let lat = 42.5 + y / 111_320.0;
+    let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
+    format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n")
+}
+
+fn way(id: u32, refs: &[u32], tags: &[(&str, &str)]) -> String {
+    let mut s = format!("<way id=\"{id}\">");
+    for r in refs {
+        s += &format!("<nd ref=\"{r}\"/>");
+    }
+    for (k, v) in tags {
+        s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
+    }
+    s + "</way>\n"
+}
+
+/// A junction at the origin with legs 60 m long at the given angles (degrees) and classes.
+fn star(legs: &[(f64, &str)]) -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n") + &node(1, 0.0, 0.0);
+    for (i, (a, _)) in legs.iter().enumerate() {
+        s += &node(
+            i as u32 + 2,
+            60.0 * a.to_radians().cos(),
+            60.0 * a.to_radians().sin(),
+        );
+    }
+    for (i, (_, class)) in legs.iter().enumerate() {
+        s += &way(i as u32 + 10, &[1, i as u32 + 2], &[("highway", class)]);
+    }
+    s + "</osm>\n"
+}
+
+fn roundabout() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    let ring: Vec<u32> = (0..12).map(|k| 100 + k).collect();
+    for (k, id) in ring.iter().enumerate() {
+        let a = (k as f64 * 30.0).to_radians();
+        s += &node(*id, 15.0 * a.cos(), 15.0 * a.sin());
+    }
+    let mut refs = ring.clone();
+    refs.push(ring[0]);
+    s += &way(
+        1,
+        &refs,
+        &[("highway", "tertiary"), ("junction", "roundabout")],
+    );
+    for (i, k) in [0usize, 3, 6, 9].iter().enumerate() {
+        let a = (*k as f64 * 30.0).to_radians();
+        s += &node(i as u32 + 2, 70.0 * a.cos(), 70.0 * a.sin());
+        s += &way(
+            i as u32 + 10,
+            &[ring[*k], i as u32 + 2],
+            &[("highway", "secondary")],
+        );
+    }
+    s + "</osm>\n"
+}
+
+fn check(name: &str, osm: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join(format!("{name}.osm"));
+    std::fs::write(&input, osm).unwrap();
+    let outcome = build(&input, &BuildOptions::default(), &Silent).unwrap();
+    let q = &outcome.summary().network.quality;
+    assert_eq!(
+        (
+            q.invalid_intersection_polygons,
+            q.overlapping_links,
+            q.seam_gaps
+        ),
+        (0, 0, 0),
+        "{name}: {q:?}"
+    );
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "geojson").collect();
+    let written = write_outputs(
+        dir.path(),
+        name,
+        &formats,
+        &outcome,
+        &OutputOptions::default(),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(&written[0]).unwrap();
+    let mut settings = insta::Settings::clone_current();
+    settings.set_snapshot_path("../snapshots");
+    settings.set_prepend_module_to_snapshot(false);
+    settings.bind(|| insta::assert_snapshot!(format!("geojson_{name}"), text));
+}
+
+#[test]
+fn t_junction() {
+    check(
+        "t",
+        &star(&[(0.0, "primary"), (90.0, "residential"), (180.0, "primary")]),
+    );
+}
+
+#[test]
+fn x_junction() {
+    check(
+        "x",
+        &star(&[
+            (0.0, "secondary"),
+            (90.0, "residential"),
+            (180.0, "secondary"),
+            (270.0, "residential"),
+        ]),
+    );
+}
+
+#[test]
+fn y_junction() {
+    check(
+        "y",
+        &star(&[(90.0, "tertiary"), (210.0, "tertiary"), (330.0, "tertiary")]),
+    );
+}
+
+#[test]
+fn five_legs() {
+    check(
+        "five",
+        &star(&[
+            (0.0, "secondary"),
+            (70.0, "residential"),
+            (150.0, "residential"),
+            (220.0, "secondary"),
+            (290.0, "service"),
+        ]),
+    );
+}
+
+#[test]
+fn skewed_x() {
+    check(
+        "skewed",
+        &star(&[
+            (0.0, "primary"),
+            (60.0, "residential"),
+            (180.0, "primary"),
+            (240.0, "residential"),
+        ]),
+    );
+}
+
+#[test]
+fn roundabout_entries() {
+    check("roundabout", &roundabout());
+}
