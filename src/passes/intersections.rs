@@ -64,6 +64,8 @@ struct Corner {
     s_j: f64,
     /// Tangent points and the arc between them (both ends included).
     arc: Vec<Point2>,
+    /// Where the two boundaries cross.
+    apex: Point2,
     clamped: bool,
 }
 
@@ -167,6 +169,7 @@ fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
         s_i: s_i - BACK,
         s_j: s_j - BACK,
         arc,
+        apex: polyline::point_at(&la, sa),
         clamped,
     })
 }
@@ -345,7 +348,13 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     for w in works {
         let j = &graph.junctions[w.junction];
         let id = IntersectionId(intersections.len() as u32);
-        let (polygon, clamped, fallback) = polygon_of(&w.legs, &w.corners, &net.roads);
+        let internal: Vec<Vec<Point2>> = graph
+            .segments
+            .iter()
+            .filter(|s| s.internal_to == Some(j.id))
+            .map(|s| surface(&b.axes[s.id.0 as usize], s.attrs.width / 2.0))
+            .collect();
+        let (polygon, clamped, fallback) = polygon_of(&w.legs, &w.corners, &net.roads, &internal);
         for leg in &w.legs {
             let r = &mut net.roads[leg.road.0 as usize];
             if leg.at_end {
@@ -401,6 +410,73 @@ pub fn cut_points(r: &Road, at_end: bool) -> (f64, Point2, Point2) {
     }
 }
 
+/// The road surface along `axis`, `half_width` each side, as a ring.
+fn surface(axis: &[Point2], half_width: f64) -> Vec<Point2> {
+    let right: Vec<Point2> = offset::offset(axis, -half_width)
+        .into_iter()
+        .map(|o| o.p)
+        .collect();
+    let left: Vec<Point2> = offset::offset(axis, half_width)
+        .into_iter()
+        .map(|o| o.p)
+        .collect();
+    right.into_iter().chain(left.into_iter().rev()).collect()
+}
+
+/// The outline of the union of an Intersection's pieces, with the cut points put back exactly
+/// (the union works on a snapped grid), if it is one simple polygon.
+fn union_outline(
+    legs: &[Leg],
+    corners: &[Option<Corner>],
+    cuts: &[(f64, Point2, Point2)],
+    internal: &[Vec<Point2>],
+) -> Option<Vec<Point2>> {
+    let ring =
+        |pts: &[Point2]| geo::Polygon::new(pts.iter().map(|p| (p.x, p.y)).collect(), Vec::new());
+    let mut pieces = Vec::new();
+    let mut middle = Vec::new();
+    for (leg, (c, r, l)) in legs.iter().zip(cuts) {
+        let stub = polyline::slice(&leg.axis, BACK, BACK + c.max(MIN_CUT / 2.0));
+        let mut surf = surface(&stub, leg.half_width);
+        let n = surf.len();
+        // The stub's outer corners are the cut points themselves.
+        surf[n / 2 - 1] = *r;
+        surf[n / 2] = *l;
+        middle.push(surf[0]);
+        middle.push(surf[n - 1]);
+        pieces.push(ring(&surf));
+    }
+    for c in corners.iter().flatten() {
+        let mut fill = c.arc.clone();
+        fill.push(c.apex);
+        pieces.push(ring(&fill));
+    }
+    let mut hull = polygon::convex_hull(&middle);
+    polygon::make_ccw(&mut hull);
+    pieces.push(ring(&hull));
+    pieces.extend(internal.iter().map(|s| ring(s)));
+    let union = geo::unary_union(&pieces);
+    let [only] = union.0.as_slice() else {
+        return None;
+    };
+    let mut out: Vec<Point2> = only
+        .exterior()
+        .coords()
+        .map(|c| Point2::new(c.x, c.y))
+        .collect();
+    out.pop();
+    for p in &mut out {
+        for (_, r, l) in cuts {
+            for q in [r, l] {
+                if p.distance(*q) < 1e-3 {
+                    *p = *q;
+                }
+            }
+        }
+    }
+    closed_simple(out)
+}
+
 /// The ring closed, deduplicated, counter-clockwise, if it is a simple polygon.
 fn closed_simple(mut ring: Vec<Point2>) -> Option<Vec<Point2>> {
     polyline::dedup(&mut ring);
@@ -415,6 +491,7 @@ fn polygon_of(
     legs: &[Leg],
     corners: &[Option<Corner>],
     roads: &[Road],
+    internal: &[Vec<Point2>],
 ) -> (Vec<Point2>, u32, bool) {
     let k = legs.len();
     let cuts: Vec<(f64, Point2, Point2)> = legs
@@ -469,7 +546,12 @@ fn polygon_of(
     if let Some(ring) = closed_simple(straight.clone()) {
         return (ring, clamped + k as u32, false);
     }
-    // The paper's convex polygon of the cut points, when neither outline is simple.
+    // The union of the pieces the Intersection is made of: each leg's surface up to its cut, the
+    // kerb corners, the middle between the legs, and roads inside a joined junction.
+    if let Some(ring) = union_outline(legs, corners, &cuts, internal) {
+        return (ring, clamped + k as u32, false);
+    }
+    // The paper's convex polygon of the cut points, when nothing else gives a simple outline.
     let points = straight;
     let mut hull = polygon::convex_hull(&points);
     polygon::make_ccw(&mut hull);
