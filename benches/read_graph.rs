@@ -19,6 +19,10 @@ fn andorra(c: &mut Criterion) {
     });
     let options = BuildOptions::default();
     group.bench_function("pbf_to_road_graph", |b| {
+        b.iter(|| roadgen::pipeline::build_graph(&pbf, &options, &Silent).unwrap())
+    });
+    group.sample_size(10);
+    group.bench_function("pbf_to_network", |b| {
         b.iter(|| build(&pbf, &options, &Silent).unwrap())
     });
     group.finish();

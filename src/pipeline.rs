@@ -45,38 +45,8 @@ pub fn build(
     options: &BuildOptions,
     progress: &dyn Progress,
 ) -> Result<Outcome, BuildError> {
-    let format = registry::detect_input(input)?;
-    let step = format!("reading {} ({})", input.display(), format.name);
-    progress.start(&step);
-    let source = (format.read)(input, options)?;
-    progress.finish(&step);
-    let source_summary = crate::summary::SourceSummary::of(input, format.name, &source);
-    let mut b = Build {
-        input,
-        options,
-        source,
-        graph: None,
-        network: None,
-        axes: Vec::new(),
-        stats: Stats::default(),
-    };
-    for (index, pass) in PASSES.iter().enumerate() {
-        progress.start(pass.name);
-        (pass.run)(&mut b)?;
-        let graph = b.graph.as_ref().expect("topology builds the graph");
-        let mut v = validate::check_graph(graph);
-        if let Some(net) = &b.network {
-            v.merge(validate::check_network(net, graph, index));
-        }
-        if v.count > 0 {
-            return Err(BuildError::Invariant {
-                pass: pass.name,
-                count: v.count,
-                listed: v.listed,
-            });
-        }
-        progress.finish(pass.name);
-    }
+    let (mut b, source_summary) = read(input, options, progress)?;
+    run_passes(&mut b, PASSES.len(), progress)?;
     let mut graph = b.graph.take().expect("built");
     let network = b.network.take().expect("built");
     progress.start("measuring");
@@ -91,4 +61,65 @@ pub fn build(
         network,
         summary,
     })
+}
+
+/// Reads `input` and runs only the road-graph passes (topology, junctions), for callers that need
+/// no more; the reading benchmark measures this.
+pub fn build_graph(
+    input: &Path,
+    options: &BuildOptions,
+    progress: &dyn Progress,
+) -> Result<RoadGraph, BuildError> {
+    let (mut b, _) = read(input, options, progress)?;
+    let graph_passes = PASSES
+        .iter()
+        .position(|p| p.name == "roads")
+        .unwrap_or(PASSES.len());
+    run_passes(&mut b, graph_passes, progress)?;
+    Ok(b.graph.take().expect("built"))
+}
+
+fn read<'a>(
+    input: &'a Path,
+    options: &'a BuildOptions,
+    progress: &dyn Progress,
+) -> Result<(Build<'a>, crate::summary::SourceSummary), BuildError> {
+    let format = registry::detect_input(input)?;
+    let step = format!("reading {} ({})", input.display(), format.name);
+    progress.start(&step);
+    let source = (format.read)(input, options)?;
+    progress.finish(&step);
+    let source_summary = crate::summary::SourceSummary::of(input, format.name, &source);
+    let b = Build {
+        input,
+        options,
+        source,
+        graph: None,
+        network: None,
+        axes: Vec::new(),
+        stats: Stats::default(),
+    };
+    Ok((b, source_summary))
+}
+
+/// Runs the first `count` passes, checking the invariants after each.
+fn run_passes(b: &mut Build, count: usize, progress: &dyn Progress) -> Result<(), BuildError> {
+    for (index, pass) in PASSES.iter().enumerate().take(count) {
+        progress.start(pass.name);
+        (pass.run)(b)?;
+        let graph = b.graph.as_ref().expect("topology builds the graph");
+        let mut v = validate::check_graph(graph);
+        if let Some(net) = &b.network {
+            v.merge(validate::check_network(net, graph, index));
+        }
+        if v.count > 0 {
+            return Err(BuildError::Invariant {
+                pass: pass.name,
+                count: v.count,
+                listed: v.listed,
+            });
+        }
+        progress.finish(pass.name);
+    }
+    Ok(())
 }

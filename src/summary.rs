@@ -355,6 +355,32 @@ pub fn table(s: &Summary) -> String {
         };
         let _ = writeln!(t, "  {:<18} {count:>6}", format!("{legs}{what}"));
     }
+    let n = &s.network;
+    let q = &n.quality;
+    let _ = writeln!(
+        t,
+        "\nsemantic network {} roads, {} Links, {} Intersections, {} lanes, {} I_Lanes, {} Connectors",
+        n.roads, n.links, n.intersections, n.lanes, n.ilanes, n.connectors
+    );
+    let _ = writeln!(
+        t,
+        "                 Intersection area median {:.0} m², 95th percentile {:.0} m², largest {:.0} m²",
+        q.intersection_area_median, q.intersection_area_p95, q.intersection_area_max
+    );
+    let _ = writeln!(
+        t,
+        "                 axis smoothing moved the axes by at most {:.2} m",
+        n.passes.max_smoothing_deviation
+    );
+    let _ = writeln!(
+        t,
+        "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {}, seam gaps {}",
+        q.invalid_link_polygons,
+        q.invalid_intersection_polygons,
+        q.overlapping_links,
+        q.links_overlapping_foreign_intersections,
+        q.seam_gaps
+    );
     let c = &s.crs;
     let b = c.lonlat_bbox;
     let _ = writeln!(

@@ -328,6 +328,15 @@ fn split(
             });
             continue;
         }
+        // turn:lanes describe the approach to the junction at the way's end (forward) or start
+        // (backward), not every junction along the way.
+        let mut attrs = attrs;
+        if piece[last] != *w.nodes.last().expect("two nodes") {
+            attrs.turn_lanes_forward = None;
+        }
+        if piece[0] != w.nodes[0] {
+            attrs.turn_lanes_backward = None;
+        }
         segments.push(Segment {
             id: SegmentId(segments.len() as u32),
             way_id: w.way.id,

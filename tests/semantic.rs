@@ -1,0 +1,150 @@
+//! The semantic network of the demo town: turn lanes, signs and their order, roundabout right of
+//! way, the bridge.
+
+use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
+use roadgen_ir::{ConflictKind, Sign, Turn};
+
+fn demo() -> Outcome {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("hilltown.osm");
+    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
+    build(&input, &BuildOptions::default(), &Silent).unwrap()
+}
+
+#[test]
+fn demo_is_clean() {
+    let o = demo();
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (
+            q.invalid_link_polygons,
+            q.invalid_intersection_polygons,
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections,
+            q.seam_gaps
+        ),
+        (0, 0, 0, 0, 0),
+        "{q:?}"
+    );
+    assert!(
+        o.summary().network.passes.max_smoothing_deviation
+            <= roadgen::geometry::smooth::MAX_DEVIATION
+    );
+}
+
+#[test]
+fn turn_lanes_decide_which_lane_turns_where() {
+    // Way 101 arrives at the X with turn:lanes:forward=left|through;right. It is cut at the T on
+    // its way; the tag belongs to the approach at its end only.
+    let o = demo();
+    let n = o.network();
+    let roads: Vec<_> = n.roads.iter().filter(|r| r.way_id == 101).collect();
+    assert_eq!(roads.len(), 2);
+    assert!(roads[0].attrs.turn_lanes_forward.is_none());
+    let road = roads[1];
+    let lanes: Vec<_> = n
+        .lanes
+        .iter()
+        .filter(|l| l.road == road.id && l.forward)
+        .collect();
+    assert_eq!(lanes.len(), 2);
+    let turns_from = |index: u8| -> Vec<Turn> {
+        let lane = lanes.iter().find(|l| l.index_from_right == index).unwrap();
+        n.ilanes
+            .iter()
+            .filter(|i| i.from == lane.id)
+            .map(|i| i.turn)
+            .collect()
+    };
+    assert_eq!(
+        turns_from(1),
+        vec![Turn::Left],
+        "the left lane only turns left"
+    );
+    let right_lane = turns_from(0);
+    assert!(
+        right_lane.contains(&Turn::Straight)
+            && right_lane.contains(&Turn::Right)
+            && !right_lane.contains(&Turn::Left),
+        "{right_lane:?}"
+    );
+}
+
+#[test]
+fn links_alternate_plus_minus_clockwise() {
+    let o = demo();
+    let n = o.network();
+    for inter in n.intersections.iter().filter(|i| i.links.len() >= 6) {
+        let signs: Vec<Sign> = inter.links.iter().map(|(_, s)| *s).collect();
+        assert!(
+            signs.chunks(2).all(|p| p == [Sign::Plus, Sign::Minus]),
+            "{signs:?}"
+        );
+        // Angles of the Links' cut-line middles around the Intersection go clockwise (decreasing).
+        let c: roadgen_ir::BBox = inter.polygon.iter().copied().collect();
+        let centre = c.centre();
+        let angles: Vec<f64> = inter
+            .links
+            .iter()
+            .map(|(l, _)| {
+                let link = &n.links[l.0 as usize];
+                let r = &n.roads[link.road.0 as usize];
+                let (p, q) = if r.end == Some(inter.id) {
+                    (*link.boundary.last().unwrap(), *r.seg_axis.last().unwrap())
+                } else {
+                    (link.boundary[0], r.seg_axis[0])
+                };
+                ((p.y + q.y) / 2.0 - centre.y).atan2((p.x + q.x) / 2.0 - centre.x)
+            })
+            .collect();
+        let k = angles.len();
+        let clockwise_steps = (0..k)
+            .filter(|&i| {
+                (angles[i] - angles[(i + 1) % k]).rem_euclid(std::f64::consts::TAU)
+                    < std::f64::consts::PI
+            })
+            .count();
+        assert_eq!(
+            clockwise_steps, k,
+            "intersection {}: {angles:?}",
+            inter.id.0
+        );
+    }
+}
+
+#[test]
+fn roundabout_entries_give_way_to_the_ring() {
+    let o = demo();
+    let n = o.network();
+    let ring_inters: Vec<_> = n.intersections.iter().filter(|i| i.roundabout).collect();
+    assert_eq!(ring_inters.len(), 4);
+    let from_ring = |id: roadgen_ir::ILaneId| {
+        n.roads[n.lanes[n.ilanes[id.0 as usize].from.0 as usize].road.0 as usize]
+            .attrs
+            .roundabout
+    };
+    let mut checked = 0;
+    for c in &n.conflicts {
+        let inter = n.ilanes[c.a.0 as usize].intersection;
+        if !n.intersections[inter.0 as usize].roundabout || c.kind != ConflictKind::Merging {
+            continue;
+        }
+        if from_ring(c.a) != from_ring(c.b) {
+            let yields = c.yields.unwrap();
+            assert!(!from_ring(yields), "the entry yields");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 4, "{checked}");
+}
+
+#[test]
+fn the_bridge_is_a_road_of_its_own() {
+    let o = demo();
+    let n = o.network();
+    let bridge: Vec<_> = n.roads.iter().filter(|r| r.attrs.bridge).collect();
+    assert_eq!(bridge.len(), 1);
+    assert_eq!(bridge[0].attrs.layer, 1);
+    // The footpath under it is not part of the vehicle network, so nothing meets the bridge midway.
+    assert!(bridge[0].start.is_some() && bridge[0].end.is_some());
+}
