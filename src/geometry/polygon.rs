@@ -46,6 +46,26 @@ pub fn is_simple(ring: &[Point2]) -> bool {
     true
 }
 
+/// Whether `p` lies inside the ring (even-odd rule).
+pub fn contains(ring: &[Point2], p: Point2) -> bool {
+    let n = ring.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+/// Whether the segment `a-b` crosses the ring's outline or lies inside it.
+pub fn segment_touches_ring(a: Point2, b: Point2, ring: &[Point2]) -> bool {
+    let n = ring.len();
+    (0..n).any(|i| super::intersect::segments(a, b, ring[i], ring[(i + 1) % n]).is_some())
+        || contains(ring, super::lerp(a, b, 0.5))
+}
+
 /// Convex hull (Andrew's monotone chain), counter-clockwise.
 pub fn convex_hull(points: &[Point2]) -> Vec<Point2> {
     let mut pts = points.to_vec();
@@ -93,6 +113,22 @@ mod tests {
         assert_eq!(area(&sq), 1.0);
         let bow = ring(&[(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)]);
         assert!(!is_simple(&bow));
+        assert!(contains(&sq, Point2::new(0.5, 0.5)) && !contains(&sq, Point2::new(1.5, 0.5)));
+        assert!(segment_touches_ring(
+            Point2::new(-1.0, 0.5),
+            Point2::new(0.5, 0.5),
+            &sq
+        ));
+        assert!(segment_touches_ring(
+            Point2::new(0.2, 0.5),
+            Point2::new(0.8, 0.5),
+            &sq
+        ));
+        assert!(!segment_touches_ring(
+            Point2::new(2.0, 0.0),
+            Point2::new(2.0, 1.0),
+            &sq
+        ));
         let hull = convex_hull(&ring(&[
             (0.0, 0.0),
             (2.0, 0.0),

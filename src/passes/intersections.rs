@@ -174,6 +174,80 @@ fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
     })
 }
 
+/// Cross-sections are tried this far apart when looking for where two legs stop overlapping.
+const OVERLAP_STEP: f64 = 1.0;
+
+/// What the overlap test needs of a leg: its cross-sections every `OVERLAP_STEP` metres from the
+/// node out to `GORE_MAX`, and its surface that far (with its box).
+struct Reach {
+    sections: Vec<(f64, Point2, Point2)>,
+    surface: Vec<Point2>,
+    bbox: roadgen_ir::BBox,
+}
+
+fn reach(leg: &Leg) -> Reach {
+    let len = polyline::length(&leg.axis) - BACK;
+    let axis = polyline::slice(
+        &leg.axis,
+        BACK,
+        BACK + len.min(GORE_MAX + 2.0 * leg.half_width),
+    );
+    let surface = if axis.len() >= 2 {
+        self::surface(&axis, leg.half_width)
+    } else {
+        Vec::new()
+    };
+    let bbox = surface.iter().copied().collect();
+    let st = polyline::stations(&axis);
+    let mut sections = Vec::new();
+    let mut s = MIN_CUT;
+    let mut piece = 0;
+    while s <= len.min(GORE_MAX) && axis.len() >= 2 {
+        while piece + 2 < axis.len() && st[piece + 1] < s {
+            piece += 1;
+        }
+        let d = st[piece + 1] - st[piece];
+        let t = if d > 0.0 {
+            ((s - st[piece]) / d).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let p = geometry::lerp(axis[piece], axis[piece + 1], t);
+        let n = geometry::scale(
+            geometry::left(geometry::unit(geometry::sub(axis[piece + 1], axis[piece]))),
+            leg.half_width,
+        );
+        sections.push((s, geometry::add(p, n), geometry::sub(p, n)));
+        s += OVERLAP_STEP;
+    }
+    Reach {
+        sections,
+        surface,
+        bbox,
+    }
+}
+
+/// How far along leg `a` (from its node) its surface still overlaps leg `b`'s, up to `GORE_MAX`:
+/// the farthest cross-section of `a` that touches `b`'s surface, plus one step.
+fn overlap_extent(a: &Reach, b: &Reach) -> f64 {
+    if b.surface.len() < 3 {
+        return 0.0;
+    }
+    let in_box = |p: &Point2| {
+        p.x >= b.bbox.min_x && p.x <= b.bbox.max_x && p.y >= b.bbox.min_y && p.y <= b.bbox.max_y
+    };
+    let last = a
+        .sections
+        .iter()
+        .rev()
+        .find(|(_, l, r)| {
+            (in_box(l) || in_box(r) || in_box(&geometry::lerp(*l, *r, 0.5)))
+                && polygon::segment_touches_ring(*l, *r, &b.surface)
+        })
+        .map_or(0.0, |(s, _, _)| *s);
+    if last > 0.0 { last + OVERLAP_STEP } else { 0.0 }
+}
+
 /// Junctions merged because of a short road between them may span at most this (metres).
 const MAX_MERGED_EXTENT: f64 = 60.0;
 /// Rounds of merging before the remaining short roads are shortened instead.
@@ -206,10 +280,20 @@ fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
         let corners: Vec<Option<Corner>> = (0..k)
             .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
             .collect();
+        let reaches: Vec<Reach> = legs.iter().map(reach).collect();
         for (i, leg) in legs.iter().enumerate() {
             let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
             let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
-            let want = left.max(right).clamp(MIN_CUT, limit.max(GORE_MAX));
+            // Beyond its corners, a leg is cut where its surface stops overlapping the other legs'
+            // (slip roads drawn alongside a carriageway, forks whose boundaries never cross).
+            let overlap = (0..k)
+                .filter(|&o| o != i)
+                .map(|o| overlap_extent(&reaches[i], &reaches[o]))
+                .fold(0.0, f64::max);
+            let want = left
+                .max(right)
+                .max(overlap)
+                .clamp(MIN_CUT, limit.max(GORE_MAX));
             let slot = if leg.at_end {
                 &mut want_end
             } else {
