@@ -26,6 +26,8 @@ const BACK: f64 = 20.0;
 /// Corners whose legs are more than this far apart (radians, on the corner's side) are not rounded:
 /// the kerb runs straight from one cut to the next.
 const REFLEX: f64 = std::f64::consts::PI * 0.97;
+/// Largest kerb radius at a roundabout entry or exit (metres).
+const RING_CORNER_RADIUS: f64 = 4.0;
 /// Arc samples per corner.
 const ARC_SPACING: f64 = 1.0;
 
@@ -72,7 +74,14 @@ struct Corner {
 /// Corner radius for two roads: the one with the smaller design speed governs.
 fn radius(r: &Road) -> f64 {
     let a = &r.attrs;
-    a.design_speed_kmh.powi(2) / (127.0 * (a.side_friction + a.superelevation))
+    let r = a.design_speed_kmh.powi(2) / (127.0 * (a.side_friction + a.superelevation));
+    // Kerbs where a road meets a roundabout's ring are tighter than the ring's own design radius
+    // allows; on small rings, a normal corner would eat the ring segment between two entries.
+    if a.roundabout {
+        r.min(RING_CORNER_RADIUS)
+    } else {
+        r
+    }
 }
 
 fn outward_axis(r: &Road, at_end: bool) -> Vec<Point2> {
@@ -316,8 +325,9 @@ fn room(r: &Road) -> f64 {
     len - (0.2 * len).min(1.0)
 }
 
-/// Roads too short for the Intersections at both ends whose junctions may be merged into one
-/// (not on roundabout rings, which keep an Intersection per entry, nor on bridges or in tunnels).
+/// Roads too short for the Intersections at both ends (or a dead end too short for the one it
+/// has) whose junctions may be merged into one (not on roundabout rings, which keep an
+/// Intersection per entry, nor on bridges or in tunnels).
 fn merge_groups(
     graph: &RoadGraph,
     roads: &[Road],
@@ -349,7 +359,9 @@ fn merge_groups(
         }
         let s = graph.segment(r.segment);
         let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
-        if graph.junction(ja).legs.len() < 2 || graph.junction(jb).legs.len() < 2 {
+        // A dead-end stub shorter than its junction's cut is absorbed into that Intersection.
+        let (la, lb) = (graph.junction(ja).legs.len(), graph.junction(jb).legs.len());
+        if la.max(lb) < 2 {
             continue;
         }
         let (x, y) = (find(&mut parent, ja.0), find(&mut parent, jb.0));
