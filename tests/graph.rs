@@ -256,3 +256,21 @@ fn same_input_same_summary() {
     );
     assert_eq!(a.graph(), b.graph());
 }
+
+#[test]
+fn a_network_is_never_swallowed_by_one_junction() {
+    // Two nodes 6 m apart joined by three short ways (each node has three legs): joining them
+    // would leave a junction with no road out and three roads gone, so they stay apart.
+    let text = osm(
+        &[(1, 0.0, 0.0), (2, 6.0, 0.0), (3, 3.0, 2.0), (4, 3.0, -2.0)],
+        &[
+            (1, &[1, 2], RES),
+            (2, &[1, 3, 2], RES),
+            (3, &[1, 4, 2], RES),
+        ],
+    );
+    let o = run(&text, &BuildOptions::default());
+    assert_eq!(o.summary().graph.joined_junctions, 0);
+    assert_eq!(o.summary().network.roads, 3);
+    assert!(!o.summary().graph.junctions_by_legs.contains_key(&0));
+}

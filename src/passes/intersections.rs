@@ -340,6 +340,9 @@ fn merge_groups(
         .iter()
         .map(|j| j.nodes.iter().map(|n| graph.node(*n).pos).collect())
         .collect();
+    // Legs leading out of each group: a merge must leave at least two, or the group would no
+    // longer be an Intersection and its roads would vanish from the network.
+    let mut legs: Vec<usize> = graph.junctions.iter().map(|j| j.legs.len()).collect();
     fn find(p: &mut [u32], mut i: u32) -> u32 {
         while p[i as usize] != i {
             p[i as usize] = p[p[i as usize] as usize];
@@ -366,12 +369,14 @@ fn merge_groups(
         }
         let (x, y) = (find(&mut parent, ja.0), find(&mut parent, jb.0));
         let both = extent[x as usize].union(extent[y as usize]);
-        if x == y || both.diagonal() > MAX_MERGED_EXTENT {
+        let legs_after = (legs[x as usize] + legs[y as usize]).saturating_sub(2);
+        if x == y || both.diagonal() > MAX_MERGED_EXTENT || legs_after < 2 {
             continue;
         }
         let (keep, gone) = (x.min(y), x.max(y));
         parent[gone as usize] = keep;
         extent[keep as usize] = both;
+        legs[keep as usize] = legs_after;
         merged += 1;
     }
     if merged == 0 {
@@ -389,10 +394,15 @@ fn merge_groups(
             first_node[*g as usize] = i as u32;
         }
     }
-    Some((
-        group.iter().map(|g| first_node[*g as usize]).collect(),
-        merged,
-    ))
+    let mut group: Vec<u32> = group.iter().map(|g| first_node[*g as usize]).collect();
+    super::junctions::split_legless(graph, &mut group);
+    // Merges that stand: how many junctions fewer there are.
+    let after = group
+        .iter()
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
+    let merged = (graph.junctions.len() - after.min(graph.junctions.len())) as u64;
+    (merged > 0).then_some((group, merged))
 }
 
 /// Pass body.

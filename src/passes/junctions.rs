@@ -72,7 +72,31 @@ fn join_groups(graph: &RoadGraph, distance: f64) -> Vec<u32> {
         parent[gone as usize] = keep;
         extent[keep as usize] = merged;
     }
-    (0..n as u32).map(|i| find(&mut parent, i)).collect()
+    let mut group: Vec<u32> = (0..n as u32).map(|i| find(&mut parent, i)).collect();
+    split_legless(graph, &mut group);
+    group
+}
+
+/// Groups that would have fewer than two roads leading out (a small closed network swallowed
+/// whole) are split back into their nodes: as one junction, their roads would vanish.
+pub fn split_legless(graph: &RoadGraph, group: &mut [u32]) {
+    let mut out = vec![0u32; group.len()];
+    let mut size = vec![0u32; group.len()];
+    for &g in group.iter() {
+        size[g as usize] += 1;
+    }
+    for s in &graph.segments {
+        let (a, b) = (group[s.from.0 as usize], group[s.to.0 as usize]);
+        if a != b {
+            out[a as usize] += 1;
+            out[b as usize] += 1;
+        }
+    }
+    for (i, g) in group.iter_mut().enumerate() {
+        if size[*g as usize] > 1 && out[*g as usize] < 2 {
+            *g = i as u32;
+        }
+    }
 }
 
 fn joins(s: &Segment, degree: &[u32], distance: f64) -> bool {
