@@ -148,3 +148,38 @@ fn the_bridge_is_a_road_of_its_own() {
     // The footpath under it is not part of the vehicle network, so nothing meets the bridge midway.
     assert!(bridge[0].start.is_some() && bridge[0].end.is_some());
 }
+
+#[test]
+fn roads_crossing_on_different_layers_form_no_intersection() {
+    // A bridge over a street, no shared node: two roads, no Intersection, layers kept.
+    let node = |id: u32, x: f64, y: f64| {
+        let lat = 42.5 + y / 111_320.0;
+        let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
+        format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>")
+    };
+    let text = format!(
+        "<osm version=\"0.6\">{}{}{}{}<way id=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><tag k=\"highway\" v=\"primary\"/><tag k=\"bridge\" v=\"yes\"/><tag k=\"layer\" v=\"1\"/></way><way id=\"2\"><nd ref=\"3\"/><nd ref=\"4\"/><tag k=\"highway\" v=\"residential\"/></way></osm>",
+        node(1, -50.0, 0.0),
+        node(2, 50.0, 0.0),
+        node(3, 0.0, -50.0),
+        node(4, 0.0, 50.0)
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("bridge.osm");
+    std::fs::write(&input, text).unwrap();
+    let o = build(&input, &BuildOptions::default(), &Silent).unwrap();
+    let n = o.network();
+    assert_eq!((n.roads.len(), n.intersections.len()), (2, 0));
+    assert_eq!(
+        n.roads.iter().map(|r| r.attrs.layer).collect::<Vec<_>>(),
+        vec![1, 0]
+    );
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections
+        ),
+        (0, 0)
+    );
+}
