@@ -2,45 +2,31 @@
 //! so any change to the shapes, lanes or relations shows up as a reviewable diff. The preview of
 //! each is written next to the snapshots' temporary files for a look when one changes.
 
+mod common;
+
+use common::{osm_node as node, osm_way as way};
 use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
-
-fn node(id: u32, x: f64, y: f64) -> String {
-    let lat = 42.5 + y / 111_320.0;
-    let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
-    format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n")
-}
-
-fn way(id: u32, refs: &[u32], tags: &[(&str, &str)]) -> String {
-    let mut s = format!("<way id=\"{id}\">");
-    for r in refs {
-        s += &format!("<nd ref=\"{r}\"/>");
-    }
-    for (k, v) in tags {
-        s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
-    }
-    s + "</way>\n"
-}
 
 /// A junction at the origin with legs 60 m long at the given angles (degrees) and classes.
 fn star(legs: &[(f64, &str)]) -> String {
     let mut s = String::from("<osm version=\"0.6\">\n") + &node(1, 0.0, 0.0);
     for (i, (a, _)) in legs.iter().enumerate() {
         s += &node(
-            i as u32 + 2,
+            i as i64 + 2,
             60.0 * a.to_radians().cos(),
             60.0 * a.to_radians().sin(),
         );
     }
     for (i, (_, class)) in legs.iter().enumerate() {
-        s += &way(i as u32 + 10, &[1, i as u32 + 2], &[("highway", class)]);
+        s += &way(i as i64 + 10, &[1, i as i64 + 2], &[("highway", class)]);
     }
     s + "</osm>\n"
 }
 
 fn roundabout() -> String {
     let mut s = String::from("<osm version=\"0.6\">\n");
-    let ring: Vec<u32> = (0..12).map(|k| 100 + k).collect();
+    let ring: Vec<i64> = (0..12).map(|k| 100 + k).collect();
     for (k, id) in ring.iter().enumerate() {
         let a = (k as f64 * 30.0).to_radians();
         s += &node(*id, 15.0 * a.cos(), 15.0 * a.sin());
@@ -54,10 +40,10 @@ fn roundabout() -> String {
     );
     for (i, k) in [0usize, 3, 6, 9].iter().enumerate() {
         let a = (*k as f64 * 30.0).to_radians();
-        s += &node(i as u32 + 2, 70.0 * a.cos(), 70.0 * a.sin());
+        s += &node(i as i64 + 2, 70.0 * a.cos(), 70.0 * a.sin());
         s += &way(
-            i as u32 + 10,
-            &[ring[*k], i as u32 + 2],
+            i as i64 + 10,
+            &[ring[*k], i as i64 + 2],
             &[("highway", "secondary")],
         );
     }

@@ -1,5 +1,7 @@
 //! The road graph on small hand-made inputs: splitting, junction joining, directions, repairs.
 
+mod common;
+
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use roadgen_ir::{End, JunctionKind};
 use std::io::Write;
@@ -12,19 +14,10 @@ type Way<'a> = (i64, &'a [i64], &'a [(&'a str, &'a str)]);
 fn osm(nodes: &[(i64, f64, f64)], ways: &[Way]) -> String {
     let mut s = String::from("<osm version=\"0.6\">\n");
     for (id, x, y) in nodes {
-        let lat = 42.5 + y / 111_320.0;
-        let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
-        s += &format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n");
+        s += &common::osm_node(*id, *x, *y);
     }
     for (id, refs, tags) in ways {
-        s += &format!("<way id=\"{id}\">");
-        for r in *refs {
-            s += &format!("<nd ref=\"{r}\"/>");
-        }
-        for (k, v) in *tags {
-            s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
-        }
-        s += "</way>\n";
+        s += &common::osm_way(*id, refs, tags);
     }
     s + "</osm>\n"
 }

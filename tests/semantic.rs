@@ -1,6 +1,9 @@
 //! The semantic network of the demo town: turn lanes, signs and their order, roundabout right of
 //! way, the bridge.
 
+mod common;
+
+use common::{osm_node, osm_way};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use roadgen_ir::{ConflictKind, Sign, Turn};
 
@@ -152,18 +155,18 @@ fn the_bridge_is_a_road_of_its_own() {
 #[test]
 fn roads_crossing_on_different_layers_form_no_intersection() {
     // A bridge over a street, no shared node: two roads, no Intersection, layers kept.
-    let node = |id: u32, x: f64, y: f64| {
-        let lat = 42.5 + y / 111_320.0;
-        let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
-        format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>")
-    };
-    let text = format!(
-        "<osm version=\"0.6\">{}{}{}{}<way id=\"1\"><nd ref=\"1\"/><nd ref=\"2\"/><tag k=\"highway\" v=\"primary\"/><tag k=\"bridge\" v=\"yes\"/><tag k=\"layer\" v=\"1\"/></way><way id=\"2\"><nd ref=\"3\"/><nd ref=\"4\"/><tag k=\"highway\" v=\"residential\"/></way></osm>",
-        node(1, -50.0, 0.0),
-        node(2, 50.0, 0.0),
-        node(3, 0.0, -50.0),
-        node(4, 0.0, 50.0)
-    );
+    let text = String::from("<osm version=\"0.6\">\n")
+        + &osm_node(1, -50.0, 0.0)
+        + &osm_node(2, 50.0, 0.0)
+        + &osm_node(3, 0.0, -50.0)
+        + &osm_node(4, 0.0, 50.0)
+        + &osm_way(
+            1,
+            &[1, 2],
+            &[("highway", "primary"), ("bridge", "yes"), ("layer", "1")],
+        )
+        + &osm_way(2, &[3, 4], &[("highway", "residential")])
+        + "</osm>\n";
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("bridge.osm");
     std::fs::write(&input, text).unwrap();
