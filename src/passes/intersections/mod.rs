@@ -1,0 +1,291 @@
+//! Pass `intersections`: the paper's section 3.2, steps 2 to 4. For each pair of angularly
+//! neighbouring legs of a junction, a corner arc of radius R = v²/(127(u+i)) tangent to both road
+//! boundaries (the smaller design speed governs); each leg is cut across at the farthest tangent
+//! point of its two corners; the Intersection polygon runs along the cut lines, the boundaries and
+//! the corner arcs (sampled, so the kerb is round).
+//!
+//! Beyond the paper: a leg is also cut no nearer than where its surface stops overlapping the
+//! other legs' (slip roads drawn alongside a carriageway, forks whose boundaries never cross), up
+//! to `GORE_MAX`; very acute corners have their tangent distances limited to `MAX_CUT` from the
+//! junction (plus a joined junction's extent) and are counted as clamped. Junctions joined by a
+//! road too short for both of their Intersections are merged into one and the pass starts again;
+//! roads that still are too short (roundabout rings, bridges, merges that would grow too large)
+//! have their cuts shortened in proportion. The outline (`outline`) falls back to a straight
+//! cut-to-cut ring, then to the union of the Intersection's pieces, then to the paper's convex
+//! polygon, when the rounded one is not simple.
+
+mod legs;
+mod outline;
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::{offset, polyline};
+use legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
+use roadgen_ir::{Intersection, IntersectionId, Point2, Road, RoadGraph, RoadId};
+
+/// The paper's L_dis: the size an Intersection may reach from its junction (metres).
+pub const MAX_CUT: f64 = 30.0;
+/// Where two boundaries only part farther out than `MAX_CUT` (very acute forks), the legs are cut
+/// where they part, up to this far: the gore between them belongs to the Intersection.
+pub const GORE_MAX: f64 = 80.0;
+/// Every leg is cut at least this far from its node, so an Intersection always has an area.
+pub const MIN_CUT: f64 = 1.0;
+/// Junctions merged because of a short road between them may span at most this (metres).
+const MAX_MERGED_EXTENT: f64 = 60.0;
+/// Rounds of merging before the remaining short roads are shortened instead.
+const MERGE_ROUNDS: usize = 4;
+
+/// The corners of one junction.
+struct Work {
+    junction: usize,
+    legs: Vec<Leg>,
+    corners: Vec<Option<Corner>>,
+}
+
+/// Phase 1: corners and the cut each leg wants (per road: at its start, at its end).
+fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
+    let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
+    for r in roads {
+        road_of_segment[r.segment.0 as usize] = Some(r.id);
+    }
+    let mut works = Vec::new();
+    let mut want_start = vec![0.0f64; roads.len()];
+    let mut want_end = vec![0.0f64; roads.len()];
+    for (ji, j) in graph.junctions.iter().enumerate() {
+        if j.legs.len() < 2 {
+            continue;
+        }
+        let legs = legs_of(j, &road_of_segment, roads);
+        let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
+        let limit = MAX_CUT + extent.diagonal();
+        let k = legs.len();
+        let corners: Vec<Option<Corner>> = (0..k)
+            .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
+            .collect();
+        let reaches: Vec<Reach> = legs.iter().map(reach).collect();
+        for (i, leg) in legs.iter().enumerate() {
+            let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
+            let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
+            // Beyond its corners, a leg is cut where its surface stops overlapping the other legs'
+            // (slip roads drawn alongside a carriageway, forks whose boundaries never cross).
+            let overlap = (0..k)
+                .filter(|&o| o != i)
+                .map(|o| overlap_extent(&reaches[i], &reaches[o]))
+                .fold(0.0, f64::max);
+            let want = left
+                .max(right)
+                .max(overlap)
+                .clamp(MIN_CUT, limit.max(GORE_MAX));
+            let slot = if leg.at_end {
+                &mut want_end
+            } else {
+                &mut want_start
+            };
+            slot[leg.road.0 as usize] = slot[leg.road.0 as usize].max(want);
+        }
+        works.push(Work {
+            junction: ji,
+            legs,
+            corners,
+        });
+    }
+    (works, want_start, want_end)
+}
+
+/// Room a road leaves for its two cuts: its length less a minimal Link.
+fn room(r: &Road) -> f64 {
+    let len = polyline::length(&r.axis);
+    len - (0.2 * len).min(1.0)
+}
+
+/// Roads too short for the Intersections at both ends (or a dead end too short for the one it
+/// has) whose junctions may be merged into one (not on roundabout rings, which keep an
+/// Intersection per entry, nor on bridges or in tunnels).
+fn merge_groups(
+    graph: &RoadGraph,
+    roads: &[Road],
+    ws: &[f64],
+    we: &[f64],
+) -> Option<(Vec<u32>, u64)> {
+    let mut parent: Vec<u32> = (0..graph.junctions.len() as u32).collect();
+    let mut extent: Vec<roadgen_ir::BBox> = graph
+        .junctions
+        .iter()
+        .map(|j| j.nodes.iter().map(|n| graph.node(*n).pos).collect())
+        .collect();
+    // Legs leading out of each group: a merge must leave at least two, or the group would no
+    // longer be an Intersection and its roads would vanish from the network.
+    let mut legs: Vec<usize> = graph.junctions.iter().map(|j| j.legs.len()).collect();
+    fn find(p: &mut [u32], mut i: u32) -> u32 {
+        while p[i as usize] != i {
+            p[i as usize] = p[p[i as usize] as usize];
+            i = p[i as usize];
+        }
+        i
+    }
+    let mut merged = 0;
+    for r in roads {
+        let a = &r.attrs;
+        if ws[r.id.0 as usize] + we[r.id.0 as usize] <= room(r)
+            || a.roundabout
+            || a.bridge
+            || a.tunnel
+        {
+            continue;
+        }
+        let s = graph.segment(r.segment);
+        let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
+        // A dead-end stub shorter than its junction's cut is absorbed into that Intersection.
+        let (la, lb) = (graph.junction(ja).legs.len(), graph.junction(jb).legs.len());
+        if la.max(lb) < 2 {
+            continue;
+        }
+        let (x, y) = (find(&mut parent, ja.0), find(&mut parent, jb.0));
+        let both = extent[x as usize].union(extent[y as usize]);
+        let legs_after = (legs[x as usize] + legs[y as usize]).saturating_sub(2);
+        if x == y || both.diagonal() > MAX_MERGED_EXTENT || legs_after < 2 {
+            continue;
+        }
+        let (keep, gone) = (x.min(y), x.max(y));
+        parent[gone as usize] = keep;
+        extent[keep as usize] = both;
+        legs[keep as usize] = legs_after;
+        merged += 1;
+    }
+    if merged == 0 {
+        return None;
+    }
+    let group = graph
+        .nodes
+        .iter()
+        .map(|n| find(&mut parent, n.junction.0))
+        .collect::<Vec<_>>();
+    // `rebuild` wants a node id as each group's representative.
+    let mut first_node = vec![u32::MAX; graph.junctions.len()];
+    for (i, g) in group.iter().enumerate() {
+        if first_node[*g as usize] == u32::MAX {
+            first_node[*g as usize] = i as u32;
+        }
+    }
+    let mut group: Vec<u32> = group.iter().map(|g| first_node[*g as usize]).collect();
+    super::junctions::split_legless(graph, &mut group);
+    // Merges that stand: how many junctions fewer there are.
+    let after = group
+        .iter()
+        .collect::<std::collections::BTreeSet<_>>()
+        .len();
+    let merged = (graph.junctions.len() - after.min(graph.junctions.len())) as u64;
+    (merged > 0).then_some((group, merged))
+}
+
+/// Pass body.
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let (works, want_start, want_end) = {
+        let mut round = 0;
+        loop {
+            let graph = b.graph.as_ref().expect("graph");
+            let roads = &b.network.as_ref().expect("roads pass ran").roads;
+            let (works, ws, we) = plan(graph, roads);
+            let merge = if round < MERGE_ROUNDS {
+                merge_groups(graph, roads, &ws, &we)
+            } else {
+                None
+            };
+            let Some((groups, merged)) = merge else {
+                break (works, ws, we);
+            };
+            b.stats.merged_for_short_roads += merged;
+            let graph = b.graph.as_mut().expect("graph");
+            super::junctions::rebuild(graph, Some(groups));
+            b.network.as_mut().expect("network").roads = super::roads::roads_of(graph, &b.axes);
+            round += 1;
+        }
+    };
+    let graph = b.graph.as_ref().expect("graph");
+    let net = b.network.as_mut().expect("roads pass ran");
+
+    // Phase 2: reconcile the two cuts of each road.
+    for r in &mut net.roads {
+        let len = polyline::length(&r.axis);
+        let (a, z) = (want_start[r.id.0 as usize], want_end[r.id.0 as usize]);
+        let min_link = (0.2 * len).min(1.0);
+        let room = len - min_link;
+        let (a, z) = if a + z > room {
+            b.stats.short_roads += 1;
+            let k = room / (a + z);
+            (a * k, z * k)
+        } else {
+            (a, z)
+        };
+        r.cut_start = a;
+        r.cut_end = len - z;
+        r.seg_axis = polyline::slice(&r.axis, r.cut_start, r.cut_end);
+    }
+
+    // Phase 3: polygons with the final cuts.
+    let mut intersections = Vec::with_capacity(works.len());
+    for w in works {
+        let j = &graph.junctions[w.junction];
+        let id = IntersectionId(intersections.len() as u32);
+        let internal: Vec<Vec<Point2>> = graph
+            .segments
+            .iter()
+            .filter(|s| s.internal_to == Some(j.id))
+            .map(|s| outline::surface(&b.axes[s.id.0 as usize], s.attrs.width / 2.0))
+            .collect();
+        let (polygon, clamped, fallback) =
+            outline::polygon_of(&w.legs, &w.corners, &net.roads, &internal);
+        for leg in &w.legs {
+            let r = &mut net.roads[leg.road.0 as usize];
+            if leg.at_end {
+                r.end = Some(id)
+            } else {
+                r.start = Some(id)
+            }
+        }
+        let roundabout = w
+            .legs
+            .iter()
+            .any(|l| net.roads[l.road.0 as usize].attrs.roundabout);
+        intersections.push(Intersection {
+            id,
+            junction: j.id,
+            polygon,
+            links: Vec::new(),
+            clamped_corners: clamped,
+            convex_fallback: fallback,
+            traffic_signals: j.traffic_signals,
+            roundabout,
+            ilanes: Vec::new(),
+        });
+    }
+    b.stats.clamped_corners = intersections
+        .iter()
+        .map(|i| u64::from(i.clamped_corners))
+        .sum();
+    b.stats.convex_fallbacks = intersections.iter().filter(|i| i.convex_fallback).count() as u64;
+    net.intersections = intersections;
+    Ok(())
+}
+
+/// The cut of a leg and its two cut points (right, left of the outward direction), computed on the
+/// road's own axis so the Links get the very same coordinates.
+pub fn cut_points(r: &Road, at_end: bool) -> (f64, Point2, Point2) {
+    let hw = r.attrs.width / 2.0;
+    if at_end {
+        let s = r.cut_end;
+        let outward_cut = polyline::length(&r.axis) - s;
+        (
+            outward_cut,
+            offset::point_at(&r.axis, s, hw),
+            offset::point_at(&r.axis, s, -hw),
+        )
+    } else {
+        let s = r.cut_start;
+        (
+            s,
+            offset::point_at(&r.axis, s, -hw),
+            offset::point_at(&r.axis, s, hw),
+        )
+    }
+}
