@@ -38,6 +38,14 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             };
             polyline::dedup(&mut ring);
             polygon::make_ccw(&mut ring);
+            if let Some(tip) = crossed_cut_lines(r, &boundary) {
+                // A short Link on the inside of a bend sharper than its width: its two cut lines
+                // cross before they reach the boundary, so the Link ends at their crossing (the
+                // Intersections on both sides cover the rest).
+                ring = r.seg_axis.clone();
+                ring.push(tip);
+                polygon::make_ccw(&mut ring);
+            }
             links.push(Link {
                 id,
                 road: r.id,
@@ -74,6 +82,14 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     }
     net.links = links;
     Ok(())
+}
+
+/// Where the Link's two cut lines (Seg_Axis end to boundary end, at each end) cross, if they do.
+fn crossed_cut_lines(r: &Road, boundary: &[Point2]) -> Option<Point2> {
+    let (a0, a1) = (r.seg_axis[0], *r.seg_axis.last().expect("axis"));
+    let (b0, b1) = (boundary[0], *boundary.last().expect("boundary"));
+    let (t, _) = crate::geometry::intersect::segments(a0, b0, a1, b1)?;
+    Some(crate::geometry::lerp(a0, b0, t))
 }
 
 /// The outer boundary on `side` between the cuts, in the axis direction, with exact cut points.
