@@ -143,6 +143,24 @@ pub(super) fn polygon_of(
     if let Some(ring) = closed_simple(straight.clone()) {
         return (ring, clamped + k as u32, false);
     }
+    // The cut points in angular order around their mean: a star-shaped ring that still keeps every
+    // seam (legs of joined junctions can be out of order as seen from their own cut points).
+    let mean = straight.iter().fold(Point2::new(0.0, 0.0), |a, p| {
+        Point2::new(a.x + p.x, a.y + p.y)
+    });
+    let mean = Point2::new(
+        mean.x / straight.len() as f64,
+        mean.y / straight.len() as f64,
+    );
+    let mut star = straight.clone();
+    star.sort_by(|a, b| {
+        (a.y - mean.y)
+            .atan2(a.x - mean.x)
+            .total_cmp(&(b.y - mean.y).atan2(b.x - mean.x))
+    });
+    if let Some(ring) = closed_simple(star) {
+        return (ring, clamped + k as u32, false);
+    }
     // The union of the pieces the Intersection is made of: each leg's surface up to its cut, the
     // kerb corners, the middle between the legs, and roads inside a joined junction.
     if let Some(ring) = union_outline(legs, corners, &cuts, internal) {
