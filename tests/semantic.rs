@@ -186,3 +186,63 @@ fn roads_crossing_on_different_layers_form_no_intersection() {
         (0, 0)
     );
 }
+
+#[test]
+fn carriageways_drawn_closer_than_their_width_are_narrowed() {
+    // Two two-lane one-way primaries (7 m each by the typemap) drawn 6 m apart for 400 m between
+    // two cross streets: both are narrowed so their Links do not overlap, and that is counted.
+    let mut text = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, -200.0, 3.0),
+        (2, 200.0, 3.0),
+        (3, 200.0, -3.0),
+        (4, -200.0, -3.0),
+        (5, -200.0, 60.0),
+        (6, -200.0, -60.0),
+        (7, 200.0, 60.0),
+        (8, 200.0, -60.0),
+    ] {
+        text += &osm_node(id, x, y);
+    }
+    let one_way = [("highway", "primary"), ("oneway", "yes"), ("lanes", "2")];
+    text += &osm_way(1, &[1, 2], &one_way);
+    text += &osm_way(2, &[3, 4], &one_way);
+    // A cross street at each end meets both carriageways.
+    text += &osm_way(3, &[5, 1, 4, 6], &[("highway", "secondary")]);
+    text += &osm_way(4, &[7, 2, 3, 8], &[("highway", "secondary")]);
+    text += "</osm>\n";
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("dual.osm");
+    std::fs::write(&input, text).unwrap();
+    let o = build(&input, &BuildOptions::default(), &Silent).unwrap();
+    let n = o.network();
+    let widths: Vec<f64> = n
+        .roads
+        .iter()
+        .filter(|r| r.way_id <= 2)
+        .map(|r| r.attrs.width)
+        .collect();
+    // 6 m apart, less a 0.2 m gap, leaves 5.8 m for two half widths.
+    assert!(widths.iter().all(|w| (*w - 5.8).abs() < 0.05), "{widths:?}");
+    assert!(
+        o.summary().warnings["road narrowed to fit beside another (mapped closer than its width)"]
+            .count
+            >= 2
+    );
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections
+        ),
+        (0, 0),
+        "{q:?}"
+    );
+    // Lane widths follow.
+    let lane = n
+        .lanes
+        .iter()
+        .find(|l| n.roads[l.road.0 as usize].way_id == 1)
+        .unwrap();
+    assert!((lane.width - widths[0] / 2.0).abs() < 1e-9);
+}

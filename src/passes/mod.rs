@@ -10,6 +10,7 @@ pub mod lanes;
 pub mod links;
 pub mod roads;
 pub mod topology;
+pub mod widths;
 
 use crate::BuildError;
 use crate::options::BuildOptions;
@@ -69,6 +70,10 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "roads",
         run: roads::run,
+    },
+    Pass {
+        name: "widths",
+        run: widths::run,
     },
     Pass {
         name: "intersections",

@@ -173,6 +173,8 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
     })
 }
 
+/// Cross-sections stop this short of the road edges (metres).
+pub(super) const OVERLAP_INSET: f64 = 0.05;
 /// Cross-sections are tried this far apart when looking for where two legs stop overlapping.
 pub(super) const OVERLAP_STEP: f64 = 1.0;
 
@@ -212,9 +214,10 @@ pub(super) fn reach(leg: &Leg) -> Reach {
             0.0
         };
         let p = geometry::lerp(axis[piece], axis[piece + 1], t);
+        // Slightly inset, so that roads which only touch side by side do not count as overlapping.
         let n = geometry::scale(
             geometry::left(geometry::unit(geometry::sub(axis[piece + 1], axis[piece]))),
-            leg.half_width,
+            (leg.half_width - OVERLAP_INSET).max(0.0),
         );
         sections.push((s, geometry::add(p, n), geometry::sub(p, n)));
         s += OVERLAP_STEP;
