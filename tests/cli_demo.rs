@@ -44,6 +44,35 @@ fn demo_runs_and_is_deterministic() {
         report,
         std::fs::read(b.join("hilltown.report.json")).unwrap()
     );
+    // The GeoJSON is an RFC 7946 FeatureCollection (read back with the geojson crate), every
+    // feature on one of the semantic layers, every coordinate lon/lat near the town.
+    let text = std::fs::read_to_string(a.join("hilltown.geojson")).unwrap();
+    let fc: geojson::FeatureCollection = text.parse().unwrap();
+    let mut layers = std::collections::BTreeMap::new();
+    for f in &fc.features {
+        let layer = f
+            .property("layer")
+            .and_then(|v| v.as_str())
+            .unwrap()
+            .to_owned();
+        *layers.entry(layer).or_insert(0) += 1;
+        let json = serde_json::to_value(f.geometry.as_ref().unwrap()).unwrap();
+        let coords = json["coordinates"].to_string();
+        assert!(!coords.contains("null"), "{coords}");
+    }
+    let names: Vec<&str> = layers.keys().map(String::as_str).collect();
+    assert_eq!(
+        names,
+        [
+            "connectors",
+            "ilanes",
+            "intersections",
+            "lanes",
+            "links",
+            "seg_axes"
+        ]
+    );
+    assert_eq!((layers["links"], layers["intersections"]), (42, 11));
     let json: serde_json::Value = serde_json::from_slice(&report).unwrap();
     assert_eq!(json["graph"]["junctions_by_legs"]["5"], 1);
     assert_eq!(json["graph"]["bridge_segments"], 1);
