@@ -23,7 +23,7 @@ fn andorra_clip_network_quality() {
         "{q:?}"
     );
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
-    // Left, as measured: one pair of Links overlapping by 0.31 m², and six Links reaching over a
+    // Left, as measured: one pair of Links overlapping by 0.31 m², and five Links reaching over a
     // neighbouring Intersection by at most 4.7 m² (roads mapped a few metres from a junction they do
     // not meet).
     assert!(
@@ -31,7 +31,7 @@ fn andorra_clip_network_quality() {
         "{q:?}"
     );
     assert!(
-        q.links_overlapping_foreign_intersections <= 6 && q.max_foreign_overlap < 5.0,
+        q.links_overlapping_foreign_intersections <= 5 && q.max_foreign_overlap < 5.0,
         "{q:?}"
     );
     // Intersections are not oversized.

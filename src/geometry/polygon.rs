@@ -66,6 +66,12 @@ pub fn segment_touches_ring(a: Point2, b: Point2, ring: &[Point2]) -> bool {
         || contains(ring, super::lerp(a, b, 0.5))
 }
 
+/// Whether a vertex of either ring lies inside the other: a cheap test before an exact overlay
+/// (it misses only overlaps made by edges crossing with no vertex inside, like a thin X).
+pub fn rings_share_a_vertex_inside(a: &[Point2], b: &[Point2]) -> bool {
+    a.iter().any(|p| contains(b, *p)) || b.iter().any(|p| contains(a, *p))
+}
+
 /// Convex hull (Andrew's monotone chain), counter-clockwise.
 pub fn convex_hull(points: &[Point2]) -> Vec<Point2> {
     let mut pts = points.to_vec();

@@ -60,10 +60,12 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     // Link whose traffic flows in (+) comes first going clockwise (right-hand traffic).
     let mut per: Vec<Vec<(LinkId, Sign)>> = vec![Vec::new(); net.intersections.len()];
     let graph = b.graph.as_ref().expect("graph");
+    let road_of_segment: std::collections::HashMap<_, _> =
+        net.roads.iter().map(|r| (r.segment, r)).collect();
     for inter in &net.intersections {
         let j = graph.junction(inter.junction);
         for leg in j.legs.iter().rev() {
-            let Some(r) = net.roads.iter().find(|r| r.segment == leg.segment) else {
+            let Some(r) = road_of_segment.get(&leg.segment) else {
                 continue;
             };
             let at_end = leg.end == roadgen_ir::End::End;
@@ -81,7 +83,94 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         inter.links = list;
     }
     net.links = links;
+    b.stats.clipped_intersections = clip_foreign(net);
     Ok(())
+}
+
+/// An Intersection does not reach over a road it does not join: where its polygon covers the Link
+/// of a road on the same level that only passes by (drawn a few metres from the junction), that part
+/// is cut away, if what is left is one simple polygon that keeps every cut point. Returns how many
+/// Intersections were clipped.
+fn clip_foreign(net: &mut roadgen_ir::Network) -> u64 {
+    use geo::{Area, BooleanOps};
+    use rstar::primitives::{GeomWithData, Rectangle};
+    let to_geo =
+        |ring: &[Point2]| geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new());
+    let envelope = |ring: &[Point2]| {
+        let b: roadgen_ir::BBox = ring.iter().copied().collect();
+        rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
+    };
+    let tree = rstar::RTree::bulk_load(
+        net.links
+            .iter()
+            .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id))
+            .collect(),
+    );
+    let level = |r: &Road| (r.attrs.layer, r.attrs.bridge, r.attrs.tunnel);
+    let mut clipped = 0;
+    for i in 0..net.intersections.len() {
+        let inter = &net.intersections[i];
+        let members: Vec<&Road> = inter
+            .links
+            .iter()
+            .map(|(l, _)| &net.roads[net.links[l.0 as usize].road.0 as usize])
+            .collect();
+        let mut poly = to_geo(&inter.polygon);
+        let mut changed = false;
+        for hit in tree.locate_in_envelope_intersecting(envelope(&inter.polygon)) {
+            let link = &net.links[hit.data.0 as usize];
+            let r = &net.roads[link.road.0 as usize];
+            if r.start == Some(inter.id)
+                || r.end == Some(inter.id)
+                || !members.iter().any(|m| level(m) == level(r))
+            {
+                continue;
+            }
+            if !polygon::rings_share_a_vertex_inside(&inter.polygon, &link.polygon) {
+                continue;
+            }
+            let other = to_geo(&link.polygon);
+            if poly.intersection(&other).unsigned_area() <= crate::validate::OVERLAP_TOLERANCE {
+                continue;
+            }
+            let rest = poly.difference(&other);
+            let [only] = rest.0.as_slice() else { break };
+            poly = only.clone();
+            changed = true;
+        }
+        if !changed {
+            continue;
+        }
+        let cuts: Vec<Point2> = members
+            .iter()
+            .flat_map(|r| {
+                let (_, a, c) =
+                    crate::passes::intersections::cut_points(r, r.end == Some(inter.id));
+                [a, c]
+            })
+            .collect();
+        let mut ring: Vec<Point2> = poly
+            .exterior()
+            .coords()
+            .map(|c| Point2::new(c.x, c.y))
+            .collect();
+        ring.pop();
+        for p in &mut ring {
+            if let Some(q) = cuts.iter().find(|q| q.distance(*p) < 1e-3) {
+                *p = *q;
+            }
+        }
+        polyline::dedup(&mut ring);
+        polygon::make_ccw(&mut ring);
+        let keeps_seams = cuts
+            .iter()
+            .all(|q| ring.iter().any(|p| p.distance(*q) < 1e-9));
+        if keeps_seams && polygon::is_simple(&ring) {
+            net.intersections[i].polygon = ring;
+            clipped += 1;
+        }
+    }
+    clipped
 }
 
 /// Where the Link's two cut lines (Seg_Axis end to boundary end, at each end) cross, if they do.

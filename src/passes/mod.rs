@@ -31,6 +31,8 @@ pub struct Stats {
     pub short_roads: u64,
     /// Junctions merged because the road between them was too short for both Intersections.
     pub merged_for_short_roads: u64,
+    /// Intersections cut back where they reached over a road passing by that they do not join.
+    pub clipped_intersections: u64,
 }
 
 /// What the passes work on.

@@ -63,10 +63,14 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         .iter()
         .map(|r| r.attrs.width / 2.0)
         .fold(0.0, f64::max);
-    let ends = |r: &Road| {
-        let s = graph.segment(r.segment);
-        (graph.node(s.from).junction, graph.node(s.to).junction)
-    };
+    let ends: Vec<_> = roads
+        .iter()
+        .map(|r| {
+            let s = graph.segment(r.segment);
+            (graph.node(s.from).junction, graph.node(s.to).junction)
+        })
+        .collect();
+    let lengths: Vec<f64> = roads.iter().map(|r| polyline::length(&r.axis)).collect();
     // Per road, the widest it may be.
     let mut limit: Vec<f64> = roads.iter().map(|r| r.attrs.width).collect();
     for piece in &pieces {
@@ -81,7 +85,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             [p0.x.min(p1.x) - reach, p0.y.min(p1.y) - reach],
             [p0.x.max(p1.x) + reach, p0.y.max(p1.y) + reach],
         );
-        let len_r = polyline::length(&r.axis);
+        let len_r = lengths[i];
         for other in tree.locate_in_envelope_intersecting(env) {
             let (o, t0, t1) = other.data;
             if o == i || level(&roads[o]) != level(r) {
@@ -100,7 +104,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                 continue;
             }
             // Near a junction both roads reach, their closeness is the Intersection's to handle.
-            let ((ra, rz), (oa, oz), len_o) = (ends(r), ends(ro), polyline::length(&ro.axis));
+            let ((ra, rz), (oa, oz), len_o) = (ends[i], ends[o], lengths[o]);
             let near = |j| {
                 let r_near = (j == ra && s0 < NEAR_SHARED_JUNCTION)
                     || (j == rz && len_r - s1 < NEAR_SHARED_JUNCTION);
