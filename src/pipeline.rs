@@ -50,7 +50,7 @@ pub fn build(
     let mut graph = b.graph.take().expect("built");
     let network = b.network.take().expect("built");
     progress.start("measuring");
-    let quality = validate::measure(&network);
+    let quality = validate::measure(&network, &graph);
     progress.finish("measuring");
     let mut diagnostics = b.source.diagnostics;
     diagnostics.merge(std::mem::take(&mut graph.diagnostics));

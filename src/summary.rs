@@ -381,6 +381,9 @@ pub fn table(s: &Summary) -> String {
         q.links_overlapping_foreign_intersections,
         q.seam_gaps
     );
+    for (counter, places) in &q.examples {
+        let _ = writeln!(t, "  {}: {}", counter.replace('_', " "), places.join("; "));
+    }
     let c = &s.crs;
     let b = c.lonlat_bbox;
     let _ = writeln!(

@@ -349,6 +349,8 @@ pub struct Quality {
     pub intersection_area_median: f64,
     pub intersection_area_p95: f64,
     pub intersection_area_max: f64,
+    /// The first few places behind each non-zero counter, by OSM way id, to look at.
+    pub examples: std::collections::BTreeMap<String, Vec<String>>,
 }
 
 fn geo_polygon(ring: &[roadgen_ir::Point2]) -> geo::Polygon<f64> {
@@ -365,7 +367,26 @@ fn envelope(ring: &[roadgen_ir::Point2]) -> rstar::AABB<[f64; 2]> {
     rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
 }
 
-pub fn measure(net: &Network) -> Quality {
+const MAX_EXAMPLES: usize = 5;
+
+fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
+    let list = q.examples.entry(counter.to_owned()).or_default();
+    if list.len() < MAX_EXAMPLES {
+        list.push(what());
+    }
+}
+
+pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
+    // Where an Intersection is, for people: the OSM id of its (first) junction node.
+    let node_of = |i: roadgen_ir::IntersectionId| {
+        graph
+            .node(
+                graph
+                    .junction(net.intersections[i.0 as usize].junction)
+                    .nodes[0],
+            )
+            .source_id
+    };
     use crate::geometry::polygon::{area, is_simple};
     let mut q = Quality {
         invalid_link_polygons: net.links.iter().filter(|l| !is_simple(&l.polygon)).count() as u64,
@@ -389,6 +410,15 @@ pub fn measure(net: &Network) -> Quality {
                 if o > OVERLAP_TOLERANCE {
                     q.overlapping_links += 1;
                     q.max_link_overlap = q.max_link_overlap.max(o);
+                    let way = |l: usize| net.roads[net.links[l].road.0 as usize].way_id;
+                    example(&mut q, "overlapping_links", || {
+                        format!(
+                            "ways {} and {} at node {}: {o:.2} m²",
+                            way(a),
+                            way(b),
+                            node_of(inter.id)
+                        )
+                    });
                 }
             }
         }
@@ -401,6 +431,9 @@ pub fn measure(net: &Network) -> Quality {
             for p in [right, left] {
                 if !inter.polygon.iter().any(|v| v.distance(p) < 1e-6) {
                     q.seam_gaps += 1;
+                    example(&mut q, "seam_gaps", || {
+                        format!("way {} at node {}", r.way_id, node_of(inter.id))
+                    });
                 }
             }
         }
@@ -436,6 +469,13 @@ pub fn measure(net: &Network) -> Quality {
             if o > OVERLAP_TOLERANCE {
                 q.links_overlapping_foreign_intersections += 1;
                 q.max_foreign_overlap = q.max_foreign_overlap.max(o);
+                example(&mut q, "links_overlapping_foreign_intersections", || {
+                    format!(
+                        "way {} over the junction at node {}: {o:.2} m²",
+                        r.way_id,
+                        node_of(id)
+                    )
+                });
             }
         }
     }
