@@ -353,18 +353,9 @@ pub struct Quality {
     pub examples: std::collections::BTreeMap<String, Vec<String>>,
 }
 
-fn geo_polygon(ring: &[roadgen_ir::Point2]) -> geo::Polygon<f64> {
-    geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new())
-}
-
 fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
     use geo::{Area, BooleanOps};
     a.intersection(b).unsigned_area()
-}
-
-fn envelope(ring: &[roadgen_ir::Point2]) -> rstar::AABB<[f64; 2]> {
-    let b: roadgen_ir::BBox = ring.iter().copied().collect();
-    rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
 }
 
 const MAX_EXAMPLES: usize = 5;
@@ -377,6 +368,7 @@ fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
 }
 
 pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
+    use crate::geometry::overlay::{envelope, to_geo};
     // Where an Intersection is, for people: the OSM id of its (first) junction node.
     let node_of = |i: roadgen_ir::IntersectionId| {
         graph
@@ -397,8 +389,7 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             .count() as u64,
         ..Quality::default()
     };
-    let link_polys: Vec<geo::Polygon<f64>> =
-        net.links.iter().map(|l| geo_polygon(&l.polygon)).collect();
+    let link_polys: Vec<geo::Polygon<f64>> = net.links.iter().map(|l| to_geo(&l.polygon)).collect();
     for inter in &net.intersections {
         let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.0 as usize).collect();
         for (x, &a) in ids.iter().enumerate() {
@@ -450,7 +441,6 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             })
             .collect(),
     );
-    let level = |r: &roadgen_ir::Road| (r.attrs.layer, r.attrs.bridge, r.attrs.tunnel);
     for (li, link) in net.links.iter().enumerate() {
         let r = &net.roads[link.road.0 as usize];
         for hit in tree.locate_in_envelope_intersecting(envelope(&link.polygon)) {
@@ -460,12 +450,15 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             }
             let inter = &net.intersections[id.0 as usize];
             let same_level = inter.links.iter().any(|(l, _)| {
-                level(&net.roads[net.links[l.0 as usize].road.0 as usize]) == level(r)
+                net.roads[net.links[l.0 as usize].road.0 as usize]
+                    .attrs
+                    .level()
+                    == r.attrs.level()
             });
             if !same_level {
                 continue;
             }
-            let o = overlap(&link_polys[li], &geo_polygon(&inter.polygon));
+            let o = overlap(&link_polys[li], &to_geo(&inter.polygon));
             if o > OVERLAP_TOLERANCE {
                 q.links_overlapping_foreign_intersections += 1;
                 q.max_foreign_overlap = q.max_foreign_overlap.max(o);

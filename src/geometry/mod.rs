@@ -5,6 +5,7 @@
 pub mod bezier;
 pub mod intersect;
 pub mod offset;
+pub mod overlay;
 pub mod polygon;
 pub mod polyline;
 pub mod simplify;

@@ -92,21 +92,15 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
 /// is cut away, if what is left is one simple polygon that keeps every cut point. Returns how many
 /// Intersections were clipped.
 fn clip_foreign(net: &mut roadgen_ir::Network) -> u64 {
+    use crate::geometry::overlay::{envelope, outer_ring, to_geo};
     use geo::{Area, BooleanOps};
     use rstar::primitives::{GeomWithData, Rectangle};
-    let to_geo =
-        |ring: &[Point2]| geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new());
-    let envelope = |ring: &[Point2]| {
-        let b: roadgen_ir::BBox = ring.iter().copied().collect();
-        rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
-    };
     let tree = rstar::RTree::bulk_load(
         net.links
             .iter()
             .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id))
             .collect(),
     );
-    let level = |r: &Road| (r.attrs.layer, r.attrs.bridge, r.attrs.tunnel);
     let mut clipped = 0;
     for i in 0..net.intersections.len() {
         let inter = &net.intersections[i];
@@ -122,7 +116,7 @@ fn clip_foreign(net: &mut roadgen_ir::Network) -> u64 {
             let r = &net.roads[link.road.0 as usize];
             if r.start == Some(inter.id)
                 || r.end == Some(inter.id)
-                || !members.iter().any(|m| level(m) == level(r))
+                || !members.iter().any(|m| m.attrs.level() == r.attrs.level())
             {
                 continue;
             }
@@ -149,17 +143,7 @@ fn clip_foreign(net: &mut roadgen_ir::Network) -> u64 {
                 [a, c]
             })
             .collect();
-        let mut ring: Vec<Point2> = poly
-            .exterior()
-            .coords()
-            .map(|c| Point2::new(c.x, c.y))
-            .collect();
-        ring.pop();
-        for p in &mut ring {
-            if let Some(q) = cuts.iter().find(|q| q.distance(*p) < 1e-3) {
-                *p = *q;
-            }
-        }
+        let mut ring = outer_ring(&poly, &cuts);
         polyline::dedup(&mut ring);
         polygon::make_ccw(&mut ring);
         let keeps_seams = cuts

@@ -8,7 +8,7 @@ use super::Build;
 use super::intersections::MAX_CUT;
 use crate::BuildError;
 use crate::geometry::{self, intersect, polyline};
-use roadgen_ir::{Point2, Road};
+use roadgen_ir::Point2;
 use rstar::primitives::{GeomWithData, Line};
 use rstar::{AABB, RTree};
 
@@ -24,10 +24,6 @@ const PIECE: f64 = 10.0;
 const GAP: f64 = 0.2;
 
 type Piece = GeomWithData<Line<[f64; 2]>, (usize, f64, f64)>;
-
-fn level(r: &Road) -> (i8, bool, bool) {
-    (r.attrs.layer, r.attrs.bridge, r.attrs.tunnel)
-}
 
 fn segment_distance(a0: Point2, a1: Point2, b0: Point2, b1: Point2) -> f64 {
     let d = |p: Point2, q0: Point2, q1: Point2| polyline::distance_to(&[q0, q1], p);
@@ -88,7 +84,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         let len_r = lengths[i];
         for other in tree.locate_in_envelope_intersecting(env) {
             let (o, t0, t1) = other.data;
-            if o == i || level(&roads[o]) != level(r) {
+            if o == i || roads[o].attrs.level() != r.attrs.level() {
                 continue;
             }
             let ro = &roads[o];

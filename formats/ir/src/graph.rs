@@ -64,6 +64,13 @@ pub struct RoadAttrs {
     pub layer: i8,
 }
 
+impl RoadAttrs {
+    /// The level a road is on: roads on different levels pass over or under each other.
+    pub fn level(&self) -> (i8, bool, bool) {
+        (self.layer, self.bridge, self.tunnel)
+    }
+}
+
 /// A piece of road centre axis between two graph nodes, with no graph node inside.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Segment {

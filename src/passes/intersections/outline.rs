@@ -28,8 +28,7 @@ pub(super) fn union_outline(
     cuts: &[(f64, Point2, Point2)],
     internal: &[Vec<Point2>],
 ) -> Option<Vec<Point2>> {
-    let ring =
-        |pts: &[Point2]| geo::Polygon::new(pts.iter().map(|p| (p.x, p.y)).collect(), Vec::new());
+    use crate::geometry::overlay::{outer_ring, to_geo as ring};
     let mut pieces = Vec::new();
     let mut middle = Vec::new();
     for (leg, (c, r, l)) in legs.iter().zip(cuts) {
@@ -56,22 +55,8 @@ pub(super) fn union_outline(
     let [only] = union.0.as_slice() else {
         return None;
     };
-    let mut out: Vec<Point2> = only
-        .exterior()
-        .coords()
-        .map(|c| Point2::new(c.x, c.y))
-        .collect();
-    out.pop();
-    for p in &mut out {
-        for (_, r, l) in cuts {
-            for q in [r, l] {
-                if p.distance(*q) < 1e-3 {
-                    *p = *q;
-                }
-            }
-        }
-    }
-    closed_simple(out)
+    let exact: Vec<Point2> = cuts.iter().flat_map(|(_, r, l)| [*r, *l]).collect();
+    closed_simple(outer_ring(only, &exact))
 }
 
 /// The ring closed, deduplicated, counter-clockwise, if it is a simple polygon.

@@ -1,0 +1,32 @@
+//! Between our rings and `geo`/`rstar`: conversions, boxes, and putting exact points back on an
+//! overlay's result (boolean operations work on a snapped grid).
+
+use roadgen_ir::{BBox, Point2};
+
+/// A ring (first point not repeated) as a `geo` polygon.
+pub fn to_geo(ring: &[Point2]) -> geo::Polygon<f64> {
+    geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new())
+}
+
+/// The outer ring of a `geo` polygon, first point not repeated, with every vertex within 1 mm of
+/// one of `exact` moved onto it.
+pub fn outer_ring(poly: &geo::Polygon<f64>, exact: &[Point2]) -> Vec<Point2> {
+    let mut ring: Vec<Point2> = poly
+        .exterior()
+        .coords()
+        .map(|c| Point2::new(c.x, c.y))
+        .collect();
+    ring.pop();
+    for p in &mut ring {
+        if let Some(q) = exact.iter().find(|q| q.distance(*p) < 1e-3) {
+            *p = *q;
+        }
+    }
+    ring
+}
+
+/// The bounding box of a ring, for an R-tree.
+pub fn envelope(ring: &[Point2]) -> rstar::AABB<[f64; 2]> {
+    let b: BBox = ring.iter().copied().collect();
+    rstar::AABB::from_corners([b.min_x, b.min_y], [b.max_x, b.max_y])
+}
