@@ -27,21 +27,17 @@ pub(super) struct Leg {
     /// Direction from the junction centre (radians), as the junction pass ordered the legs.
     pub(super) angle: f64,
     pub(super) radius: f64,
+    /// The outer boundaries left and right of the outward axis (computed once: corners and the
+    /// outline both walk them).
+    pub(super) left: Vec<Point2>,
+    pub(super) right: Vec<Point2>,
 }
 
-impl Leg {
-    pub(super) fn left(&self) -> Vec<Point2> {
-        offset::offset(&self.axis, self.half_width)
-            .into_iter()
-            .map(|o| o.p)
-            .collect()
-    }
-    pub(super) fn right(&self) -> Vec<Point2> {
-        offset::offset(&self.axis, -self.half_width)
-            .into_iter()
-            .map(|o| o.p)
-            .collect()
-    }
+fn boundary(axis: &[Point2], distance: f64) -> Vec<Point2> {
+    offset::offset(axis, distance)
+        .into_iter()
+        .map(|o| o.p)
+        .collect()
 }
 
 /// The corner between leg `i`'s left boundary and the next leg's right boundary.
@@ -100,11 +96,14 @@ pub(super) fn legs_of(
             } else {
                 d.y.atan2(d.x)
             };
+            let half_width = r.attrs.width / 2.0;
             Leg {
                 road,
                 at_end,
+                left: boundary(&axis, half_width),
+                right: boundary(&axis, -half_width),
                 axis,
-                half_width: r.attrs.width / 2.0,
+                half_width,
                 angle,
                 radius: radius(r),
             }
@@ -122,10 +121,10 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
     if gap(a.angle, b.angle) > REFLEX {
         return None;
     }
-    let (la, rb) = (a.left(), b.right());
-    let (_, sa, sb) = intersect::first_crossing(&la, &rb)?;
-    let ta = polyline::tangent_at(&la, sa);
-    let tb = polyline::tangent_at(&rb, sb);
+    let (la, rb) = (&a.left, &b.right);
+    let (_, sa, sb) = intersect::first_crossing(la, rb)?;
+    let ta = polyline::tangent_at(la, sa);
+    let tb = polyline::tangent_at(rb, sb);
     let theta = geometry::dot(ta, tb).clamp(-1.0, 1.0).acos();
     if theta < 1e-6 {
         return None;
@@ -140,16 +139,16 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
         clamped = true;
     }
     let (pa, pb) = (
-        polyline::point_at(&la, sa + d),
-        polyline::point_at(&rb, sb + d),
+        polyline::point_at(la, sa + d),
+        polyline::point_at(rb, sb + d),
     );
     // A cubic Bezier close to the circular arc of the (possibly reduced) radius.
     let r_eff = d * (theta / 2.0).tan();
     let turn = std::f64::consts::PI - theta;
     let h = 4.0 / 3.0 * (turn / 4.0).tan() * r_eff;
     let (ta2, tb2) = (
-        polyline::tangent_at(&la, sa + d),
-        polyline::tangent_at(&rb, sb + d),
+        polyline::tangent_at(la, sa + d),
+        polyline::tangent_at(rb, sb + d),
     );
     let control = [
         pa,
@@ -168,7 +167,7 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
         s_i: s_i - BACK,
         s_j: s_j - BACK,
         arc,
-        apex: polyline::point_at(&la, sa),
+        apex: polyline::point_at(la, sa),
         clamped,
     })
 }

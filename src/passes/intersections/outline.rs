@@ -97,21 +97,21 @@ pub(super) fn polygon_of(
             }
             // Along leg i's left boundary from the cut back to the tangent point, the arc, then
             // along leg j's right boundary out to its cut.
-            let la = legs[i].left();
-            let (sa_cut, _) = polyline::project(&la, li);
-            let (sa_t, _) = polyline::project(&la, c.arc[0]);
+            let la = &legs[i].left;
+            let (sa_cut, _) = polyline::project(la, li);
+            let (sa_t, _) = polyline::project(la, c.arc[0]);
             if sa_cut - sa_t > 1e-6 {
-                let mut back = polyline::slice(&la, sa_t, sa_cut);
+                let mut back = polyline::slice(la, sa_t, sa_cut);
                 back.reverse();
                 ring.extend(back.into_iter().skip(1));
             }
             ring.extend(c.arc.iter().copied());
-            let rb = legs[j].right();
+            let rb = &legs[j].right;
             let (_, _, rj) = cuts[j];
-            let (sb_t, _) = polyline::project(&rb, *c.arc.last().expect("arc"));
-            let (sb_cut, _) = polyline::project(&rb, rj);
+            let (sb_t, _) = polyline::project(rb, *c.arc.last().expect("arc"));
+            let (sb_cut, _) = polyline::project(rb, rj);
             if sb_cut - sb_t > 1e-6 {
-                let out = polyline::slice(&rb, sb_t, sb_cut);
+                let out = polyline::slice(rb, sb_t, sb_cut);
                 ring.extend(
                     out.into_iter()
                         .skip(1)
