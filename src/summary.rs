@@ -266,6 +266,7 @@ fn network_summary(
     for v in [
         &mut quality.max_link_overlap,
         &mut quality.max_foreign_overlap,
+        &mut quality.max_intersection_overlap,
         &mut quality.intersection_area_median,
         &mut quality.intersection_area_p95,
         &mut quality.intersection_area_max,
@@ -374,11 +375,12 @@ pub fn table(s: &Summary) -> String {
     );
     let _ = writeln!(
         t,
-        "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {}, seam gaps {}",
+        "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {}, overlapping Intersection pairs {}, seam gaps {}",
         q.invalid_link_polygons,
         q.invalid_intersection_polygons,
         q.overlapping_links,
         q.links_overlapping_foreign_intersections,
+        q.overlapping_intersections,
         q.seam_gaps
     );
     for (counter, places) in &q.examples {

@@ -337,12 +337,16 @@ pub const OVERLAP_TOLERANCE: f64 = 0.1;
 pub struct Quality {
     pub invalid_link_polygons: u64,
     pub invalid_intersection_polygons: u64,
-    /// Pairs of Links of one Intersection whose polygons overlap, and the largest such area (m²).
+    /// Pairs of Links of different roads on one level whose polygons overlap, and the largest
+    /// such area (m²).
     pub overlapping_links: u64,
     pub max_link_overlap: f64,
     /// Links overlapping an Intersection that is not at either end of their road (same layer).
     pub links_overlapping_foreign_intersections: u64,
     pub max_foreign_overlap: f64,
+    /// Pairs of Intersections sharing a level whose polygons overlap, and the largest such area.
+    pub overlapping_intersections: u64,
+    pub max_intersection_overlap: f64,
     /// Link cut points that are not vertices of their Intersection's polygon.
     pub seam_gaps: u64,
     /// Intersection areas (m²): median, 95th percentile, largest.
@@ -358,7 +362,7 @@ fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
     a.intersection(b).unsigned_area()
 }
 
-const MAX_EXAMPLES: usize = 5;
+const MAX_EXAMPLES: usize = 50;
 
 fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
     let list = q.examples.entry(counter.to_owned()).or_default();
@@ -390,29 +394,49 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
         ..Quality::default()
     };
     let link_polys: Vec<geo::Polygon<f64>> = net.links.iter().map(|l| to_geo(&l.polygon)).collect();
-    for inter in &net.intersections {
-        let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.0 as usize).collect();
-        for (x, &a) in ids.iter().enumerate() {
-            for &b in &ids[x + 1..] {
-                if net.links[a].road == net.links[b].road {
-                    continue;
-                }
-                let o = overlap(&link_polys[a], &link_polys[b]);
-                if o > OVERLAP_TOLERANCE {
-                    q.overlapping_links += 1;
-                    q.max_link_overlap = q.max_link_overlap.max(o);
-                    let way = |l: usize| net.roads[net.links[l].road.0 as usize].way_id;
-                    example(&mut q, "overlapping_links", || {
-                        format!(
-                            "ways {} and {} at node {}: {o:.2} m²",
-                            way(a),
-                            way(b),
-                            node_of(inter.id)
-                        )
-                    });
-                }
+    // Links of different roads on one level, wherever they are (not only around a shared
+    // Intersection: parallel roads mapped too close overlap without meeting).
+    let link_tree = rstar::RTree::bulk_load(
+        net.links
+            .iter()
+            .map(|l| {
+                rstar::primitives::GeomWithData::new(
+                    rstar::primitives::Rectangle::from_aabb(envelope(&l.polygon)),
+                    l.id.0 as usize,
+                )
+            })
+            .collect(),
+    );
+    for (a, link) in net.links.iter().enumerate() {
+        let ra = &net.roads[link.road.0 as usize];
+        for hit in link_tree.locate_in_envelope_intersecting(envelope(&link.polygon)) {
+            let b = hit.data;
+            let rb = &net.roads[net.links[b].road.0 as usize];
+            if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
+                continue;
+            }
+            let o = overlap(&link_polys[a], &link_polys[b]);
+            if o > OVERLAP_TOLERANCE {
+                q.overlapping_links += 1;
+                q.max_link_overlap = q.max_link_overlap.max(o);
+                let shared = [ra.start, ra.end]
+                    .into_iter()
+                    .flatten()
+                    .find(|i| rb.start == Some(*i) || rb.end == Some(*i));
+                example(&mut q, "overlapping_links", || match shared {
+                    Some(i) => format!(
+                        "ways {} and {} at node {}: {o:.2} m²",
+                        ra.way_id,
+                        rb.way_id,
+                        node_of(i)
+                    ),
+                    None => format!("ways {} and {}: {o:.2} m²", ra.way_id, rb.way_id),
+                });
             }
         }
+    }
+    for inter in &net.intersections {
+        let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.0 as usize).collect();
         // Seams: every Link's two cut points at this Intersection are polygon vertices.
         for &l in &ids {
             let link = &net.links[l];
@@ -467,6 +491,42 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
                         "way {} over the junction at node {}: {o:.2} m²",
                         r.way_id,
                         node_of(id)
+                    )
+                });
+            }
+        }
+    }
+    // Intersections against each other, on a shared level.
+    let inter_polys: Vec<geo::Polygon<f64>> = net
+        .intersections
+        .iter()
+        .map(|i| to_geo(&i.polygon))
+        .collect();
+    let levels = |x: &roadgen_ir::Intersection| {
+        x.links
+            .iter()
+            .map(|(l, _)| {
+                net.roads[net.links[l.0 as usize].road.0 as usize]
+                    .attrs
+                    .level()
+            })
+            .collect::<std::collections::BTreeSet<_>>()
+    };
+    for (a, x) in net.intersections.iter().enumerate() {
+        for hit in tree.locate_in_envelope_intersecting(envelope(&x.polygon)) {
+            let b = hit.data.0 as usize;
+            if b <= a || levels(x).is_disjoint(&levels(&net.intersections[b])) {
+                continue;
+            }
+            let o = overlap(&inter_polys[a], &inter_polys[b]);
+            if o > OVERLAP_TOLERANCE {
+                q.overlapping_intersections += 1;
+                q.max_intersection_overlap = q.max_intersection_overlap.max(o);
+                example(&mut q, "overlapping_intersections", || {
+                    format!(
+                        "junctions at nodes {} and {}: {o:.2} m²",
+                        node_of(x.id),
+                        node_of(net.intersections[b].id)
                     )
                 });
             }

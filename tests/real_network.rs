@@ -1,6 +1,7 @@
-//! The semantic network of real data: the Andorra la Vella clip builds with no structural
-//! violation (the build fails on any) and its geometric checks stay at or below what they were
-//! when last measured, so a change that makes them worse fails here.
+//! The semantic network of real data: the Andorra la Vella clip and the whole Andorra extract build
+//! with no structural violation (the build fails on any), no overlapping Links, no Link over a
+//! foreign Intersection, no seam gap, and the few overlapping Intersections stay at or below what
+//! they were when last measured, so a change that makes them worse fails here.
 
 mod common;
 
@@ -23,15 +24,18 @@ fn andorra_clip_network_quality() {
         "{q:?}"
     );
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
-    // Left, as measured: one pair of Links overlapping by 0.31 m², and five Links reaching over a
-    // neighbouring Intersection by at most 4.7 m² (roads mapped a few metres from a junction they do
-    // not meet).
-    assert!(
-        q.overlapping_links <= 1 && q.max_link_overlap < 0.5,
+    assert_eq!(
+        (
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections
+        ),
+        (0, 0),
         "{q:?}"
     );
+    // Left, as measured: one pair of Intersections overlapping by 0.51 m² (roundabout exits a few
+    // metres apart whose junctions cannot be cut back without losing a cut point).
     assert!(
-        q.links_overlapping_foreign_intersections <= 5 && q.max_foreign_overlap < 5.0,
+        q.overlapping_intersections <= 1 && q.max_intersection_overlap < 1.0,
         "{q:?}"
     );
     // Intersections are not oversized.
@@ -51,5 +55,36 @@ fn andorra_clip_network_quality() {
         "{} I_Lanes for {} Intersections",
         n.ilanes,
         n.intersections
+    );
+}
+
+#[test]
+fn andorra_whole_network_quality() {
+    let Some(pbf) = common::shared_data("andorra/andorra-2021-06-22.osm.pbf") else {
+        return;
+    };
+    let o = build(&pbf, &BuildOptions::default(), &Silent).unwrap();
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (
+            q.invalid_link_polygons,
+            q.invalid_intersection_polygons,
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections,
+            q.seam_gaps
+        ),
+        (0, 0, 0, 0, 0),
+        "{q:?}"
+    );
+    assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
+    // Left, as measured: five pairs of Intersections overlapping, the largest 52 m² (the two ends
+    // of a parking-aisle loop a few metres long), the others under 7 m².
+    assert!(
+        q.overlapping_intersections <= 5 && q.max_intersection_overlap < 55.0,
+        "{q:?}"
+    );
+    assert!(
+        q.intersection_area_median < 100.0 && q.intersection_area_p95 < 450.0,
+        "{q:?}"
     );
 }

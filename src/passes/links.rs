@@ -83,78 +83,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         inter.links = list;
     }
     net.links = links;
-    b.stats.clipped_intersections = clip_foreign(net);
     Ok(())
-}
-
-/// An Intersection does not reach over a road it does not join: where its polygon covers the Link
-/// of a road on the same level that only passes by (drawn a few metres from the junction), that part
-/// is cut away, if what is left is one simple polygon that keeps every cut point. Returns how many
-/// Intersections were clipped.
-fn clip_foreign(net: &mut roadgen_ir::Network) -> u64 {
-    use crate::geometry::overlay::{envelope, outer_ring, to_geo};
-    use geo::{Area, BooleanOps};
-    use rstar::primitives::{GeomWithData, Rectangle};
-    let tree = rstar::RTree::bulk_load(
-        net.links
-            .iter()
-            .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id))
-            .collect(),
-    );
-    let mut clipped = 0;
-    for i in 0..net.intersections.len() {
-        let inter = &net.intersections[i];
-        let members: Vec<&Road> = inter
-            .links
-            .iter()
-            .map(|(l, _)| &net.roads[net.links[l.0 as usize].road.0 as usize])
-            .collect();
-        let mut poly = to_geo(&inter.polygon);
-        let mut changed = false;
-        for hit in tree.locate_in_envelope_intersecting(envelope(&inter.polygon)) {
-            let link = &net.links[hit.data.0 as usize];
-            let r = &net.roads[link.road.0 as usize];
-            if r.start == Some(inter.id)
-                || r.end == Some(inter.id)
-                || !members.iter().any(|m| m.attrs.level() == r.attrs.level())
-            {
-                continue;
-            }
-            if !polygon::rings_share_a_vertex_inside(&inter.polygon, &link.polygon) {
-                continue;
-            }
-            let other = to_geo(&link.polygon);
-            if poly.intersection(&other).unsigned_area() <= crate::validate::OVERLAP_TOLERANCE {
-                continue;
-            }
-            let rest = poly.difference(&other);
-            let [only] = rest.0.as_slice() else { break };
-            poly = only.clone();
-            changed = true;
-        }
-        if !changed {
-            continue;
-        }
-        let cuts: Vec<Point2> = members
-            .iter()
-            .flat_map(|r| {
-                let (_, a, c) =
-                    crate::passes::intersections::cut_points(r, r.end == Some(inter.id));
-                [a, c]
-            })
-            .collect();
-        let mut ring = outer_ring(&poly, &cuts);
-        polyline::dedup(&mut ring);
-        polygon::make_ccw(&mut ring);
-        let keeps_seams = cuts
-            .iter()
-            .all(|q| ring.iter().any(|p| p.distance(*q) < 1e-9));
-        if keeps_seams && polygon::is_simple(&ring) {
-            net.intersections[i].polygon = ring;
-            clipped += 1;
-        }
-    }
-    clipped
 }
 
 /// Where the Link's two cut lines (Seg_Axis end to boundary end, at each end) cross, if they do.

@@ -2,6 +2,7 @@
 //! the pipeline checks the invariants ([`crate::validate`]) after every one of them, so a bug is
 //! caught at the pass that made it, not in a writer.
 
+pub mod clearance;
 pub mod conflicts;
 pub mod ilanes;
 pub mod intersections;
@@ -84,6 +85,10 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "links",
         run: links::run,
+    },
+    Pass {
+        name: "clearance",
+        run: clearance::run,
     },
     Pass {
         name: "lanes",

@@ -31,7 +31,10 @@ pub const GORE_MAX: f64 = 80.0;
 /// Every leg is cut at least this far from its node, so an Intersection always has an area.
 pub const MIN_CUT: f64 = 1.0;
 /// Junctions merged because of a short road between them may span at most this (metres).
-const MAX_MERGED_EXTENT: f64 = 60.0;
+const MAX_MERGED_EXTENT: f64 = 80.0;
+/// A roundabout ring piece shorter than this (metres; an exit a car length after an entry) is
+/// no Link of its own: its two junctions are merged like any other too short road's.
+const SHORT_RING_PIECE: f64 = 6.0;
 /// Rounds of merging before the remaining short roads are shortened instead.
 const MERGE_ROUNDS: usize = 4;
 
@@ -100,7 +103,8 @@ fn room(r: &Road) -> f64 {
 
 /// Roads too short for the Intersections at both ends (or a dead end too short for the one it
 /// has) whose junctions may be merged into one (not on roundabout rings, which keep an
-/// Intersection per entry, nor on bridges or in tunnels).
+/// Intersection per entry unless entry and exit are a few metres apart, nor on bridges or in
+/// tunnels that lead to other levels).
 fn merge_groups(
     graph: &RoadGraph,
     roads: &[Road],
@@ -127,14 +131,24 @@ fn merge_groups(
     for r in roads {
         let a = &r.attrs;
         if ws[r.id.0 as usize] + we[r.id.0 as usize] <= room(r)
-            || a.roundabout
-            || a.bridge
-            || a.tunnel
+            || (a.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
         {
             continue;
         }
         let s = graph.segment(r.segment);
         let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
+        // A short bridge or tunnel between junctions at other levels is a structure of its own;
+        // between junctions on its own level (a roundabout on a bridge) it is just a short road.
+        let level_of_all = |j: roadgen_ir::JunctionId| {
+            graph
+                .junction(j)
+                .legs
+                .iter()
+                .all(|l| graph.segment(l.segment).attrs.level() == a.level())
+        };
+        if (a.bridge || a.tunnel) && !(level_of_all(ja) && level_of_all(jb)) {
+            continue;
+        }
         // A dead-end stub shorter than its junction's cut is absorbed into that Intersection.
         let (la, lb) = (graph.junction(ja).legs.len(), graph.junction(jb).legs.len());
         if la.max(lb) < 2 {

@@ -1,0 +1,409 @@
+//! Pass `clearance`: where two surfaces on one level overlap although they do not meet there, one
+//! is cut back to the other's edge. Causes in real data: an Intersection whose corner arcs reach
+//! over a road drawn a few metres past the junction, one-way pairs drawn two metres apart (closer
+//! than the narrowest lanes the `widths` pass narrows to), slip roads that stay on the main
+//! carriageway beyond the longest gore.
+//!
+//! Who gives way: an Intersection to a Link passing by; between two Links, the lower class (then
+//! the narrower road, then the later way). If that cut would break the shape, the other one is cut
+//! instead. A cut is only made if what is left is one simple polygon that keeps the Seg_Axis and
+//! every cut point exactly, so the seams between Links and Intersections hold; what cannot be cut
+//! is left for the quality measure to count. Every cut of a Link is a repair in the warning
+//! summary, with its area.
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::overlay::{envelope, outer_ring, to_geo};
+use crate::geometry::{polygon, polyline};
+use crate::passes::intersections::cut_points;
+use crate::validate::OVERLAP_TOLERANCE;
+use geo::{Area, BooleanOps};
+use roadgen_ir::{Network, Point2, Road, RoadGraph, Side};
+use rstar::primitives::{GeomWithData, Rectangle};
+
+/// The warning for a Link cut back.
+pub const CUT_BACK: &str = "road surface cut back where another overlaps it (mapped too close)";
+/// Passes over the overlapping pairs.
+const SWEEPS: usize = 2;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Surface {
+    Intersection(usize),
+    Link(usize),
+}
+
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    let net = b.network.as_mut().expect("network");
+    let graph = b.graph.as_mut().expect("graph");
+    // Cuts only shrink polygons, so boxes taken now stay supersets.
+    let tree = rstar::RTree::bulk_load(
+        net.intersections
+            .iter()
+            .enumerate()
+            .map(|(i, x)| (Surface::Intersection(i), &x.polygon))
+            .chain(
+                net.links
+                    .iter()
+                    .enumerate()
+                    .map(|(i, l)| (Surface::Link(i), &l.polygon)),
+            )
+            .map(|(s, ring)| GeomWithData::new(Rectangle::from_aabb(envelope(ring)), s))
+            .collect(),
+    );
+    // The overlapping pairs, each once (Intersections against later Intersections, Links against
+    // every Intersection and later Links), in input order: the R-tree's order is not the input's,
+    // and the cuts' order must be (same input, same bytes).
+    let surfaces = (0..net.intersections.len())
+        .map(Surface::Intersection)
+        .chain((0..net.links.len()).map(Surface::Link));
+    let mut pairs = Vec::new();
+    for me in surfaces {
+        let mut others: Vec<Surface> = tree
+            .locate_in_envelope_intersecting(envelope(ring(net, me)))
+            .map(|h| h.data)
+            .filter(|&o| {
+                let once = match (me, o) {
+                    (Surface::Intersection(_), Surface::Link(_)) => false,
+                    (Surface::Link(_), Surface::Intersection(_)) => true,
+                    _ => o > me,
+                };
+                once && apart(net, me, o) && overlap(net, me, o) > OVERLAP_TOLERANCE
+            })
+            .collect();
+        others.sort();
+        pairs.extend(others.into_iter().map(|o| (me, o)));
+    }
+    let mut clipped_intersections = std::collections::BTreeSet::new();
+    // A cut changes what a later pair sees, and cuts only shrink surfaces (no new pairs): a
+    // second sweep takes what the first left.
+    for _ in 0..SWEEPS {
+        for &(me, other) in &pairs {
+            let area = overlap(net, me, other);
+            if area <= OVERLAP_TOLERANCE {
+                continue;
+            }
+            let (first, second) = if gives_way(net, me, other) {
+                (me, other)
+            } else {
+                (other, me)
+            };
+            // Where each holds a point the other covers (both cut points inside the other's
+            // surface), cutting one leaves a sliver around its point; cutting the other as well
+            // removes most of it.
+            for (a, by) in [(first, second), (second, first)] {
+                let Some((taken, left)) = cut_back(net, a, by) else {
+                    continue;
+                };
+                match a {
+                    Surface::Intersection(i) => {
+                        clipped_intersections.insert(i);
+                    }
+                    Surface::Link(l) => {
+                        let what = describe(net, graph, l, by, taken);
+                        graph.diagnostics.warn(CUT_BACK, || what);
+                    }
+                }
+                if left <= OVERLAP_TOLERANCE {
+                    break;
+                }
+            }
+        }
+    }
+    b.stats.clipped_intersections = clipped_intersections.len() as u64;
+    Ok(())
+}
+
+fn overlap(net: &Network, a: Surface, b: Surface) -> f64 {
+    to_geo(ring(net, a))
+        .intersection(&to_geo(ring(net, b)))
+        .unsigned_area()
+}
+
+fn ring(net: &Network, s: Surface) -> &[Point2] {
+    match s {
+        Surface::Intersection(i) => &net.intersections[i].polygon,
+        Surface::Link(l) => &net.links[l].polygon,
+    }
+}
+
+fn road_of(net: &Network, link: usize) -> &Road {
+    &net.roads[net.links[link].road.0 as usize]
+}
+
+/// Whether two surfaces should not share any area: Links of different roads on one level, an
+/// Intersection and a Link on one of its levels whose road does not end there, two Intersections
+/// with a level in common.
+fn apart(net: &Network, a: Surface, b: Surface) -> bool {
+    let levels = |i: usize| {
+        net.intersections[i]
+            .links
+            .iter()
+            .map(|(l, _)| road_of(net, l.0 as usize).attrs.level())
+            .collect::<std::collections::BTreeSet<_>>()
+    };
+    match (a, b) {
+        (Surface::Link(a), Surface::Link(b)) => {
+            let (a, b) = (road_of(net, a), road_of(net, b));
+            a.id != b.id && a.attrs.level() == b.attrs.level()
+        }
+        (Surface::Link(l), Surface::Intersection(i))
+        | (Surface::Intersection(i), Surface::Link(l)) => {
+            let (road, id) = (road_of(net, l), net.intersections[i].id);
+            road.start != Some(id)
+                && road.end != Some(id)
+                && levels(i).contains(&road.attrs.level())
+        }
+        (Surface::Intersection(a), Surface::Intersection(b)) => !levels(a).is_disjoint(&levels(b)),
+    }
+}
+
+/// Whether `a` is the one cut back first where it overlaps `b`.
+fn gives_way(net: &Network, a: Surface, b: Surface) -> bool {
+    match (a, b) {
+        (Surface::Link(a), Surface::Link(b)) => {
+            let key = |r: &Road| {
+                (
+                    r.attrs.priority,
+                    r.attrs.width.to_bits(),
+                    std::cmp::Reverse(r.id),
+                )
+            };
+            key(road_of(net, a)) < key(road_of(net, b))
+        }
+        // An Intersection gives way to a Link passing by: its corner arcs reached too far.
+        (Surface::Link(_), Surface::Intersection(_)) => false,
+        (Surface::Intersection(_), Surface::Link(_)) => true,
+        // Of two Intersections, the larger: the overlap is the smaller part of it.
+        (Surface::Intersection(a), Surface::Intersection(b)) => {
+            polygon::area(&net.intersections[a].polygon)
+                > polygon::area(&net.intersections[b].polygon)
+        }
+    }
+}
+
+/// Cuts `a` back to the edge of `by` if the result is one simple polygon keeping every point that
+/// must stay (Seg_Axis and cut points of a Link; all cut points of an Intersection) and overlapping
+/// `by` less than before. Returns the area taken away and the overlap left.
+fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
+    let theirs = to_geo(ring(net, by));
+    let rest = to_geo(ring(net, a)).difference(&theirs);
+    // Slivers the overlay leaves along a shared edge are not pieces.
+    let pieces: Vec<&geo::Polygon<f64>> = rest
+        .0
+        .iter()
+        .filter(|p| p.unsigned_area() > OVERLAP_TOLERANCE)
+        .collect();
+    let [only] = pieces.as_slice() else {
+        return None;
+    };
+    let keep: Vec<Point2> = match a {
+        Surface::Link(l) => {
+            // The cut points where the road meets an Intersection (a dead end has no seam).
+            let (link, road) = (&net.links[l], road_of(net, l));
+            let mut keep = road.seg_axis.clone();
+            if road.start.is_some() {
+                keep.push(link.boundary[0]);
+            }
+            if road.end.is_some() {
+                keep.push(*link.boundary.last().expect("boundary"));
+            }
+            keep
+        }
+        Surface::Intersection(i) => net.intersections[i]
+            .links
+            .iter()
+            .flat_map(|(m, _)| {
+                let r = road_of(net, m.0 as usize);
+                let (_, right, left) = cut_points(r, r.end == Some(net.intersections[i].id));
+                [right, left]
+            })
+            .collect(),
+    };
+    let exact: Vec<Point2> = ring(net, a).iter().chain(&keep).copied().collect();
+    let mut cut = outer_ring(only, &exact);
+    polyline::dedup(&mut cut);
+    // Snapping onto exact points can fold a thin neck into a spike or a pinch; keep the lobe
+    // that holds the points that must stay.
+    let mut cut = untangle(cut, &keep)?;
+    polygon::make_ccw(&mut cut);
+    // A point that must stay but lies just inside `by` (a cut point a few centimetres over the
+    // other's edge) is put back: the overlap it leaves must still be below the tolerance.
+    let mut restored = false;
+    for q in &keep {
+        if !cut.iter().any(|p| p.distance(*q) < 1e-9) {
+            put_back(&mut cut, *q);
+            restored = true;
+        }
+    }
+    let left = if restored {
+        to_geo(&cut).intersection(&theirs).unsigned_area()
+    } else {
+        0.0
+    };
+    let before = to_geo(ring(net, a)).intersection(&theirs).unsigned_area();
+    if !polygon::is_simple(&cut) || left >= before - OVERLAP_TOLERANCE {
+        return None;
+    }
+    match a {
+        Surface::Link(l) => {
+            let (road, side) = (road_of(net, l), net.links[l].side);
+            net.links[l].boundary = boundary_of(&cut, road, side);
+            net.links[l].polygon = cut;
+        }
+        Surface::Intersection(i) => net.intersections[i].polygon = cut,
+    }
+    Some((before - left, left))
+}
+
+/// The ring without spikes (out to a point and straight back) and, where it passes through one
+/// point twice, only the lobe holding every point of `keep` (None if they are split between lobes).
+fn untangle(mut ring: Vec<Point2>, keep: &[Point2]) -> Option<Vec<Point2>> {
+    let same = |a: Point2, b: Point2| a.distance(b) < 1e-9;
+    loop {
+        let n = ring.len();
+        if n < 3 {
+            return None;
+        }
+        if let Some(i) = (0..n).find(|&i| same(ring[(i + n - 1) % n], ring[(i + 1) % n])) {
+            // Drop the spike's tip and one copy of its base.
+            let (tip, base) = (i, (i + 1) % n);
+            ring.remove(tip.max(base));
+            ring.remove(tip.min(base));
+            polyline::dedup(&mut ring);
+            continue;
+        }
+        let pinch =
+            (0..n).find_map(|i| (i + 1..n).find(|&j| same(ring[i], ring[j])).map(|j| (i, j)));
+        let Some((i, j)) = pinch else {
+            return Some(ring);
+        };
+        let inner = ring[i..j].to_vec();
+        let outer: Vec<Point2> = ring[j..].iter().chain(&ring[..i]).copied().collect();
+        let holds_all = |lobe: &[Point2]| keep.iter().all(|q| lobe.iter().any(|p| same(*p, *q)));
+        ring = if holds_all(&inner) {
+            inner
+        } else if holds_all(&outer) {
+            outer
+        } else {
+            return None;
+        };
+    }
+}
+
+/// Inserts `q` into the ring on the edge nearest to it.
+fn put_back(ring: &mut Vec<Point2>, q: Point2) {
+    let n = ring.len();
+    let nearest = (0..n)
+        .min_by(|&i, &j| {
+            let d = |k: usize| polyline::distance_to(&[ring[k], ring[(k + 1) % n]], q);
+            d(i).total_cmp(&d(j))
+        })
+        .expect("a ring has edges");
+    ring.insert(nearest + 1, q);
+}
+
+fn describe(net: &Network, graph: &RoadGraph, link: usize, by: Surface, area: f64) -> String {
+    let way = road_of(net, link).way_id;
+    match by {
+        Surface::Link(o) => format!(
+            "way {way}: {area:.2} m² under way {}",
+            road_of(net, o).way_id
+        ),
+        Surface::Intersection(i) => {
+            let j = graph.junction(net.intersections[i].junction);
+            let node = graph.node(j.nodes[0]).source_id;
+            format!("way {way}: {area:.2} m² under the junction at node {node}")
+        }
+    }
+}
+
+/// The outer boundary of a cut Link: its ring without the Seg_Axis, in the axis direction, from
+/// cut point to cut point.
+fn boundary_of(ring: &[Point2], road: &Road, side: Side) -> Vec<Point2> {
+    let at = |q: Point2| {
+        ring.iter()
+            .position(|p| p.distance(q) < 1e-9)
+            .expect("a cut keeps the Seg_Axis")
+    };
+    let (first, last) = (
+        at(road.seg_axis[0]),
+        at(*road.seg_axis.last().expect("axis")),
+    );
+    // Counter-clockwise, the left Link runs up the Seg_Axis and back along its boundary; the right
+    // Link runs along its boundary and back down the Seg_Axis.
+    let (from, to) = match side {
+        Side::Left => (last, first),
+        Side::Right => (first, last),
+    };
+    let n = ring.len();
+    let mut out = Vec::new();
+    let mut k = (from + 1) % n;
+    while k != to {
+        out.push(ring[k]);
+        k = (k + 1) % n;
+    }
+    if side == Side::Left {
+        out.reverse();
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point2 {
+        Point2::new(x, y)
+    }
+
+    #[test]
+    fn spikes_are_dropped() {
+        // A square with a spike out to (3, 1) and back from its right edge.
+        let ring = vec![
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(2.0, 1.0),
+            p(3.0, 1.0),
+            p(2.0, 1.0),
+            p(2.0, 2.0),
+            p(0.0, 2.0),
+        ];
+        let clean = untangle(ring, &[]).unwrap();
+        assert_eq!(
+            clean,
+            vec![
+                p(0.0, 0.0),
+                p(2.0, 0.0),
+                p(2.0, 1.0),
+                p(2.0, 2.0),
+                p(0.0, 2.0)
+            ]
+        );
+    }
+
+    #[test]
+    fn a_pinch_keeps_the_lobe_with_the_points_that_must_stay() {
+        // Two triangles touching at (1, 1): the lower one holds (0, 0), the upper one (0, 2).
+        let ring = vec![
+            p(0.0, 0.0),
+            p(2.0, 0.0),
+            p(1.0, 1.0),
+            p(2.0, 2.0),
+            p(0.0, 2.0),
+            p(1.0, 1.0),
+        ];
+        let lower = untangle(ring.clone(), &[p(0.0, 0.0)]).unwrap();
+        assert!(lower.contains(&p(2.0, 0.0)) && !lower.contains(&p(2.0, 2.0)));
+        let upper = untangle(ring.clone(), &[p(0.0, 2.0)]).unwrap();
+        assert!(upper.contains(&p(2.0, 2.0)) && !upper.contains(&p(2.0, 0.0)));
+        assert_eq!(untangle(ring, &[p(0.0, 0.0), p(0.0, 2.0)]), None);
+    }
+
+    #[test]
+    fn a_point_is_put_back_on_its_nearest_edge() {
+        let mut ring = vec![p(0.0, 0.0), p(4.0, 0.0), p(4.0, 4.0), p(0.0, 4.0)];
+        put_back(&mut ring, p(4.1, 2.0));
+        assert_eq!(ring[2], p(4.1, 2.0));
+        assert!(polygon::is_simple(&ring));
+    }
+}
