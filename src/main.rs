@@ -328,7 +328,12 @@ fn run(cli: Cli) -> Result<()> {
             }
             println!("Outputs (--formats):");
             for f in output::OUTPUTS {
-                println!("  {:<10} NAME.{}: {}", f.name, f.extension, f.description);
+                let files: Vec<String> = f
+                    .files
+                    .iter()
+                    .map(|x| format!("NAME.{}", x.extension))
+                    .collect();
+                println!("  {:<10} {}: {}", f.name, files.join(", "), f.description);
             }
         }
     }

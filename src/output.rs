@@ -24,34 +24,96 @@ impl Default for OutputOptions {
     }
 }
 
-pub struct OutputFormat {
-    pub name: &'static str,
+/// One file an output format writes.
+pub struct OutputFile {
     /// Appended to the output name: `NAME.report.json`.
     pub extension: &'static str,
-    pub description: &'static str,
     pub write: fn(&Outcome, &OutputOptions, &mut dyn Write) -> io::Result<()>,
+}
+
+pub struct OutputFormat {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// Most formats are one file; SUMO's plain XML is four.
+    pub files: &'static [OutputFile],
 }
 
 pub const OUTPUTS: &[OutputFormat] = &[
     OutputFormat {
         name: "report",
-        extension: "report.json",
         description: "what was read and built: counts, lengths, junctions, quality checks, warnings (JSON)",
-        write: write_report,
+        files: &[OutputFile {
+            extension: "report.json",
+            write: write_report,
+        }],
     },
     OutputFormat {
         name: "geojson",
-        extension: "geojson",
         description: "Links, Intersections, Seg_Axes, lanes, I_Lanes, Connectors as GeoJSON layers (WGS84)",
-        write: write_geojson,
+        files: &[OutputFile {
+            extension: "geojson",
+            write: write_geojson,
+        }],
     },
     OutputFormat {
         name: "preview",
-        extension: "preview.png",
         description: "a picture of the network: Intersections, Links, lanes, I_Lanes (PNG)",
-        write: write_preview,
+        files: &[OutputFile {
+            extension: "preview.png",
+            write: write_preview,
+        }],
+    },
+    OutputFormat {
+        name: "sumo",
+        description: "SUMO network with our junction shapes, lanes and internal lanes (sumo -n)",
+        files: &[OutputFile {
+            extension: "net.xml",
+            write: write_sumo,
+        }],
+    },
+    OutputFormat {
+        name: "sumo-plain",
+        description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
+        files: &[
+            OutputFile {
+                extension: "nod.xml",
+                write: |o, _, out| {
+                    roadgen_sumo::write_plain(o.network(), roadgen_sumo::PlainFile::Nodes, out)
+                },
+            },
+            OutputFile {
+                extension: "edg.xml",
+                write: |o, _, out| {
+                    roadgen_sumo::write_plain(o.network(), roadgen_sumo::PlainFile::Edges, out)
+                },
+            },
+            OutputFile {
+                extension: "con.xml",
+                write: |o, _, out| {
+                    roadgen_sumo::write_plain(
+                        o.network(),
+                        roadgen_sumo::PlainFile::Connections,
+                        out,
+                    )
+                },
+            },
+            OutputFile {
+                extension: "tll.xml",
+                write: |o, _, out| {
+                    roadgen_sumo::write_plain(
+                        o.network(),
+                        roadgen_sumo::PlainFile::TrafficLights,
+                        out,
+                    )
+                },
+            },
+        ],
     },
 ];
+
+fn write_sumo(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
+    roadgen_sumo::write_net(outcome.network(), out)
+}
 
 fn write_report(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *out, outcome.summary())?;
@@ -137,15 +199,15 @@ pub fn write_outputs(
     };
     std::fs::create_dir_all(dir).map_err(|e| fail(dir, "cannot create the output directory", e))?;
     let mut staged = Vec::with_capacity(formats.len());
-    for f in formats {
-        let target = dir.join(format!("{name}.{}", f.extension));
+    for file in formats.iter().flat_map(|f| f.files) {
+        let target = dir.join(format!("{name}.{}", file.extension));
         let tmp = tempfile::Builder::new()
-            .prefix(&format!(".{name}.{}.", f.extension))
+            .prefix(&format!(".{name}.{}.", file.extension))
             .suffix(".tmp")
             .tempfile_in(dir)
             .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
         let mut w = BufWriter::new(tmp);
-        (f.write)(outcome, options, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
+        (file.write)(outcome, options, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
         let tmp = w
             .into_inner()
             .map_err(|e| fail(&target, "cannot write", e.into_error()))?;

@@ -49,6 +49,8 @@ pub fn roads_of(graph: &RoadGraph, axes: &[Vec<Point2>]) -> Vec<Road> {
             id,
             segment: s.id,
             way_id: s.way_id,
+            start_node: graph.node(s.from).source_id,
+            end_node: graph.node(s.to).source_id,
             attrs: s.attrs.clone(),
             cut_start: 0.0,
             cut_end: polyline::length(&axis),

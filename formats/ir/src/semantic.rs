@@ -47,6 +47,10 @@ pub struct Road {
     pub cut_end: f64,
     /// The part of `axis` between the cuts: the paper's Seg_Axis.
     pub seg_axis: Vec<Point2>,
+    /// The input's ids of the graph nodes at the axis' two ends (OSM node ids), for writers that
+    /// name junctions after them.
+    pub start_node: i64,
+    pub end_node: i64,
     /// Intersection at each end; `None` at a dead end.
     pub start: Option<IntersectionId>,
     pub end: Option<IntersectionId>,
@@ -74,6 +78,8 @@ pub struct Link {
 pub struct Intersection {
     pub id: IntersectionId,
     pub junction: JunctionId,
+    /// The input's ids of the graph nodes joined into it (OSM node ids), sorted.
+    pub nodes: Vec<i64>,
     /// Closed ring (first point not repeated), counter-clockwise, kerb corners sampled round.
     pub polygon: Vec<Point2>,
     /// The Links that touch it with their signs, clockwise.

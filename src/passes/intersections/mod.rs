@@ -264,6 +264,11 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         intersections.push(Intersection {
             id,
             junction: j.id,
+            nodes: {
+                let mut ids: Vec<i64> = j.nodes.iter().map(|n| graph.node(*n).source_id).collect();
+                ids.sort_unstable();
+                ids
+            },
             polygon,
             links: Vec::new(),
             clamped_corners: clamped,

@@ -1,0 +1,325 @@
+//! SUMO's view of a roadgen network: one edge per driving direction of each road, one junction per
+//! Intersection and per dead end, and at each junction its links (one per I_Lane) in SUMO's index
+//! order, with the right-of-way matrices SUMO's `request` rows are made of.
+
+use roadgen_ir::{ConflictKind, ILaneId, IntersectionId, LaneId, Network, Point2, RoadId, Turn};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JunctionKind {
+    Priority,
+    TrafficLight,
+    DeadEnd,
+}
+
+impl JunctionKind {
+    pub fn sumo_name(self) -> &'static str {
+        match self {
+            JunctionKind::Priority => "priority",
+            JunctionKind::TrafficLight => "traffic_light",
+            JunctionKind::DeadEnd => "dead_end",
+        }
+    }
+}
+
+pub struct Junction {
+    pub id: String,
+    pub kind: JunctionKind,
+    pub pos: Point2,
+    /// Outline, first point not repeated.
+    pub shape: Vec<Point2>,
+    /// Lanes of normal edges ending here, in SUMO's order (edges clockwise, lanes right to left).
+    pub inc_lanes: Vec<LaneId>,
+    /// One per I_Lane, in link index order.
+    pub links: Vec<ILaneId>,
+    /// `foes[i][j]`: links i and j cross or merge. `response[i][j]`: link i gives way to j.
+    pub foes: Vec<Vec<bool>>,
+    pub response: Vec<Vec<bool>>,
+    pub intersection: Option<IntersectionId>,
+}
+
+pub struct Edge {
+    pub id: String,
+    pub road: RoadId,
+    /// Along the road's axis (start to end).
+    pub forward: bool,
+    pub from: usize,
+    pub to: usize,
+    /// Index 0 (rightmost) first.
+    pub lanes: Vec<LaneId>,
+}
+
+pub struct SumoNet<'a> {
+    pub net: &'a Network,
+    pub junctions: Vec<Junction>,
+    pub edges: Vec<Edge>,
+    /// Per L_Lane: its edge and its index there.
+    pub lane_place: Vec<(usize, u8)>,
+    /// Per I_Lane: its junction and its link index there.
+    pub link_place: Vec<(usize, usize)>,
+}
+
+impl SumoNet<'_> {
+    /// SUMO's id of an L_Lane: `EDGE_INDEX`.
+    pub fn lane_id(&self, lane: LaneId) -> String {
+        let (e, i) = self.lane_place[lane.0 as usize];
+        format!("{}_{i}", self.edges[e].id)
+    }
+
+    /// The internal edge of an I_Lane: `:JUNCTION_LINK`.
+    pub fn internal_edge_id(&self, ilane: ILaneId) -> String {
+        let (j, k) = self.link_place[ilane.0 as usize];
+        format!(":{}_{k}", self.junctions[j].id)
+    }
+
+    pub fn edge_of(&self, lane: LaneId) -> &Edge {
+        &self.edges[self.lane_place[lane.0 as usize].0]
+    }
+}
+
+/// SUMO's one-letter direction of a link.
+pub fn dir(turn: Turn) -> &'static str {
+    match turn {
+        Turn::Straight => "s",
+        Turn::Right => "r",
+        Turn::Left => "l",
+        Turn::UTurn => "t",
+    }
+}
+
+fn node_name(nodes: &[i64]) -> String {
+    match nodes {
+        [one] => one.to_string(),
+        many => {
+            let ids: Vec<String> = many.iter().map(i64::to_string).collect();
+            format!("cluster_{}", ids.join("_"))
+        }
+    }
+}
+
+/// Area centroid of a ring (its first point if degenerate).
+fn centroid(ring: &[Point2]) -> Point2 {
+    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    let o = ring[0];
+    for i in 0..ring.len() {
+        let (p, q) = (sub(ring[i], o), sub(ring[(i + 1) % ring.len()], o));
+        let cross = p.x * q.y - q.x * p.y;
+        a += cross;
+        cx += (p.x + q.x) * cross;
+        cy += (p.y + q.y) * cross;
+    }
+    if a.abs() < 1e-12 {
+        return o;
+    }
+    Point2::new(o.x + cx / (3.0 * a), o.y + cy / (3.0 * a))
+}
+
+/// A dead end's outline: the road's end line and a strip half a metre beyond it.
+fn dead_end_shape(axis_end: Point2, outward: Point2, half_width: f64) -> Vec<Point2> {
+    let n = Point2::new(-outward.y, outward.x);
+    let beyond = along(axis_end, outward, 0.5);
+    vec![
+        along(axis_end, n, half_width),
+        along(axis_end, n, -half_width),
+        along(beyond, n, -half_width),
+        along(beyond, n, half_width),
+    ]
+}
+
+fn sub(a: Point2, b: Point2) -> Point2 {
+    Point2::new(a.x - b.x, a.y - b.y)
+}
+
+/// `p + d·t`.
+fn along(p: Point2, d: Point2, t: f64) -> Point2 {
+    Point2::new(p.x + d.x * t, p.y + d.y * t)
+}
+
+fn unit(v: Point2) -> Point2 {
+    let l = (v.x * v.x + v.y * v.y).sqrt();
+    if l > 0.0 {
+        Point2::new(v.x / l, v.y / l)
+    } else {
+        Point2::new(1.0, 0.0)
+    }
+}
+
+fn turn_rank(t: Turn) -> u8 {
+    match t {
+        Turn::Right => 0,
+        Turn::Straight => 1,
+        Turn::Left => 2,
+        Turn::UTurn => 3,
+    }
+}
+
+pub fn build(net: &Network) -> SumoNet<'_> {
+    let mut junctions: Vec<Junction> = net
+        .intersections
+        .iter()
+        .map(|x| Junction {
+            id: node_name(&x.nodes),
+            kind: if x.traffic_signals {
+                JunctionKind::TrafficLight
+            } else {
+                JunctionKind::Priority
+            },
+            pos: centroid(&x.polygon),
+            shape: x.polygon.clone(),
+            inc_lanes: Vec::new(),
+            links: Vec::new(),
+            foes: Vec::new(),
+            response: Vec::new(),
+            intersection: Some(x.id),
+        })
+        .collect();
+    // Dead ends, after the Intersections, in road order.
+    let mut start_junction = vec![0usize; net.roads.len()];
+    let mut end_junction = vec![0usize; net.roads.len()];
+    for r in &net.roads {
+        let half = r.attrs.width / 2.0;
+        let (a, z) = (r.seg_axis[0], *r.seg_axis.last().expect("axis"));
+        start_junction[r.id.0 as usize] = match r.start {
+            Some(i) => i.0 as usize,
+            None => {
+                junctions.push(dead_end(r.start_node, a, unit(sub(a, r.seg_axis[1])), half));
+                junctions.len() - 1
+            }
+        };
+        end_junction[r.id.0 as usize] = match r.end {
+            Some(i) => i.0 as usize,
+            None => {
+                let before = r.seg_axis[r.seg_axis.len() - 2];
+                junctions.push(dead_end(r.end_node, z, unit(sub(z, before)), half));
+                junctions.len() - 1
+            }
+        };
+    }
+    // Edges: per road, forward then backward; ids after the way, numbered along it.
+    let mut edges = Vec::new();
+    let mut lane_place = vec![(usize::MAX, 0u8); net.lanes.len()];
+    let mut lanes_of: Vec<[Vec<LaneId>; 2]> = vec![[Vec::new(), Vec::new()]; net.roads.len()];
+    for l in &net.lanes {
+        lanes_of[l.road.0 as usize][usize::from(!l.forward)].push(l.id);
+    }
+    let mut piece_of_way = std::collections::HashMap::<i64, u32>::new();
+    for r in &net.roads {
+        let piece = piece_of_way.entry(r.way_id).or_insert(0);
+        let name = format!("{}#{}", r.way_id, *piece);
+        *piece += 1;
+        for forward in [true, false] {
+            let mut lanes = lanes_of[r.id.0 as usize][usize::from(!forward)].clone();
+            if lanes.is_empty() {
+                continue;
+            }
+            lanes.sort_by_key(|l| net.lanes[l.0 as usize].index_from_right);
+            let (s, e) = (
+                start_junction[r.id.0 as usize],
+                end_junction[r.id.0 as usize],
+            );
+            let (from, to) = if forward { (s, e) } else { (e, s) };
+            for (i, l) in lanes.iter().enumerate() {
+                lane_place[l.0 as usize] = (edges.len(), i as u8);
+            }
+            edges.push(Edge {
+                id: if forward {
+                    name.clone()
+                } else {
+                    format!("-{name}")
+                },
+                road: r.id,
+                forward,
+                from,
+                to,
+                lanes,
+            });
+        }
+    }
+    // Incoming lanes per junction: edges in the Intersection's clockwise Link order, lanes right
+    // to left; at dead ends, in edge order.
+    let mut ilanes_from: Vec<Vec<ILaneId>> = vec![Vec::new(); net.lanes.len()];
+    for il in &net.ilanes {
+        ilanes_from[il.from.0 as usize].push(il.id);
+    }
+    for e in &edges {
+        let j = &mut junctions[e.to];
+        j.inc_lanes.extend(e.lanes.iter().copied());
+    }
+    for j in &mut junctions {
+        if let Some(i) = j.intersection {
+            let order: Vec<_> = net.intersections[i.0 as usize]
+                .links
+                .iter()
+                .map(|(l, _)| *l)
+                .collect();
+            j.inc_lanes.sort_by_key(|l| {
+                let lane = &net.lanes[l.0 as usize];
+                let at = order
+                    .iter()
+                    .position(|x| *x == lane.link)
+                    .unwrap_or(usize::MAX);
+                (at, lane.index_from_right)
+            });
+        }
+    }
+    // Links: per incoming lane, right turns first.
+    let mut link_place = vec![(usize::MAX, 0usize); net.ilanes.len()];
+    for (ji, j) in junctions.iter_mut().enumerate() {
+        for l in &j.inc_lanes {
+            let mut out = ilanes_from[l.0 as usize].clone();
+            out.sort_by_key(|il| {
+                let il = &net.ilanes[il.0 as usize];
+                (
+                    turn_rank(il.turn),
+                    net.lanes[il.to.0 as usize].index_from_right,
+                )
+            });
+            for il in out {
+                link_place[il.0 as usize] = (ji, j.links.len());
+                j.links.push(il);
+            }
+        }
+        // A signalised junction without links has nothing to signal.
+        if j.kind == JunctionKind::TrafficLight && j.links.is_empty() {
+            j.kind = JunctionKind::Priority;
+        }
+        let n = j.links.len();
+        j.foes = vec![vec![false; n]; n];
+        j.response = vec![vec![false; n]; n];
+    }
+    for c in &net.conflicts {
+        if c.kind == ConflictKind::Diverging {
+            continue;
+        }
+        let ((ja, a), (jb, b)) = (link_place[c.a.0 as usize], link_place[c.b.0 as usize]);
+        debug_assert_eq!(ja, jb, "conflicts are within one Intersection");
+        let j = &mut junctions[ja];
+        j.foes[a][b] = true;
+        j.foes[b][a] = true;
+        if c.yields == Some(c.a) {
+            j.response[a][b] = true;
+        } else if c.yields == Some(c.b) {
+            j.response[b][a] = true;
+        }
+    }
+    SumoNet {
+        net,
+        junctions,
+        edges,
+        lane_place,
+        link_place,
+    }
+}
+
+fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64) -> Junction {
+    Junction {
+        id: node.to_string(),
+        kind: JunctionKind::DeadEnd,
+        pos: at,
+        shape: dead_end_shape(at, outward, half_width),
+        inc_lanes: Vec::new(),
+        links: Vec::new(),
+        foes: Vec::new(),
+        response: Vec::new(),
+        intersection: None,
+    }
+}

@@ -1,0 +1,333 @@
+//! `.net.xml`: the network as SUMO loads it, in the order netconvert writes it (location, types,
+//! internal edges, edges, traffic light programs, junctions, connections).
+
+use crate::model::{self, JunctionKind, SumoNet, dir};
+use crate::permissions::disallow;
+use crate::tls;
+use crate::xml::{XSI, empty, f2, point, schema, shape, start};
+use quick_xml::Writer;
+use quick_xml::events::{BytesEnd, BytesStart, Event};
+use roadgen_ir::{ILane, Network, Point2, polyline_length};
+use std::collections::BTreeMap;
+use std::io::{self, Write};
+
+/// The net file version SUMO 1.20 and later write and read.
+const NET_VERSION: &str = "1.20";
+/// Lateral acceleration (m/s²) a turn's speed is limited by, as netconvert's `limitTurnSpeed`.
+const TURN_ACCELERATION: f64 = 5.5;
+
+pub fn write_net(net: &Network, out: &mut dyn Write) -> io::Result<()> {
+    let m = model::build(net);
+    let mut w = start(out)?;
+    let mut root = BytesStart::new("net");
+    root.push_attribute(("version", NET_VERSION));
+    root.push_attribute(("junctionCornerDetail", "5"));
+    root.push_attribute(("limitTurnSpeed", "5.50"));
+    root.push_attribute(XSI);
+    let xsd = schema("net_file.xsd");
+    root.push_attribute(("xsi:noNamespaceSchemaLocation", xsd.as_str()));
+    w.write_event(Event::Start(root))?;
+    location(&mut w, net)?;
+    types(&mut w, net)?;
+    internal_edges(&mut w, &m)?;
+    edges(&mut w, &m)?;
+    traffic_lights(&mut w, &m)?;
+    junctions(&mut w, &m)?;
+    connections(&mut w, &m)?;
+    w.write_event(Event::End(BytesEnd::new("net")))?;
+    w.into_inner().write_all(b"\n")
+}
+
+/// SUMO's coordinates are projected coordinates plus `netOffset`; ours are projected minus the
+/// origin, so the offset is minus the origin and our coordinates go in as they are.
+pub(crate) fn location<W: Write>(w: &mut Writer<W>, net: &Network) -> io::Result<()> {
+    let g = &net.georef;
+    let (l, ll) = (g.local_bbox, g.lonlat_bbox);
+    let offset = point(Point2::new(-g.origin.x, -g.origin.y));
+    let conv = format!(
+        "{},{},{},{}",
+        f2(l.min_x),
+        f2(l.min_y),
+        f2(l.max_x),
+        f2(l.max_y)
+    );
+    let orig = format!(
+        "{:.6},{:.6},{:.6},{:.6}",
+        ll.min_x, ll.min_y, ll.max_x, ll.max_y
+    );
+    empty(
+        w,
+        "location",
+        &[
+            ("netOffset", &offset),
+            ("convBoundary", &conv),
+            ("origBoundary", &orig),
+            ("projParameter", &g.proj),
+        ],
+    )
+}
+
+fn type_id(class: &str) -> String {
+    format!("highway.{class}")
+}
+
+fn types<W: Write>(w: &mut Writer<W>, net: &Network) -> io::Result<()> {
+    let mut classes = BTreeMap::new();
+    for r in &net.roads {
+        classes
+            .entry(r.attrs.class.as_str())
+            .or_insert(r.attrs.priority);
+    }
+    for (class, priority) in classes {
+        empty(
+            w,
+            "type",
+            &[
+                ("id", &type_id(class)),
+                ("priority", &priority.to_string()),
+                ("disallow", &disallow(class)),
+            ],
+        )?;
+    }
+    Ok(())
+}
+
+fn mps(kmh: f64) -> f64 {
+    kmh / 3.6
+}
+
+/// The speed a vehicle can take a curve at: v = √(a·R) at its tightest point, capped by the speed
+/// limits of the lanes it joins.
+fn turn_speed(il: &ILane, limit: f64) -> f64 {
+    let mut r_min = f64::INFINITY;
+    for t in il.centre.windows(3) {
+        let (a, b, c) = (t[0], t[1], t[2]);
+        let cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+        if cross.abs() < 1e-12 {
+            continue;
+        }
+        // Circumradius of the three samples.
+        let r = a.distance(b) * b.distance(c) * c.distance(a) / (2.0 * cross.abs());
+        r_min = r_min.min(r);
+    }
+    limit.min((TURN_ACCELERATION * r_min).sqrt()).max(1.0)
+}
+
+fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for j in &m.junctions {
+        for &il in &j.links {
+            let lane = &m.net.ilanes[il.0 as usize];
+            let (from, to) = (
+                &m.net.lanes[lane.from.0 as usize],
+                &m.net.lanes[lane.to.0 as usize],
+            );
+            let class = &m.net.roads[from.road.0 as usize].attrs.class;
+            let limit =
+                mps(m.net.roads[from.road.0 as usize].attrs.speed_kmh)
+                    .min(mps(m.net.roads[to.road.0 as usize].attrs.speed_kmh));
+            let id = m.internal_edge_id(il);
+            w.create_element("edge")
+                .with_attributes([("id", id.as_str()), ("function", "internal")])
+                .write_inner_content(|w| {
+                    empty(
+                        w,
+                        "lane",
+                        &[
+                            ("id", &format!("{id}_0")),
+                            ("index", "0"),
+                            ("disallow", &disallow(class)),
+                            ("speed", &f2(turn_speed(lane, limit))),
+                            ("length", &f2(lane.length.max(0.1))),
+                            ("width", &f2(from.width)),
+                            ("shape", &shape(&lane.centre)),
+                        ],
+                    )
+                })?;
+        }
+    }
+    Ok(())
+}
+
+fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for e in &m.edges {
+        let r = &m.net.roads[e.road.0 as usize];
+        let (from, to) = (&m.junctions[e.from].id, &m.junctions[e.to].id);
+        let priority = r.attrs.priority.to_string();
+        let kind = type_id(&r.attrs.class);
+        let mut attrs = vec![
+            ("id", e.id.as_str()),
+            ("from", from.as_str()),
+            ("to", to.as_str()),
+            ("priority", priority.as_str()),
+            ("type", kind.as_str()),
+        ];
+        if let Some(name) = &r.attrs.name {
+            attrs.push(("name", name.as_str()));
+        }
+        let speed = f2(mps(r.attrs.speed_kmh));
+        let no = disallow(&r.attrs.class);
+        w.create_element("edge")
+            .with_attributes(attrs)
+            .write_inner_content(|w| {
+                for (i, l) in e.lanes.iter().enumerate() {
+                    let lane = &m.net.lanes[l.0 as usize];
+                    empty(
+                        w,
+                        "lane",
+                        &[
+                            ("id", &format!("{}_{i}", e.id)),
+                            ("index", &i.to_string()),
+                            ("disallow", &no),
+                            ("speed", &speed),
+                            ("length", &f2(polyline_length(&lane.centre).max(0.1))),
+                            ("width", &f2(lane.width)),
+                            ("shape", &shape(&lane.centre)),
+                        ],
+                    )?;
+                }
+                Ok(())
+            })?;
+    }
+    Ok(())
+}
+
+pub(crate) fn traffic_lights<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for j in m
+        .junctions
+        .iter()
+        .filter(|j| j.kind == JunctionKind::TrafficLight)
+    {
+        w.create_element("tlLogic")
+            .with_attributes([
+                ("id", j.id.as_str()),
+                ("type", "static"),
+                ("programID", "0"),
+                ("offset", "0"),
+            ])
+            .write_inner_content(|w| {
+                for (duration, state) in tls::phases(m, j) {
+                    empty(
+                        w,
+                        "phase",
+                        &[("duration", &duration.to_string()), ("state", &state)],
+                    )?;
+                }
+                Ok(())
+            })?;
+    }
+    Ok(())
+}
+
+/// A request row as SUMO writes it: one character per link, link 0 rightmost.
+fn bits(row: &[bool]) -> String {
+    row.iter()
+        .rev()
+        .map(|b| if *b { '1' } else { '0' })
+        .collect()
+}
+
+fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for j in &m.junctions {
+        let inc: Vec<String> = j.inc_lanes.iter().map(|l| m.lane_id(*l)).collect();
+        let int: Vec<String> = j
+            .links
+            .iter()
+            .map(|il| format!("{}_0", m.internal_edge_id(*il)))
+            .collect();
+        let (x, y) = (f2(j.pos.x), f2(j.pos.y));
+        let (inc, int, outline) = (inc.join(" "), int.join(" "), shape(&j.shape));
+        let e = w.create_element("junction").with_attributes([
+            ("id", j.id.as_str()),
+            ("type", j.kind.sumo_name()),
+            ("x", x.as_str()),
+            ("y", y.as_str()),
+            ("incLanes", inc.as_str()),
+            ("intLanes", int.as_str()),
+            ("shape", outline.as_str()),
+        ]);
+        if j.links.is_empty() {
+            e.write_empty()?;
+            continue;
+        }
+        e.write_inner_content(|w| {
+            for k in 0..j.links.len() {
+                empty(
+                    w,
+                    "request",
+                    &[
+                        ("index", &k.to_string()),
+                        ("response", &bits(&j.response[k])),
+                        ("foes", &bits(&j.foes[k])),
+                        ("cont", "0"),
+                    ],
+                )?;
+            }
+            Ok(())
+        })?;
+    }
+    Ok(())
+}
+
+fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    // From each normal lane through its internal lane, in edge and lane order.
+    let mut by_lane: Vec<Vec<roadgen_ir::ILaneId>> = vec![Vec::new(); m.net.lanes.len()];
+    for j in &m.junctions {
+        for &il in &j.links {
+            by_lane[m.net.ilanes[il.0 as usize].from.0 as usize].push(il);
+        }
+    }
+    for e in &m.edges {
+        for l in &e.lanes {
+            for &il in &by_lane[l.0 as usize] {
+                let lane = &m.net.ilanes[il.0 as usize];
+                let (ji, k) = m.link_place[il.0 as usize];
+                let j = &m.junctions[ji];
+                let to = m.edge_of(lane.to);
+                let from_lane = m.lane_place[lane.from.0 as usize].1.to_string();
+                let to_lane = m.lane_place[lane.to.0 as usize].1.to_string();
+                let via = format!("{}_0", m.internal_edge_id(il));
+                let link = k.to_string();
+                let mut attrs = vec![
+                    ("from", e.id.as_str()),
+                    ("to", to.id.as_str()),
+                    ("fromLane", from_lane.as_str()),
+                    ("toLane", to_lane.as_str()),
+                    ("via", via.as_str()),
+                ];
+                let state = if j.kind == JunctionKind::TrafficLight {
+                    attrs.push(("tl", j.id.as_str()));
+                    attrs.push(("linkIndex", link.as_str()));
+                    "O"
+                } else if j.response[k].iter().any(|b| *b) {
+                    "m"
+                } else {
+                    "M"
+                };
+                attrs.push(("dir", dir(lane.turn)));
+                attrs.push(("state", state));
+                empty(w, "connection", &attrs)?;
+            }
+        }
+    }
+    // From each internal lane onto the lane it leads to.
+    for j in &m.junctions {
+        for &il in &j.links {
+            let lane = &m.net.ilanes[il.0 as usize];
+            let to = m.edge_of(lane.to);
+            let to_lane = m.lane_place[lane.to.0 as usize].1.to_string();
+            empty(
+                w,
+                "connection",
+                &[
+                    ("from", &m.internal_edge_id(il)),
+                    ("to", &to.id),
+                    ("fromLane", "0"),
+                    ("toLane", &to_lane),
+                    ("dir", dir(lane.turn)),
+                    ("state", "M"),
+                ],
+            )?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,173 @@
+//! SUMO plain XML: nodes with our Intersection outlines as custom shapes, edges with the road axes
+//! and lane widths, connections with our I_Lanes as custom shapes, and the traffic light programs.
+//! `netconvert --node-files N --edge-files E --connection-files C --tllogic-files T` rebuilds a
+//! network from them that keeps our geometry where netconvert allows custom geometry.
+
+use crate::model::{self, JunctionKind, SumoNet};
+use crate::permissions::disallow;
+use crate::xml::{XSI, empty, f2, schema, shape, start};
+use quick_xml::Writer;
+use quick_xml::events::{BytesEnd, BytesStart, Event};
+use roadgen_ir::Network;
+use std::io::{self, Write};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlainFile {
+    Nodes,
+    Edges,
+    Connections,
+    TrafficLights,
+}
+
+impl PlainFile {
+    pub const ALL: [PlainFile; 4] = [
+        PlainFile::Nodes,
+        PlainFile::Edges,
+        PlainFile::Connections,
+        PlainFile::TrafficLights,
+    ];
+
+    /// Appended to the output name.
+    pub fn extension(self) -> &'static str {
+        match self {
+            PlainFile::Nodes => "nod.xml",
+            PlainFile::Edges => "edg.xml",
+            PlainFile::Connections => "con.xml",
+            PlainFile::TrafficLights => "tll.xml",
+        }
+    }
+
+    fn root(self) -> (&'static str, &'static str) {
+        match self {
+            PlainFile::Nodes => ("nodes", "nodes_file.xsd"),
+            PlainFile::Edges => ("edges", "edges_file.xsd"),
+            PlainFile::Connections => ("connections", "connections_file.xsd"),
+            PlainFile::TrafficLights => ("tlLogics", "tllogic_file.xsd"),
+        }
+    }
+}
+
+pub fn write_plain(net: &Network, file: PlainFile, out: &mut dyn Write) -> io::Result<()> {
+    let m = model::build(net);
+    let mut w = start(out)?;
+    let (name, xsd) = file.root();
+    let mut root = BytesStart::new(name);
+    root.push_attribute(("version", "1.20"));
+    root.push_attribute(XSI);
+    let xsd = schema(xsd);
+    root.push_attribute(("xsi:noNamespaceSchemaLocation", xsd.as_str()));
+    w.write_event(Event::Start(root))?;
+    match file {
+        PlainFile::Nodes => nodes(&mut w, &m)?,
+        PlainFile::Edges => edges(&mut w, &m)?,
+        PlainFile::Connections => connections(&mut w, &m)?,
+        PlainFile::TrafficLights => traffic_lights(&mut w, &m)?,
+    }
+    w.write_event(Event::End(BytesEnd::new(name)))?;
+    w.into_inner().write_all(b"\n")
+}
+
+fn nodes<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    crate::net::location(w, m.net)?;
+    for j in &m.junctions {
+        let mut attrs = vec![
+            ("id", j.id.clone()),
+            ("x", f2(j.pos.x)),
+            ("y", f2(j.pos.y)),
+            ("type", j.kind.sumo_name().to_owned()),
+        ];
+        if j.intersection.is_some() {
+            attrs.push(("shape", shape(&j.shape)));
+        }
+        let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
+        empty(w, "node", &attrs)?;
+    }
+    Ok(())
+}
+
+fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for e in &m.edges {
+        let r = &m.net.roads[e.road.0 as usize];
+        let mut axis = r.axis.clone();
+        if !e.forward {
+            axis.reverse();
+        }
+        // A two-way road's axis is the line between its directions: each edge's lanes lie to its
+        // right. A one-way road's lanes are centred on it.
+        let two_way = m.edges.iter().filter(|o| o.road == e.road).count() == 2;
+        let mut attrs = vec![
+            ("id", e.id.clone()),
+            ("from", m.junctions[e.from].id.clone()),
+            ("to", m.junctions[e.to].id.clone()),
+            ("priority", r.attrs.priority.to_string()),
+            ("type", format!("highway.{}", r.attrs.class)),
+            ("numLanes", e.lanes.len().to_string()),
+            ("speed", f2(r.attrs.speed_kmh / 3.6)),
+            ("shape", shape(&axis)),
+            (
+                "spreadType",
+                if two_way { "right" } else { "center" }.to_owned(),
+            ),
+            ("disallow", disallow(&r.attrs.class)),
+        ];
+        if let Some(name) = &r.attrs.name {
+            attrs.push(("name", name.clone()));
+        }
+        let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
+        w.create_element("edge")
+            .with_attributes(attrs)
+            .write_inner_content(|w| {
+                for (i, l) in e.lanes.iter().enumerate() {
+                    let lane = &m.net.lanes[l.0 as usize];
+                    empty(
+                        w,
+                        "lane",
+                        &[("index", &i.to_string()), ("width", &f2(lane.width))],
+                    )?;
+                }
+                Ok(())
+            })?;
+    }
+    Ok(())
+}
+
+/// `from`, `to`, `fromLane`, `toLane` of an I_Lane's connection.
+fn ends(m: &SumoNet, il: roadgen_ir::ILaneId) -> [(&'static str, String); 4] {
+    let lane = &m.net.ilanes[il.0 as usize];
+    [
+        ("from", m.edge_of(lane.from).id.clone()),
+        ("to", m.edge_of(lane.to).id.clone()),
+        ("fromLane", m.lane_place[lane.from.0 as usize].1.to_string()),
+        ("toLane", m.lane_place[lane.to.0 as usize].1.to_string()),
+    ]
+}
+
+fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    for j in &m.junctions {
+        for &il in &j.links {
+            let mut attrs = ends(m, il).to_vec();
+            attrs.push(("shape", shape(&m.net.ilanes[il.0 as usize].centre)));
+            let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
+            empty(w, "connection", &attrs)?;
+        }
+    }
+    Ok(())
+}
+
+fn traffic_lights<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
+    crate::net::traffic_lights(w, m)?;
+    for j in m
+        .junctions
+        .iter()
+        .filter(|j| j.kind == JunctionKind::TrafficLight)
+    {
+        for (k, &il) in j.links.iter().enumerate() {
+            let mut attrs = ends(m, il).to_vec();
+            attrs.push(("tl", j.id.clone()));
+            attrs.push(("linkIndex", k.to_string()));
+            let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
+            empty(w, "connection", &attrs)?;
+        }
+    }
+    Ok(())
+}
