@@ -25,14 +25,27 @@ fn demo_runs_and_is_deterministic() {
     assert_eq!(
         common::listing(&a),
         vec![
+            "hilltown.con.xml",
+            "hilltown.edg.xml",
             "hilltown.geojson",
+            "hilltown.net.xml",
+            "hilltown.nod.xml",
             "hilltown.osm",
             "hilltown.preview.png",
-            "hilltown.report.json"
+            "hilltown.report.json",
+            "hilltown.tll.xml"
         ]
     );
     let (b, _) = run("b");
-    for f in ["hilltown.geojson", "hilltown.preview.png"] {
+    for f in [
+        "hilltown.geojson",
+        "hilltown.preview.png",
+        "hilltown.net.xml",
+        "hilltown.nod.xml",
+        "hilltown.edg.xml",
+        "hilltown.con.xml",
+        "hilltown.tll.xml",
+    ] {
         assert_eq!(
             std::fs::read(a.join(f)).unwrap(),
             std::fs::read(b.join(f)).unwrap(),

@@ -16,6 +16,8 @@ use std::collections::{BTreeMap, BTreeSet};
 
 /// Turns sharper than this (radians) from straight ahead are left or right turns.
 const STRAIGHT_WITHIN: f64 = 0.52;
+/// The way on at a junction may bend by up to this (radians, 60°) and still be straight on.
+const CONTINUATION_WITHIN: f64 = 1.05;
 
 fn end_heading(l: &Lane) -> Point2 {
     let c = &l.centre;
@@ -89,21 +91,28 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             g
         };
         let (ins, outs) = (group(&incoming[inter]), group(&outgoing[inter]));
-        let mut pairs: BTreeSet<(LaneId, LaneId)> = BTreeSet::new();
+        // The movement from each incoming leg to each outgoing leg, decided once per leg pair so
+        // that every I_Lane of it is labelled alike and lanes are paired for it consistently.
+        let mut leg_turn: BTreeMap<(RoadId, RoadId), Turn> = BTreeMap::new();
+        let mut pairs: BTreeMap<(LaneId, LaneId), Turn> = BTreeMap::new();
         for (in_road, in_lanes) in &ins {
             // Targets: every other leg with outgoing lanes, ordered from the sharpest right turn.
-            let mut targets: Vec<(f64, Turn, &Vec<LaneId>)> = outs
+            let mut targets: Vec<(f64, Turn, &Vec<LaneId>, RoadId)> = outs
                 .iter()
                 .filter(|(r, _)| *r != in_road)
-                .map(|(_, v)| {
+                .map(|(r, v)| {
                     let (t, a) = classify(lane(in_lanes[0]), lane(v[0]));
-                    (a, t, v)
+                    (a, t, v, *r)
                 })
                 .collect();
             targets.sort_by(|a, b| a.0.total_cmp(&b.0));
+            relabel(&mut targets);
+            for t in &targets {
+                leg_turn.insert((*in_road, t.3), t.1);
+            }
             let n = in_lanes.len();
             let tagged = in_lanes.iter().all(|id| lane(*id).turns.is_some());
-            for (_, turn, out_lanes) in &targets {
+            for (_, turn, out_lanes, _) in &targets {
                 let p = out_lanes.len();
                 let code = class_code(*turn);
                 let mut from: Vec<usize> = if tagged {
@@ -129,17 +138,17 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                         Turn::Left | Turn::UTurn => p.saturating_sub(from.len() - rank).min(p - 1),
                         Turn::Straight => (k * p / n).min(p - 1),
                     };
-                    pairs.insert((in_lanes[k], out_lanes[target]));
+                    pairs.insert((in_lanes[k], out_lanes[target]), *turn);
                 }
             }
             // An incoming lane no rule served takes the straightest target.
-            if let Some((_, _, best)) = targets
+            if let Some((_, turn, best, _)) = targets
                 .iter()
                 .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
             {
                 for (k, id) in in_lanes.iter().enumerate() {
-                    if !pairs.iter().any(|(f, _)| f == id) {
-                        pairs.insert((*id, best[(k * best.len() / n).min(best.len() - 1)]));
+                    if !pairs.keys().any(|(f, _)| f == id) {
+                        pairs.insert((*id, best[(k * best.len() / n).min(best.len() - 1)]), *turn);
                     }
                 }
             }
@@ -147,22 +156,22 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         // An outgoing lane nobody reaches takes the straightest incoming leg's nearest lane.
         for (out_road, out_lanes) in &outs {
             for (q, id) in out_lanes.iter().enumerate() {
-                if pairs.iter().any(|(_, t)| t == id) {
+                if pairs.keys().any(|(_, t)| t == id) {
                     continue;
                 }
                 let best = ins
                     .iter()
                     .filter(|(r, _)| *r != out_road)
-                    .map(|(_, v)| (classify(lane(v[0]), lane(*id)).1.abs(), v))
+                    .map(|(r, v)| (classify(lane(v[0]), lane(*id)).1.abs(), r, v))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
-                if let Some((_, v)) = best {
-                    pairs.insert((v[(q * v.len() / out_lanes.len()).min(v.len() - 1)], *id));
+                if let Some((_, r, v)) = best {
+                    let turn = leg_turn[&(*r, *out_road)];
+                    pairs.insert((v[(q * v.len() / out_lanes.len()).min(v.len() - 1)], *id), turn);
                 }
             }
         }
-        for (f, t) in pairs {
+        for ((f, t), turn) in pairs {
             let (lf, lt) = (lane(f), lane(t));
-            let (turn, _) = classify(lf, lt);
             let control = controls(lf, lt, turn);
             let centre = bezier::sample(&control, 1.0);
             let length = polyline::length(&centre);
@@ -195,6 +204,25 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         .collect();
     net.ilanes = ilanes;
     Ok(())
+}
+
+/// Leg movements relative to each other (targets sorted from the sharpest right): the straightest
+/// target within `CONTINUATION_WITHIN` of straight ahead is the way on, targets right of it are
+/// right turns and left of it left turns, however the road bends. Without such a target (the stem
+/// of a T) each is right or left by its own angle.
+fn relabel<L, R>(targets: &mut [(f64, Turn, L, R)]) {
+    let on = (0..targets.len())
+        .filter(|&i| targets[i].0.abs() < CONTINUATION_WITHIN)
+        .min_by(|&i, &j| targets[i].0.abs().total_cmp(&targets[j].0.abs()));
+    for (i, t) in targets.iter_mut().enumerate() {
+        t.1 = match on {
+            Some(s) if i == s => Turn::Straight,
+            Some(s) if i < s => Turn::Right,
+            Some(_) => Turn::Left,
+            None if t.0 < 0.0 => Turn::Right,
+            None => Turn::Left,
+        };
+    }
 }
 
 /// Bezier control points: handles along the lanes' headings, a third of the chord for straight
