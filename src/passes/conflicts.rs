@@ -1,7 +1,8 @@
 //! Pass `conflicts`: pairs of I_Lanes of one Intersection that cross, merge into one lane, or split
 //! from one lane, and which of the two gives way. Right of way: the approach of the higher road
-//! class wins (a roundabout's ring outranks its entries); between equal classes a straight movement
-//! beats a turn across it, and otherwise traffic from the right goes first (right before left).
+//! class wins (a roundabout's ring outranks its entries); between equal classes straight on beats a
+//! right turn, which beats a left turn, and otherwise traffic from the right goes first (right
+//! before left).
 
 use super::Build;
 use crate::BuildError;
@@ -65,9 +66,16 @@ fn gives_way(net: &Network, a: &ILane, b: &ILane) -> bool {
     if ra != rb {
         return ra < rb;
     }
-    let turning = |t: Turn| t != Turn::Straight;
-    if turning(a.turn) != turning(b.turn) {
-        return turning(a.turn);
+    // Straight on beats turning right, which beats turning left (a left turn crosses the
+    // oncoming traffic and merges behind the oncoming right turn).
+    let order = |t: Turn| match t {
+        Turn::Straight => 3,
+        Turn::Right => 2,
+        Turn::Left => 1,
+        Turn::UTurn => 0,
+    };
+    if order(a.turn) != order(b.turn) {
+        return order(a.turn) < order(b.turn);
     }
     // Right before left: `a` yields when `b` comes from its right.
     let heading = geometry::unit(geometry::sub(a.control[1], a.control[0]));
