@@ -305,7 +305,16 @@ fn a_good_build_writes_only_its_outputs() {
         .success();
     assert_eq!(
         listing(&out),
-        vec!["good.geojson", "good.preview.png", "good.report.json"]
+        vec![
+            "good.con.xml",
+            "good.edg.xml",
+            "good.geojson",
+            "good.net.xml",
+            "good.nod.xml",
+            "good.preview.png",
+            "good.report.json",
+            "good.tll.xml"
+        ]
     );
     #[cfg(unix)]
     {
