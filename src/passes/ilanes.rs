@@ -132,13 +132,22 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                         Turn::Straight => (0..n).collect(),
                     };
                 }
+                let m = from.len();
                 for (rank, &k) in from.iter().enumerate() {
                     let target = match turn {
                         Turn::Right => rank.min(p - 1),
-                        Turn::Left | Turn::UTurn => p.saturating_sub(from.len() - rank).min(p - 1),
-                        Turn::Straight => (k * p / n).min(p - 1),
+                        Turn::Left | Turn::UTurn => p.saturating_sub(m - rank).min(p - 1),
+                        Turn::Straight => (rank * p / m).min(p - 1),
                     };
                     pairs.insert((in_lanes[k], out_lanes[target]), *turn);
+                }
+                // Straight on into more lanes than arrive: the lanes fan out, so that every lane
+                // of the way on can be reached from the lanes before it (a road widening from one
+                // lane to two must not leave traffic in a lane that only turns).
+                if *turn == Turn::Straight && p > m {
+                    for (q, out) in out_lanes.iter().enumerate() {
+                        pairs.insert((in_lanes[from[q * m / p]], *out), *turn);
+                    }
                 }
             }
             // An incoming lane no rule served takes the straightest target.
