@@ -96,21 +96,22 @@ fn mps(kmh: f64) -> f64 {
     kmh / 3.6
 }
 
-/// The speed a vehicle can take a curve at: v = √(a·R) at its tightest point, capped by the speed
-/// limits of the lanes it joins.
+/// The speed a vehicle can take an I_Lane at: v = √(a·R), with R its mean radius (length over the
+/// change of heading, as netconvert computes it for its connections), capped by the speed limits of
+/// the lanes it joins.
 fn turn_speed(il: &ILane, limit: f64) -> f64 {
-    let mut r_min = f64::INFINITY;
-    for t in il.centre.windows(3) {
-        let (a, b, c) = (t[0], t[1], t[2]);
-        let cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-        if cross.abs() < 1e-12 {
-            continue;
-        }
-        // Circumradius of the three samples.
-        let r = a.distance(b) * b.distance(c) * c.distance(a) / (2.0 * cross.abs());
-        r_min = r_min.min(r);
+    let c = &il.centre;
+    let heading = |p: Point2, q: Point2| (q.y - p.y).atan2(q.x - p.x);
+    let (h0, h1) = (heading(c[0], c[1]), heading(c[c.len() - 2], c[c.len() - 1]));
+    let mut turn = (h1 - h0).abs() % std::f64::consts::TAU;
+    if turn > std::f64::consts::PI {
+        turn = std::f64::consts::TAU - turn;
     }
-    limit.min((TURN_ACCELERATION * r_min).sqrt()).max(1.0)
+    if turn < 1e-3 {
+        return limit;
+    }
+    let radius = il.length / turn;
+    limit.min((TURN_ACCELERATION * radius).sqrt()).max(1.0)
 }
 
 fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
