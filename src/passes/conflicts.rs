@@ -31,8 +31,13 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                 } else {
                     continue;
                 };
-                let yields = (kind != ConflictKind::Diverging)
-                    .then(|| if gives_way(net, &main, a, c) { a.id } else { c.id });
+                let yields = (kind != ConflictKind::Diverging).then(|| {
+                    if gives_way(net, &main, a, c) {
+                        a.id
+                    } else {
+                        c.id
+                    }
+                });
                 conflicts.push(Conflict {
                     a: a.id,
                     b: c.id,

@@ -175,7 +175,10 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, r, v)) = best {
                     let turn = leg_turn[&(*r, *out_road)];
-                    pairs.insert((v[(q * v.len() / out_lanes.len()).min(v.len() - 1)], *id), turn);
+                    pairs.insert(
+                        (v[(q * v.len() / out_lanes.len()).min(v.len() - 1)], *id),
+                        turn,
+                    );
                 }
             }
         }

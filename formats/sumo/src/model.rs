@@ -29,12 +29,22 @@ pub struct Junction {
     pub shape: Vec<Point2>,
     /// Lanes of normal edges ending here, in SUMO's order (edges clockwise, lanes right to left).
     pub inc_lanes: Vec<LaneId>,
-    /// One per I_Lane, in link index order.
-    pub links: Vec<ILaneId>,
+    /// In link index order: one per I_Lane, and a turnaround at a dead end of a two-way road.
+    pub links: Vec<Link>,
     /// `foes[i][j]`: links i and j cross or merge. `response[i][j]`: link i gives way to j.
     pub foes: Vec<Vec<bool>>,
     pub response: Vec<Vec<bool>>,
     pub intersection: Option<IntersectionId>,
+}
+
+/// A movement through a junction: SUMO's connection and its internal lane.
+pub struct Link {
+    pub from: LaneId,
+    pub to: LaneId,
+    pub turn: Turn,
+    /// The internal lane's centre line and length.
+    pub centre: Vec<Point2>,
+    pub length: f64,
 }
 
 pub struct Edge {
@@ -58,6 +68,10 @@ pub struct SumoNet<'a> {
     pub link_place: Vec<(usize, usize)>,
 }
 
+/// Vehicles turn around at a dead end (as netconvert lets them) on a half circle this far (metres)
+/// beyond the road's end at the least.
+const TURNAROUND_MIN_RADIUS: f64 = 1.5;
+
 impl SumoNet<'_> {
     /// SUMO's id of an L_Lane: `EDGE_INDEX`.
     pub fn lane_id(&self, lane: LaneId) -> String {
@@ -65,9 +79,8 @@ impl SumoNet<'_> {
         format!("{}_{i}", self.edges[e].id)
     }
 
-    /// The internal edge of an I_Lane: `:JUNCTION_LINK`.
-    pub fn internal_edge_id(&self, ilane: ILaneId) -> String {
-        let (j, k) = self.link_place[ilane.0 as usize];
+    /// The internal edge of link `k` of junction `j`: `:JUNCTION_K`.
+    pub fn internal_edge_id(&self, j: usize, k: usize) -> String {
         format!(":{}_{k}", self.junctions[j].id)
     }
 
@@ -264,6 +277,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     // Links: per incoming lane, right turns first.
     let mut link_place = vec![(usize::MAX, 0usize); net.ilanes.len()];
     for (ji, j) in junctions.iter_mut().enumerate() {
+        let dead_end = j.kind == JunctionKind::DeadEnd;
         for l in &j.inc_lanes {
             let mut out = ilanes_from[l.0 as usize].clone();
             out.sort_by_key(|il| {
@@ -275,7 +289,20 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             });
             for il in out {
                 link_place[il.0 as usize] = (ji, j.links.len());
-                j.links.push(il);
+                let il = &net.ilanes[il.0 as usize];
+                j.links.push(Link {
+                    from: il.from,
+                    to: il.to,
+                    turn: il.turn,
+                    centre: il.centre.clone(),
+                    length: il.length,
+                });
+            }
+        }
+        if dead_end {
+            if let Some(t) = turnaround(net, &edges, j) {
+                j.links.push(t);
+                j.kind = JunctionKind::Priority;
             }
         }
         // A signalised junction without links has nothing to signal.
@@ -322,4 +349,44 @@ fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64) -> Junction
         response: Vec::new(),
         intersection: None,
     }
+}
+
+/// The turnaround at a dead end of a two-way road: from the leftmost lane arriving to the leftmost
+/// lane leaving, on a half circle beyond the road's end.
+fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
+    let &arriving = j
+        .inc_lanes
+        .iter()
+        .max_by_key(|l| net.lanes[l.0 as usize].index_from_right)?;
+    let road = net.lanes[arriving.0 as usize].road;
+    let back = edges
+        .iter()
+        .find(|e| e.road == road && !e.lanes.contains(&arriving))?;
+    let leaving = *back.lanes.last()?;
+    let (a, b) = (
+        &net.lanes[arriving.0 as usize].centre,
+        &net.lanes[leaving.0 as usize].centre,
+    );
+    let (start, end) = (*a.last()?, b[0]);
+    let outward = unit(sub(start, a[a.len() - 2]));
+    let across = sub(end, start);
+    let radius = (across.x.hypot(across.y) / 2.0).max(TURNAROUND_MIN_RADIUS);
+    let mid = Point2::new((start.x + end.x) / 2.0, (start.y + end.y) / 2.0);
+    let n = unit(across);
+    const STEPS: usize = 12;
+    let centre: Vec<Point2> = (0..=STEPS)
+        .map(|i| {
+            let t = std::f64::consts::PI * i as f64 / STEPS as f64;
+            let half = across.x.hypot(across.y) / 2.0;
+            along(along(mid, n, -half * t.cos()), outward, radius * t.sin())
+        })
+        .collect();
+    let length = centre.windows(2).map(|w| w[0].distance(w[1])).sum();
+    Some(Link {
+        from: arriving,
+        to: leaving,
+        turn: Turn::UTurn,
+        centre,
+        length,
+    })
 }

@@ -1,13 +1,13 @@
 //! `.net.xml`: the network as SUMO loads it, in the order netconvert writes it (location, types,
 //! internal edges, edges, traffic light programs, junctions, connections).
 
-use crate::model::{self, JunctionKind, SumoNet, dir};
+use crate::model::{self, JunctionKind, Link, SumoNet, dir};
 use crate::permissions::disallow;
 use crate::tls;
 use crate::xml::{XSI, empty, f2, point, schema, shape, start};
 use quick_xml::Writer;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
-use roadgen_ir::{ILane, Network, Point2, polyline_length};
+use roadgen_ir::{Network, Point2, polyline_length};
 use std::collections::BTreeMap;
 use std::io::{self, Write};
 
@@ -99,8 +99,8 @@ fn mps(kmh: f64) -> f64 {
 /// The speed a vehicle can take an I_Lane at: v = √(a·R), with R its mean radius (length over the
 /// change of heading, as netconvert computes it for its connections), capped by the speed limits of
 /// the lanes it joins.
-fn turn_speed(il: &ILane, limit: f64) -> f64 {
-    let c = &il.centre;
+fn turn_speed(link: &Link, limit: f64) -> f64 {
+    let c = &link.centre;
     let heading = |p: Point2, q: Point2| (q.y - p.y).atan2(q.x - p.x);
     let (h0, h1) = (heading(c[0], c[1]), heading(c[c.len() - 2], c[c.len() - 1]));
     let mut turn = (h1 - h0).abs() % std::f64::consts::TAU;
@@ -110,23 +110,22 @@ fn turn_speed(il: &ILane, limit: f64) -> f64 {
     if turn < 1e-3 {
         return limit;
     }
-    let radius = il.length / turn;
+    let radius = link.length / turn;
     limit.min((TURN_ACCELERATION * radius).sqrt()).max(1.0)
 }
 
 fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
-    for j in &m.junctions {
-        for &il in &j.links {
-            let lane = &m.net.ilanes[il.0 as usize];
+    for (ji, j) in m.junctions.iter().enumerate() {
+        for (k, link) in j.links.iter().enumerate() {
             let (from, to) = (
-                &m.net.lanes[lane.from.0 as usize],
-                &m.net.lanes[lane.to.0 as usize],
+                &m.net.lanes[link.from.0 as usize],
+                &m.net.lanes[link.to.0 as usize],
             );
             let class = &m.net.roads[from.road.0 as usize].attrs.class;
             let limit =
                 mps(m.net.roads[from.road.0 as usize].attrs.speed_kmh)
                     .min(mps(m.net.roads[to.road.0 as usize].attrs.speed_kmh));
-            let id = m.internal_edge_id(il);
+            let id = m.internal_edge_id(ji, k);
             w.create_element("edge")
                 .with_attributes([("id", id.as_str()), ("function", "internal")])
                 .write_inner_content(|w| {
@@ -137,10 +136,10 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                             ("id", &format!("{id}_0")),
                             ("index", "0"),
                             ("disallow", &disallow(class)),
-                            ("speed", &f2(turn_speed(lane, limit))),
-                            ("length", &f2(lane.length.max(0.1))),
+                            ("speed", &f2(turn_speed(link, limit))),
+                            ("length", &f2(link.length.max(0.1))),
                             ("width", &f2(from.width)),
-                            ("shape", &shape(&lane.centre)),
+                            ("shape", &shape(&link.centre)),
                         ],
                     )
                 })?;
@@ -228,12 +227,10 @@ fn bits(row: &[bool]) -> String {
 }
 
 fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
-    for j in &m.junctions {
+    for (ji, j) in m.junctions.iter().enumerate() {
         let inc: Vec<String> = j.inc_lanes.iter().map(|l| m.lane_id(*l)).collect();
-        let int: Vec<String> = j
-            .links
-            .iter()
-            .map(|il| format!("{}_0", m.internal_edge_id(*il)))
+        let int: Vec<String> = (0..j.links.len())
+            .map(|k| format!("{}_0", m.internal_edge_id(ji, k)))
             .collect();
         let (x, y) = (f2(j.pos.x), f2(j.pos.y));
         let (inc, int, outline) = (inc.join(" "), int.join(" "), shape(&j.shape));
@@ -271,23 +268,22 @@ fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 
 fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     // From each normal lane through its internal lane, in edge and lane order.
-    let mut by_lane: Vec<Vec<roadgen_ir::ILaneId>> = vec![Vec::new(); m.net.lanes.len()];
-    for j in &m.junctions {
-        for &il in &j.links {
-            by_lane[m.net.ilanes[il.0 as usize].from.0 as usize].push(il);
+    let mut by_lane: Vec<Vec<(usize, usize)>> = vec![Vec::new(); m.net.lanes.len()];
+    for (ji, j) in m.junctions.iter().enumerate() {
+        for (k, link) in j.links.iter().enumerate() {
+            by_lane[link.from.0 as usize].push((ji, k));
         }
     }
     for e in &m.edges {
         for l in &e.lanes {
-            for &il in &by_lane[l.0 as usize] {
-                let lane = &m.net.ilanes[il.0 as usize];
-                let (ji, k) = m.link_place[il.0 as usize];
+            for &(ji, k) in &by_lane[l.0 as usize] {
                 let j = &m.junctions[ji];
-                let to = m.edge_of(lane.to);
-                let from_lane = m.lane_place[lane.from.0 as usize].1.to_string();
-                let to_lane = m.lane_place[lane.to.0 as usize].1.to_string();
-                let via = format!("{}_0", m.internal_edge_id(il));
-                let link = k.to_string();
+                let link = &j.links[k];
+                let to = m.edge_of(link.to);
+                let from_lane = m.lane_place[link.from.0 as usize].1.to_string();
+                let to_lane = m.lane_place[link.to.0 as usize].1.to_string();
+                let via = format!("{}_0", m.internal_edge_id(ji, k));
+                let index = k.to_string();
                 let mut attrs = vec![
                     ("from", e.id.as_str()),
                     ("to", to.id.as_str()),
@@ -297,34 +293,33 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                 ];
                 let state = if j.kind == JunctionKind::TrafficLight {
                     attrs.push(("tl", j.id.as_str()));
-                    attrs.push(("linkIndex", link.as_str()));
+                    attrs.push(("linkIndex", index.as_str()));
                     "O"
                 } else if j.response[k].iter().any(|b| *b) {
                     "m"
                 } else {
                     "M"
                 };
-                attrs.push(("dir", dir(lane.turn)));
+                attrs.push(("dir", dir(link.turn)));
                 attrs.push(("state", state));
                 empty(w, "connection", &attrs)?;
             }
         }
     }
     // From each internal lane onto the lane it leads to.
-    for j in &m.junctions {
-        for &il in &j.links {
-            let lane = &m.net.ilanes[il.0 as usize];
-            let to = m.edge_of(lane.to);
-            let to_lane = m.lane_place[lane.to.0 as usize].1.to_string();
+    for (ji, j) in m.junctions.iter().enumerate() {
+        for (k, link) in j.links.iter().enumerate() {
+            let to = m.edge_of(link.to);
+            let to_lane = m.lane_place[link.to.0 as usize].1.to_string();
             empty(
                 w,
                 "connection",
                 &[
-                    ("from", &m.internal_edge_id(il)),
+                    ("from", &m.internal_edge_id(ji, k)),
                     ("to", &to.id),
                     ("fromLane", "0"),
                     ("toLane", &to_lane),
-                    ("dir", dir(lane.turn)),
+                    ("dir", dir(link.turn)),
                     ("state", "M"),
                 ],
             )?;

@@ -3,7 +3,7 @@
 //! `netconvert --node-files N --edge-files E --connection-files C --tllogic-files T` rebuilds a
 //! network from them that keeps our geometry where netconvert allows custom geometry.
 
-use crate::model::{self, JunctionKind, SumoNet};
+use crate::model::{self, JunctionKind, Link, SumoNet};
 use crate::permissions::disallow;
 use crate::xml::{XSI, empty, f2, schema, shape, start};
 use quick_xml::Writer;
@@ -131,22 +131,21 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     Ok(())
 }
 
-/// `from`, `to`, `fromLane`, `toLane` of an I_Lane's connection.
-fn ends(m: &SumoNet, il: roadgen_ir::ILaneId) -> [(&'static str, String); 4] {
-    let lane = &m.net.ilanes[il.0 as usize];
+/// `from`, `to`, `fromLane`, `toLane` of a link's connection.
+fn ends(m: &SumoNet, link: &Link) -> [(&'static str, String); 4] {
     [
-        ("from", m.edge_of(lane.from).id.clone()),
-        ("to", m.edge_of(lane.to).id.clone()),
-        ("fromLane", m.lane_place[lane.from.0 as usize].1.to_string()),
-        ("toLane", m.lane_place[lane.to.0 as usize].1.to_string()),
+        ("from", m.edge_of(link.from).id.clone()),
+        ("to", m.edge_of(link.to).id.clone()),
+        ("fromLane", m.lane_place[link.from.0 as usize].1.to_string()),
+        ("toLane", m.lane_place[link.to.0 as usize].1.to_string()),
     ]
 }
 
 fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for j in &m.junctions {
-        for &il in &j.links {
-            let mut attrs = ends(m, il).to_vec();
-            attrs.push(("shape", shape(&m.net.ilanes[il.0 as usize].centre)));
+        for link in &j.links {
+            let mut attrs = ends(m, link).to_vec();
+            attrs.push(("shape", shape(&link.centre)));
             let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
             empty(w, "connection", &attrs)?;
         }
@@ -161,8 +160,8 @@ fn traffic_lights<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
         .iter()
         .filter(|j| j.kind == JunctionKind::TrafficLight)
     {
-        for (k, &il) in j.links.iter().enumerate() {
-            let mut attrs = ends(m, il).to_vec();
+        for (k, link) in j.links.iter().enumerate() {
+            let mut attrs = ends(m, link).to_vec();
             attrs.push(("tl", j.id.clone()));
             attrs.push(("linkIndex", k.to_string()));
             let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();

@@ -13,9 +13,8 @@ pub const YELLOW_S: u32 = 4;
 pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
     // Links grouped by the edge they come from, groups in link order.
     let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
-    for (k, il) in j.links.iter().enumerate() {
-        let from = m.net.ilanes[il.0 as usize].from;
-        let edge = m.lane_place[from.0 as usize].0;
+    for (k, link) in j.links.iter().enumerate() {
+        let edge = m.lane_place[link.from.0 as usize].0;
         match groups.iter_mut().find(|(e, _)| *e == edge) {
             Some((_, ks)) => ks.push(k),
             None => groups.push((edge, vec![k])),
