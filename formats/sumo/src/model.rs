@@ -299,11 +299,9 @@ pub fn build(net: &Network) -> SumoNet<'_> {
                 });
             }
         }
-        if dead_end {
-            if let Some(t) = turnaround(net, &edges, j) {
-                j.links.push(t);
-                j.kind = JunctionKind::Priority;
-            }
+        if dead_end && let Some(t) = turnaround(net, &edges, j) {
+            j.links.push(t);
+            j.kind = JunctionKind::Priority;
         }
         // A signalised junction without links has nothing to signal.
         if j.kind == JunctionKind::TrafficLight && j.links.is_empty() {
