@@ -80,3 +80,52 @@ pub fn osm_way(id: i64, refs: &[i64], tags: &[(&str, &str)]) -> String {
     }
     s + "</way>\n"
 }
+
+/// A validator script from `../shared/tools`, with the same skip-or-fail rule as [`shared_data`].
+pub fn shared_tool(name: &str) -> Option<PathBuf> {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/tools")
+        .join(name);
+    if path.exists() {
+        return Some(path);
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true" || v == "1") {
+        panic!(
+            "{} is missing; CI must run with ../shared beside the clone",
+            path.display()
+        );
+    }
+    eprintln!(
+        "skipped: {} is not here (../shared is not beside this clone)",
+        path.display()
+    );
+    None
+}
+
+/// Runs a validator script and returns its `key: value` lines (first occurrence of each key),
+/// with `result` holding its verdict line.
+pub fn run_checker(script: &Path, args: &[&str]) -> std::collections::BTreeMap<String, String> {
+    let out = Command::new(script)
+        .args(args)
+        .output()
+        .expect("checker runs");
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    let mut map = std::collections::BTreeMap::new();
+    for line in text.lines().filter(|l| !l.starts_with(' ')) {
+        if let Some((k, v)) = line.split_once(": ") {
+            map.entry(k.trim().to_owned())
+                .or_insert_with(|| v.trim().to_owned());
+        }
+    }
+    map.insert("output".into(), text);
+    map
+}
+
+/// Where the SUMO validator installed SUMO's binaries (after `check-sumo-net` ran once).
+pub fn sumo_binary(name: &str) -> PathBuf {
+    let cache = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(std::env::var_os("HOME").expect("HOME")).join(".cache"));
+    cache.join("roadgen-validators/venv/bin").join(name)
+}

@@ -88,13 +88,11 @@ fn nodes<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for e in &m.edges {
         let r = &m.net.roads[e.road.0 as usize];
-        let mut axis = r.axis.clone();
-        if !e.forward {
-            axis.reverse();
-        }
-        // A two-way road's axis is the line between its directions: each edge's lanes lie to its
-        // right. A one-way road's lanes are centred on it.
-        let two_way = m.edges.iter().filter(|o| o.road == e.road).count() == 2;
+        // Every lane carries our shape (netconvert keeps custom lane shapes); the edge's own shape
+        // is its middle lane's, for tools that only read edges.
+        let axis = m.net.lanes[e.lanes[e.lanes.len() / 2].0 as usize]
+            .centre
+            .clone();
         let mut attrs = vec![
             ("id", e.id.clone()),
             ("from", m.junctions[e.from].id.clone()),
@@ -104,10 +102,7 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             ("numLanes", e.lanes.len().to_string()),
             ("speed", f2(r.attrs.speed_kmh / 3.6)),
             ("shape", shape(&axis)),
-            (
-                "spreadType",
-                if two_way { "right" } else { "center" }.to_owned(),
-            ),
+            ("spreadType", "center".to_owned()),
             ("disallow", disallow(&r.attrs.class)),
         ];
         if let Some(name) = &r.attrs.name {
@@ -122,7 +117,11 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                     empty(
                         w,
                         "lane",
-                        &[("index", &i.to_string()), ("width", &f2(lane.width))],
+                        &[
+                            ("index", &i.to_string()),
+                            ("width", &f2(lane.width)),
+                            ("shape", &shape(&lane.centre)),
+                        ],
                     )?;
                 }
                 Ok(())
