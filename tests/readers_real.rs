@@ -111,12 +111,9 @@ fn xml_and_pbf_readers_agree() {
     assert_eq!(x.nodes.len(), p.nodes.len());
     for (a, b) in x.nodes.iter().zip(&p.nodes) {
         assert_eq!((a.id, &a.tags), (b.id, &b.tags));
-        // PBF stores coordinates in units of 100 nanodegrees, as OSM XML's 7 decimals.
-        assert!(
-            (a.x - b.x).abs() < 1e-9 && (a.y - b.y).abs() < 1e-9,
-            "node {}",
-            a.id
-        );
+        // PBF stores coordinates in units of 100 nanodegrees, as OSM XML's 7 decimals: the very
+        // same numbers, so the two builds give the same bytes.
+        assert_eq!((a.x, a.y), (b.x, b.y), "node {}", a.id);
     }
 }
 

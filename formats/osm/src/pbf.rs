@@ -76,8 +76,20 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
                     }
                 };
             block.for_each_element(|el| match el {
-                Element::DenseNode(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
-                Element::Node(n) => keep(n.id(), n.lat(), n.lon(), &mut n.tags()),
+                // OSM stores 1e-7 degrees; dividing those integers gives the same f64 as parsing
+                // the XML's decimal text, so an extract reads the same from .osm and .osm.pbf.
+                Element::DenseNode(n) => keep(
+                    n.id(),
+                    f64::from(n.decimicro_lat()) / 1e7,
+                    f64::from(n.decimicro_lon()) / 1e7,
+                    &mut n.tags(),
+                ),
+                Element::Node(n) => keep(
+                    n.id(),
+                    f64::from(n.decimicro_lat()) / 1e7,
+                    f64::from(n.decimicro_lon()) / 1e7,
+                    &mut n.tags(),
+                ),
                 _ => {}
             });
             Ok(nodes)
