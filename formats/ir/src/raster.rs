@@ -32,3 +32,65 @@ impl Raster {
             })
     }
 }
+
+/// A DEM as a reader found it: a grid of heights in the file's own CRS, before it is resampled into
+/// a network's local CRS. Cell (col, row) has its centre at `(x0 + col·dx, y0 − row·dy)`: row 0 is
+/// the northern one, `(x0, y0)` the centre of the north-western cell (PixelIsArea files are
+/// shifted half a cell when read).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SourceDem {
+    /// EPSG code of the grid's CRS (4326 for longitude/latitude degrees).
+    pub epsg: u32,
+    pub cols: usize,
+    pub rows: usize,
+    pub x0: f64,
+    pub y0: f64,
+    pub dx: f64,
+    pub dy: f64,
+    /// Row-major heights in metres, north row first; `f32::NAN` marks a void.
+    pub values: Vec<f32>,
+}
+
+impl SourceDem {
+    /// The value of the cell, NaN for a void or outside the grid.
+    pub fn cell(&self, col: i64, row: i64) -> f32 {
+        if col < 0 || row < 0 || col as usize >= self.cols || row as usize >= self.rows {
+            return f32::NAN;
+        }
+        self.values[row as usize * self.cols + col as usize]
+    }
+
+    /// Bilinear interpolation at `(x, y)` in the grid's CRS over the four surrounding cell centres,
+    /// renormalised over those that are not voids; `None` outside the grid or when all four are
+    /// voids.
+    pub fn sample(&self, x: f64, y: f64) -> Option<f64> {
+        let fc = (x - self.x0) / self.dx;
+        let fr = (self.y0 - y) / self.dy;
+        if fc < -0.5 || fr < -0.5 || fc > self.cols as f64 - 0.5 || fr > self.rows as f64 - 0.5 {
+            return None;
+        }
+        let (c0, r0) = (fc.floor(), fr.floor());
+        let (tx, ty) = (fc - c0, fr - r0);
+        let (c0, r0) = (c0 as i64, r0 as i64);
+        let mut sum = 0.0;
+        let mut weight = 0.0;
+        for (dc, dr, w) in [
+            (0, 0, (1.0 - tx) * (1.0 - ty)),
+            (1, 0, tx * (1.0 - ty)),
+            (0, 1, (1.0 - tx) * ty),
+            (1, 1, tx * ty),
+        ] {
+            let v = self.cell(c0 + dc, r0 + dr);
+            if !v.is_nan() && w > 0.0 {
+                sum += w * f64::from(v);
+                weight += w;
+            }
+        }
+        (weight > 1e-9).then(|| sum / weight)
+    }
+
+    /// Number of void cells.
+    pub fn voids(&self) -> usize {
+        self.values.iter().filter(|v| v.is_nan()).count()
+    }
+}

@@ -1,0 +1,144 @@
+//! GeoTIFF DEMs: pixels through the `tiff` crate, georeference from the GeoTIFF tags, parsed here
+//! (no maintained crate reads GeoKeys without GDAL): `ModelPixelScale` and `ModelTiepoint` give the
+//! grid, the GeoKey directory the CRS (`GTModelType`, `GTRasterType` PixelIsArea/PixelIsPoint,
+//! `GeographicType`, `ProjectedCSType`), and GDAL's `GDAL_NODATA` tag the void value.
+
+use roadgen_ir::{ReadError, SourceDem};
+use std::path::Path;
+use tiff::decoder::{Decoder, DecodingResult};
+use tiff::tags::Tag;
+
+const GT_MODEL_TYPE: u16 = 1024;
+const GT_RASTER_TYPE: u16 = 1025;
+const GEOGRAPHIC_TYPE: u16 = 2048;
+const PROJECTED_CS_TYPE: u16 = 3072;
+const MODEL_PROJECTED: u16 = 1;
+const MODEL_GEOGRAPHIC: u16 = 2;
+const RASTER_PIXEL_IS_POINT: u16 = 2;
+const USER_DEFINED: u16 = 32767;
+
+/// The GeoKeys whose values are stored in the directory itself (short values).
+fn geokeys(dir: &[u16]) -> Vec<(u16, u16)> {
+    // Header: version, revision, minor revision, number of keys; then 4 shorts per key.
+    let n = dir.get(3).copied().unwrap_or(0) as usize;
+    dir[4.min(dir.len())..]
+        .chunks_exact(4)
+        .take(n)
+        .filter(|k| k[1] == 0 && k[2] == 1)
+        .map(|k| (k[0], k[3]))
+        .collect()
+}
+
+pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
+    let fail = |what: String| ReadError::new(path, what);
+    let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let mut d = Decoder::new(std::io::BufReader::new(file))
+        .map_err(|e| fail(format!("not a readable TIFF: {e}")))?;
+    let (cols, rows) = d
+        .dimensions()
+        .map_err(|e| fail(format!("TIFF without dimensions: {e}")))?;
+    let scale = d
+        .get_tag_f64_vec(Tag::ModelPixelScaleTag)
+        .map_err(|_| fail("no ModelPixelScale tag: a GeoTIFF DEM needs its pixel size".into()))?;
+    let tie = d
+        .get_tag_f64_vec(Tag::ModelTiepointTag)
+        .map_err(|_| fail("no ModelTiepoint tag: a GeoTIFF DEM needs its position".into()))?;
+    if scale.len() < 2 || tie.len() < 6 || scale[0] <= 0.0 || scale[1] <= 0.0 {
+        return Err(fail(format!(
+            "unusable georeference: pixel scale {scale:?}, tiepoint {tie:?}"
+        )));
+    }
+    let dir = d
+        .get_tag_u16_vec(Tag::GeoKeyDirectoryTag)
+        .map_err(|_| fail("no GeoKey directory: the DEM's CRS is unknown".into()))?;
+    let keys = geokeys(&dir);
+    let key = |id: u16| keys.iter().find(|(k, _)| *k == id).map(|(_, v)| *v);
+    let epsg = match key(GT_MODEL_TYPE) {
+        Some(MODEL_PROJECTED) => key(PROJECTED_CS_TYPE),
+        Some(MODEL_GEOGRAPHIC) => key(GEOGRAPHIC_TYPE),
+        other => {
+            return Err(fail(format!(
+                "GeoKey GTModelType {other:?}: only projected (1) and geographic (2) DEMs are supported"
+            )));
+        }
+    };
+    let epsg = match epsg {
+        Some(USER_DEFINED) | None => {
+            return Err(fail(
+                "the DEM's CRS is user-defined or missing in its GeoKeys; give an EPSG-coded GeoTIFF"
+                    .into(),
+            ));
+        }
+        Some(code) => u32::from(code),
+    };
+    let pixel_is_point = key(GT_RASTER_TYPE) == Some(RASTER_PIXEL_IS_POINT);
+    let nodata: Option<f64> = d
+        .get_tag_ascii_string(Tag::GdalNodata)
+        .ok()
+        .and_then(|s| s.trim().trim_end_matches('\0').parse().ok());
+    let samples = usize::from(d.get_tag_u32(Tag::SamplesPerPixel).map_or(1, |v| v as u16));
+    let image = d
+        .read_image()
+        .map_err(|e| fail(format!("cannot decode the pixels: {e}")))?;
+    let raw: Vec<f64> = match image {
+        DecodingResult::U8(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::U16(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::U32(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::I8(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::I16(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::I32(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::F32(v) => v.into_iter().map(f64::from).collect(),
+        DecodingResult::F64(v) => v,
+        _ => return Err(fail("pixel type not supported for a DEM".into())),
+    };
+    let (cols, rows) = (cols as usize, rows as usize);
+    if raw.len() < cols * rows * samples {
+        return Err(fail(format!(
+            "{} values for a {cols}×{rows} grid of {samples} band(s)",
+            raw.len()
+        )));
+    }
+    // The first band holds the heights.
+    let values = raw
+        .iter()
+        .step_by(samples)
+        .take(cols * rows)
+        .map(|&v| {
+            if !v.is_finite() || nodata.is_some_and(|n| (v - n).abs() < 1e-6) {
+                f32::NAN
+            } else {
+                v as f32
+            }
+        })
+        .collect();
+    let (dx, dy) = (scale[0], scale[1]);
+    // The tiepoint maps raster (i, j) to model (x, y): the pixel's corner (PixelIsArea) or its
+    // centre (PixelIsPoint).
+    let (i, j, x, y) = (tie[0], tie[1], tie[3], tie[4]);
+    let half = if pixel_is_point { 0.0 } else { 0.5 };
+    Ok(SourceDem {
+        epsg,
+        cols,
+        rows,
+        x0: x - i * dx + half * dx,
+        y0: y + j * dy - half * dy,
+        dx,
+        dy,
+        values,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn geokeys_inline_values_only() {
+        // Version 1.1.0, three keys: model type 2, raster type 1, geographic type 4326, and one
+        // key stored elsewhere (location 34736), which is skipped.
+        let dir = [
+            1, 1, 0, 4, 1024, 0, 1, 2, 1025, 0, 1, 1, 2048, 0, 1, 4326, 2057, 34736, 1, 0,
+        ];
+        assert_eq!(geokeys(&dir), vec![(1024, 2), (1025, 1), (2048, 4326)]);
+    }
+}

@@ -1,0 +1,27 @@
+//! DEM readers: GeoTIFF (georeference from its GeoKeys, parsed here) and SRTM `.hgt` tiles, plain
+//! or zipped. Each gives a [`SourceDem`] in the file's own CRS; resampling into a network's local
+//! CRS is the generation's business.
+
+mod geotiff;
+mod hgt;
+
+pub use geotiff::read_geotiff;
+pub use hgt::{read_hgt, read_hgt_zip};
+
+use roadgen_ir::{ReadError, SourceDem};
+use std::io::Read;
+use std::path::Path;
+
+/// Reads a DEM, recognised by content: TIFF magic, a zip archive (of one `.hgt`), else a bare
+/// `.hgt` tile (recognised by its size).
+pub fn read(path: &Path) -> Result<SourceDem, ReadError> {
+    let mut head = [0u8; 4];
+    let n = std::fs::File::open(path)
+        .and_then(|mut f| f.read(&mut head))
+        .map_err(|e| ReadError::new(path, format!("cannot read: {e}")))?;
+    match &head[..n] {
+        [b'I', b'I', 42, 0] | [b'M', b'M', 0, 42] => read_geotiff(path),
+        [b'P', b'K', 3, 4] => read_hgt_zip(path),
+        _ => read_hgt(path),
+    }
+}
