@@ -14,6 +14,7 @@ pub mod projection;
 pub mod registry;
 pub mod summary;
 pub mod tags;
+pub mod terrain;
 pub mod typemap;
 pub mod validate;
 
@@ -43,4 +44,7 @@ pub enum BuildError {
     },
     #[error(transparent)]
     Output(#[from] output::OutputError),
+    /// The elevation inputs do not fit the roads (a DEM that does not cover them).
+    #[error("{0}")]
+    Elevation(String),
 }

@@ -130,6 +130,13 @@ struct GraphArgs {
     /// Douglas–Peucker tolerance for Link boundaries, in metres.
     #[arg(long, default_value_t = 0.05, value_name = "METRES")]
     simplify: f64,
+    /// DEM for the heights: GeoTIFF, SRTM .hgt or .hgt.zip; repeat for several tiles (the first
+    /// that covers a point gives its height). Without one the network is flat.
+    #[arg(long = "dem", value_name = "FILE")]
+    dems: Vec<PathBuf>,
+    /// Height (m) for road points no DEM covers, instead of failing.
+    #[arg(long, value_name = "METRES")]
+    flat_outside: Option<f64>,
 }
 
 fn parse_epsg(s: &str) -> Result<u32, String> {
@@ -173,6 +180,8 @@ impl GraphArgs {
             junction_join: self.junction_join,
             allow_missing_nodes: self.allow_missing_nodes,
             simplify_tolerance: self.simplify,
+            dems: self.dems.clone(),
+            flat_outside: self.flat_outside,
         })
     }
 }

@@ -17,6 +17,11 @@ pub struct BuildOptions {
     pub allow_missing_nodes: bool,
     /// Douglas–Peucker tolerance for Link boundaries (metres).
     pub simplify_tolerance: f64,
+    /// DEM files (GeoTIFF, SRTM .hgt / .hgt.zip); the first that covers a point gives its height.
+    /// Empty: the network stays flat (no heights).
+    pub dems: Vec<std::path::PathBuf>,
+    /// Height for road points no DEM covers; `None`: such points are an error.
+    pub flat_outside: Option<f64>,
 }
 
 impl Default for BuildOptions {
@@ -29,6 +34,8 @@ impl Default for BuildOptions {
             junction_join: 10.0,
             allow_missing_nodes: false,
             simplify_tolerance: 0.05,
+            dems: Vec::new(),
+            flat_outside: None,
         }
     }
 }

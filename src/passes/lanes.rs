@@ -76,6 +76,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                     from,
                     to,
                     turns: turn_list[k as usize].clone(),
+                    heights: None,
                 });
                 net.links[link.0 as usize].lanes.push(id);
             }

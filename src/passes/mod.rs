@@ -4,6 +4,7 @@
 
 pub mod clearance;
 pub mod conflicts;
+pub mod elevation;
 pub mod ilanes;
 pub mod intersections;
 pub mod junctions;
@@ -34,6 +35,9 @@ pub struct Stats {
     pub merged_for_short_roads: u64,
     /// Intersections cut back where they reached over a road passing by that they do not join.
     pub clipped_intersections: u64,
+    /// The profiles' quality against the draped DEM (only with a DEM).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub elevation: Option<elevation::quality::ElevationStats>,
 }
 
 /// What the passes work on.
@@ -101,5 +105,9 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "conflicts",
         run: conflicts::run,
+    },
+    Pass {
+        name: "elevation",
+        run: elevation::run,
     },
 ];

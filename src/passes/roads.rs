@@ -60,6 +60,7 @@ pub fn roads_of(graph: &RoadGraph, axes: &[Vec<Point2>]) -> Vec<Road> {
             end: None,
             left_link: LinkId(2 * id.0),
             right_link: LinkId(2 * id.0 + 1),
+            profile: None,
         });
     }
     roads

@@ -28,6 +28,15 @@ impl Diagnostics {
         }
     }
 
+    /// Count `count` occurrences of `kind` at once (a DEM's void cells), with one example.
+    pub fn warn_many(&mut self, kind: &str, count: u64, example: impl FnOnce() -> String) {
+        let entry = self.warnings.entry(kind.to_owned()).or_default();
+        entry.count += count;
+        if entry.examples.len() < MAX_EXAMPLES {
+            entry.examples.push(example());
+        }
+    }
+
     pub fn merge(&mut self, other: Diagnostics) {
         for (kind, w) in other.warnings {
             let entry = self.warnings.entry(kind).or_default();

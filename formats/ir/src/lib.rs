@@ -31,6 +31,6 @@ pub use graph::{
 pub use raster::{Raster, SourceDem};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
-    Link, LinkId, Network, Road, RoadId, Side, Sign, Turn,
+    Link, LinkId, Network, Profile, Road, RoadId, Side, Sign, Turn,
 };
 pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

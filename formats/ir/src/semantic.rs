@@ -56,6 +56,31 @@ pub struct Road {
     pub end: Option<IntersectionId>,
     pub left_link: LinkId,
     pub right_link: LinkId,
+    /// The longitudinal profile of the Seg_Axis, when a DEM was given (elevation pass).
+    pub profile: Option<Profile>,
+}
+
+/// Heights along a Seg_Axis at evenly spaced stations: `heights[k]` at arc length
+/// `s0 + k·step` of the road's axis; the first and last are the heights at the two cuts.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Profile {
+    pub s0: f64,
+    pub step: f64,
+    pub heights: Vec<f64>,
+}
+
+impl Profile {
+    /// Height at arc length `s` of the axis, linear between stations, clamped to the ends.
+    pub fn height_at(&self, s: f64) -> f64 {
+        let n = self.heights.len();
+        if n == 1 || self.step <= 0.0 {
+            return self.heights[0];
+        }
+        let t = ((s - self.s0) / self.step).clamp(0.0, (n - 1) as f64);
+        let k = (t.floor() as usize).min(n - 2);
+        let f = t - k as f64;
+        self.heights[k] * (1.0 - f) + self.heights[k + 1] * f
+    }
 }
 
 /// Half a road: the area between its Seg_Axis and one outer boundary, closed by the two cut lines.
@@ -90,6 +115,8 @@ pub struct Intersection {
     /// The polygon fell back to the convex hull of the cut points (the paper's convex polygon).
     pub convex_fallback: bool,
     pub traffic_signals: bool,
+    /// The Intersection's one height (it is flat), when a DEM was given (elevation pass).
+    pub height: Option<f64>,
     /// Every leg is a roundabout ring or enters one.
     pub roundabout: bool,
     pub ilanes: Vec<ILaneId>,
@@ -115,6 +142,8 @@ pub struct Lane {
     pub to: Option<IntersectionId>,
     /// The lane's entry of `turn:lanes`, when tagged (`left`, `through;right`, ...).
     pub turns: Option<String>,
+    /// Height of each point of `centre`, when a DEM was given (elevation pass).
+    pub heights: Option<Vec<f64>>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

@@ -274,6 +274,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             clamped_corners: clamped,
             convex_fallback: fallback,
             traffic_signals: j.traffic_signals,
+            height: None,
             roundabout,
             ilanes: Vec::new(),
         });

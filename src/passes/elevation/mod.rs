@@ -1,0 +1,302 @@
+//! Pass `elevation`: the paper's section 3.3. Only when DEMs are given (`--dem`).
+//!
+//! 1. Each Intersection is flat, at the mean ground height of its outline's vertices (the paper's
+//!    rule). An Intersection whose legs all are bridges or tunnels has no ground under it: it takes
+//!    the mean height of the Intersections its roads lead to.
+//! 2. Each Seg_Axis is sampled every `STEP` metres or less; its profile is a smoothing spline of the
+//!    ground heights (Whittaker–Eilers, order 2) with both ends pinned to the heights of the
+//!    Intersections it meets, so Links and Intersections meet without a step. Bridge and tunnel
+//!    stations do not see the ground: the deck spans between its ends.
+//! 3. The grade is then held to the limit for the road's design speed where that costs no more
+//!    than `MAX_CUT_FILL` of cut or fill; where the terrain itself is steeper the profile follows
+//!    it and the road is counted.
+//!
+//! The measured quality of our profiles and of the same roads draped onto the DEM is in
+//! [`quality`].
+
+mod design;
+pub mod quality;
+mod smooth;
+
+use super::Build;
+use crate::BuildError;
+use crate::geometry::polyline;
+use crate::terrain::Terrain;
+use roadgen_ir::{IntersectionId, Network, Point2, Profile, Road};
+
+/// Largest station spacing along a Seg_Axis (metres).
+pub const STEP: f64 = 5.0;
+/// The smoother's length scale (metres): ground features shorter than this are smoothed away.
+const SMOOTHING_LENGTH: f64 = 50.0;
+/// Weight of a pinned end against the ground samples' 1.
+const PIN: f64 = 1e8;
+/// The grade limit is kept only where it changes no height by more than this (metres).
+const MAX_CUT_FILL: f64 = 3.0;
+/// Steepest road allowed between two Intersections' heights, and the rounds spent getting there.
+const RELAX_GRADE: f64 = 0.25;
+const RELAX_ROUNDS: usize = 50;
+
+pub fn run(b: &mut Build) -> Result<(), BuildError> {
+    if b.options.dems.is_empty() {
+        return Ok(());
+    }
+    let net = b.network.as_mut().expect("network");
+    let graph = b.graph.as_mut().expect("graph");
+    let mut dems = Vec::with_capacity(b.options.dems.len());
+    for path in &b.options.dems {
+        dems.push(roadgen_dem::read(path)?);
+    }
+    let terrain = Terrain::new(dems, &net.georef, b.options.flat_outside)
+        .map_err(|e| BuildError::Elevation(format!("DEM: {e}")))?;
+    if terrain.voids_filled > 0 {
+        let n = terrain.voids_filled;
+        graph
+            .diagnostics
+            .warn_many("DEM void cells filled from their neighbours", n, || {
+                format!("{n} cells")
+            });
+    }
+    let georef = net.georef.clone();
+    let ground = |p: Point2, way: i64| {
+        terrain.height(p).ok_or_else(|| {
+            let proj = crate::projection::LocalProjection::from_georef(&georef).ok();
+            let (lon, lat) = proj.map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, p));
+            BuildError::Elevation(format!(
+                "no DEM covers way {way} at {lon:.6}, {lat:.6} (give a DEM that covers the roads, or --flat-outside HEIGHT)"
+            ))
+        })
+    };
+    intersection_heights(net, &ground)?;
+    let mut forced = Vec::new();
+    for i in 0..net.roads.len() {
+        let r = &net.roads[i];
+        let (profile, kept_limit) = fit(r, net, &ground)?;
+        if !kept_limit {
+            forced.push(r.way_id);
+        }
+        net.roads[i].profile = Some(profile);
+    }
+    for way in &forced {
+        graph.diagnostics.warn(
+            "road steeper than its grade limit where the terrain is (profile follows the ground)",
+            || format!("way {way}"),
+        );
+    }
+    lane_heights(net);
+    b.stats.elevation = Some(quality::measure(net, &terrain, forced.len() as u64));
+    Ok(())
+}
+
+fn intersection_heights(
+    net: &mut Network,
+    ground: &dyn Fn(Point2, i64) -> Result<f64, BuildError>,
+) -> Result<(), BuildError> {
+    let mut heights: Vec<Option<f64>> = vec![None; net.intersections.len()];
+    let mut by_intersection: Vec<Vec<usize>> = vec![Vec::new(); net.intersections.len()];
+    for (k, r) in net.roads.iter().enumerate() {
+        for i in [r.start, r.end].into_iter().flatten() {
+            by_intersection[i.0 as usize].push(k);
+        }
+    }
+    for (x, inter) in net.intersections.iter().enumerate() {
+        let legs = &by_intersection[x];
+        let grounded = legs.iter().any(|&k| {
+            let a = &net.roads[k].attrs;
+            !(a.bridge || a.tunnel)
+        });
+        if !grounded && !legs.is_empty() {
+            continue;
+        }
+        let way = legs.first().map_or(0, |&k| net.roads[k].way_id);
+        let mut sum = 0.0;
+        for v in &inter.polygon {
+            sum += ground(*v, way)?;
+        }
+        heights[x] = Some(sum / inter.polygon.len() as f64);
+    }
+    // Intersections on bridges or in tunnels: the mean of their neighbours, spread a few rounds.
+    for _ in 0..8 {
+        let mut changed = false;
+        for x in 0..heights.len() {
+            if heights[x].is_some() {
+                continue;
+            }
+            let near: Vec<f64> = by_intersection[x]
+                .iter()
+                .filter_map(|&k| {
+                    let r = &net.roads[k];
+                    let other = if r.start == Some(IntersectionId(x as u32)) {
+                        r.end
+                    } else {
+                        r.start
+                    };
+                    other.and_then(|o| heights[o.0 as usize])
+                })
+                .collect();
+            if !near.is_empty() {
+                heights[x] = Some(near.iter().sum::<f64>() / near.len() as f64);
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    for x in 0..heights.len() {
+        if heights[x].is_none() {
+            let way = by_intersection[x]
+                .first()
+                .map_or(0, |&k| net.roads[k].way_id);
+            let poly = &net.intersections[x].polygon;
+            let mut sum = 0.0;
+            for v in poly {
+                sum += ground(*v, way)?;
+            }
+            heights[x] = Some(sum / poly.len() as f64);
+        }
+    }
+    let mut heights: Vec<f64> = heights.into_iter().map(|h| h.expect("set")).collect();
+    relax(net, &mut heights);
+    for (x, inter) in net.intersections.iter_mut().enumerate() {
+        let h = match Some(heights[x]) {
+            Some(h) => h,
+            None => {
+                let way = by_intersection[x]
+                    .first()
+                    .map_or(0, |&k| net.roads[k].way_id);
+                let mut sum = 0.0;
+                for v in &inter.polygon {
+                    sum += ground(*v, way)?;
+                }
+                sum / inter.polygon.len() as f64
+            }
+        };
+        inter.height = Some(h);
+    }
+    Ok(())
+}
+
+/// Two Intersections joined by a short road may sit at ground heights the road cannot climb
+/// between them (a Link of a few metres between junctions 5 m apart in height). Such pairs are
+/// moved towards each other, each by half the excess, until no road between two Intersections is
+/// steeper than `RELAX_GRADE` (or the rounds run out): the rule for when an Intersection leaves its
+/// own ground height. Intersections stay flat.
+fn relax(net: &Network, heights: &mut [f64]) {
+    for _ in 0..RELAX_ROUNDS {
+        let mut worst = 0.0f64;
+        for r in &net.roads {
+            let (Some(a), Some(b)) = (r.start, r.end) else {
+                continue;
+            };
+            let (a, b) = (a.0 as usize, b.0 as usize);
+            if a == b {
+                continue;
+            }
+            let room = RELAX_GRADE * (r.cut_end - r.cut_start).max(0.0);
+            let rise = heights[b] - heights[a];
+            let excess = rise.abs() - room;
+            if excess > 1e-6 {
+                let shift = excess / 2.0 * rise.signum();
+                heights[a] += shift;
+                heights[b] -= shift;
+                worst = worst.max(excess);
+            }
+        }
+        if worst < 0.01 {
+            break;
+        }
+    }
+}
+
+/// The stations of a Seg_Axis: arc lengths from cut to cut, evenly spaced, at most `STEP` apart.
+pub fn stations(r: &Road) -> (f64, f64, usize) {
+    let len = (r.cut_end - r.cut_start).max(0.0);
+    let n = ((len / STEP).ceil() as usize).max(1);
+    (r.cut_start, len / n as f64, n + 1)
+}
+
+/// The profile of one road, and whether its grade limit could be kept.
+fn fit(
+    r: &Road,
+    net: &Network,
+    ground: &dyn Fn(Point2, i64) -> Result<f64, BuildError>,
+) -> Result<(Profile, bool), BuildError> {
+    let (s0, step, n) = stations(r);
+    let structure = r.attrs.bridge || r.attrs.tunnel;
+    let mut data = Vec::with_capacity(n);
+    let mut weights = vec![if structure { 0.0 } else { 1.0 }; n];
+    for k in 0..n {
+        let p = polyline::point_at(&r.axis, s0 + k as f64 * step);
+        data.push(if structure && k > 0 && k + 1 < n {
+            0.0
+        } else {
+            ground(p, r.way_id)?
+        });
+    }
+    let pin = |i: Option<IntersectionId>| i.and_then(|i| net.intersections[i.0 as usize].height);
+    let (a, z) = (pin(r.start), pin(r.end));
+    if let Some(h) = a {
+        data[0] = h;
+        weights[0] = PIN;
+    } else {
+        weights[0] = weights[0].max(1.0);
+    }
+    if let Some(h) = z {
+        data[n - 1] = h;
+        weights[n - 1] = PIN;
+    } else {
+        weights[n - 1] = weights[n - 1].max(1.0);
+    }
+    let lambda = (SMOOTHING_LENGTH / step.max(0.5)).powi(4);
+    let mut h = if n < 3 {
+        data.clone()
+    } else {
+        smooth::whittaker(&data, &weights, lambda)
+    };
+    // Pinned ends exactly at their Intersections' heights: no step at the seams.
+    if let Some(v) = a {
+        h[0] = v;
+    }
+    if let Some(v) = z {
+        h[n - 1] = v;
+    }
+    let grade = design::max_grade(r.attrs.speed_kmh);
+    let mut limited = h.clone();
+    let feasible = smooth::limit_grade(&mut limited, grade * step, (a.is_some(), z.is_some()));
+    let small = limited
+        .iter()
+        .zip(&h)
+        .all(|(a, b)| (a - b).abs() <= MAX_CUT_FILL);
+    let kept = if feasible && small {
+        h = limited;
+        true
+    } else {
+        h.windows(2)
+            .all(|w| (w[1] - w[0]).abs() <= grade * step + 1e-9)
+    };
+    Ok((
+        Profile {
+            s0,
+            step,
+            heights: h,
+        },
+        kept,
+    ))
+}
+
+/// Heights of every lane point from its road's profile (station of the nearest axis point).
+fn lane_heights(net: &mut Network) {
+    for lane in &mut net.lanes {
+        let r = &net.roads[lane.road.0 as usize];
+        let profile = r.profile.as_ref().expect("every road has a profile");
+        let heights = lane
+            .centre
+            .iter()
+            .map(|p| {
+                let (s, _) = polyline::project(&r.axis, *p);
+                profile.height_at(s.clamp(r.cut_start, r.cut_end))
+            })
+            .collect();
+        lane.heights = Some(heights);
+    }
+}

@@ -1,0 +1,207 @@
+//! How good the profiles are, measured the same way for ours and for the roads draped straight onto
+//! the DEM at the same stations (the baseline the paper beats): grades, roughness, distance from the
+//! ground, steps at the seams, and clearance where roads on different levels cross.
+
+use super::{STEP, design, stations};
+use crate::geometry::{intersect, polyline};
+use crate::terrain::Terrain;
+use roadgen_ir::{Network, Road};
+use serde::Serialize;
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ProfileQuality {
+    /// Largest and 95th-percentile grade over all station intervals (fractions).
+    pub max_grade: f64,
+    pub p95_grade: f64,
+    /// Roads with an interval steeper than their limit.
+    pub roads_over_grade_limit: u64,
+    /// RMS of the second difference of h over 5 m steps (metres).
+    pub roughness: f64,
+    /// RMS and largest |h − ground| outside bridges and tunnels (metres).
+    pub rms_deviation: f64,
+    pub max_deviation: f64,
+}
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ElevationStats {
+    pub ours: ProfileQuality,
+    pub draped: ProfileQuality,
+    /// Roads whose grade limit the terrain (or the Intersections at its ends) would not allow.
+    pub roads_following_steep_terrain: u64,
+    /// Largest height step where a Link meets an Intersection (metres).
+    pub max_seam_step: f64,
+    /// Crossings of roads on different levels without a junction, the smallest vertical
+    /// clearance among them (metres), and how many are under `MIN_CLEARANCE`.
+    pub level_crossings: u64,
+    pub min_clearance: f64,
+    pub crossings_under_clearance: u64,
+    /// Mean height of bridge decks above the ground under them and of the ground above tunnel
+    /// roads (metres, over their interior stations): positive when they do not follow the ground.
+    pub bridge_mean_above_ground: f64,
+    pub tunnel_mean_below_ground: f64,
+}
+
+/// Vertical clearance a crossing of levels should have (metres).
+pub const MIN_CLEARANCE: f64 = 4.5;
+
+fn percentile(v: &mut [f64], f: f64) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * f).round() as usize]
+}
+
+/// Quality of one set of profiles: `height(road, s)` gives the height at arc length `s`.
+fn profile_quality(
+    net: &Network,
+    terrain: &Terrain,
+    height: &dyn Fn(&Road, f64) -> f64,
+) -> ProfileQuality {
+    let mut grades = Vec::new();
+    let mut over = 0;
+    let (mut rough, mut rough_n) = (0.0, 0usize);
+    let (mut dev, mut dev_n, mut dev_max) = (0.0, 0usize, 0.0f64);
+    for r in &net.roads {
+        let (s0, step, n) = stations(r);
+        let hs: Vec<f64> = (0..n).map(|k| height(r, s0 + k as f64 * step)).collect();
+        let limit = design::max_grade(r.attrs.speed_kmh);
+        let mut road_over = false;
+        for w in hs.windows(2) {
+            let g = (w[1] - w[0]).abs() / step.max(1e-9);
+            road_over |= g > limit + 1e-6;
+            grades.push(g);
+        }
+        over += u64::from(road_over);
+        // Roughness over exact 5 m steps.
+        let len = r.cut_end - r.cut_start;
+        let m = (len / STEP).floor() as usize;
+        if m >= 2 {
+            let h5: Vec<f64> = (0..=m).map(|k| height(r, s0 + k as f64 * STEP)).collect();
+            for t in h5.windows(3) {
+                let d2 = t[0] - 2.0 * t[1] + t[2];
+                rough += d2 * d2;
+                rough_n += 1;
+            }
+        }
+        if !(r.attrs.bridge || r.attrs.tunnel) {
+            for (k, h) in hs.iter().enumerate() {
+                let p = polyline::point_at(&r.axis, s0 + k as f64 * step);
+                if let Some(g) = terrain.height(p) {
+                    let d = (h - g).abs();
+                    dev += d * d;
+                    dev_n += 1;
+                    dev_max = dev_max.max(d);
+                }
+            }
+        }
+    }
+    ProfileQuality {
+        max_grade: grades.iter().copied().fold(0.0, f64::max),
+        p95_grade: percentile(&mut grades, 0.95),
+        roads_over_grade_limit: over,
+        roughness: (rough / rough_n.max(1) as f64).sqrt(),
+        rms_deviation: (dev / dev_n.max(1) as f64).sqrt(),
+        max_deviation: dev_max,
+    }
+}
+
+pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats {
+    let ours = |r: &Road, s: f64| r.profile.as_ref().map_or(0.0, |p| p.height_at(s));
+    let draped = |r: &Road, s: f64| {
+        terrain
+            .height(polyline::point_at(&r.axis, s))
+            .unwrap_or(0.0)
+    };
+    let mut seam = 0.0f64;
+    for r in &net.roads {
+        let Some(p) = &r.profile else { continue };
+        for (inter, s) in [(r.start, r.cut_start), (r.end, r.cut_end)] {
+            if let Some(h) = inter.and_then(|i| net.intersections[i.0 as usize].height) {
+                seam = seam.max((p.height_at(s) - h).abs());
+            }
+        }
+    }
+    let (crossings, min_clearance, under) = clearances(net);
+    let structure_gap = |bridge: bool| {
+        let (mut sum, mut n) = (0.0, 0usize);
+        for r in net.roads.iter().filter(|r| {
+            if bridge {
+                r.attrs.bridge
+            } else {
+                r.attrs.tunnel
+            }
+        }) {
+            let (s0, step, m) = stations(r);
+            for k in 1..m.saturating_sub(1) {
+                let s = s0 + k as f64 * step;
+                if let Some(g) = terrain.height(polyline::point_at(&r.axis, s)) {
+                    let h = ours(r, s);
+                    sum += if bridge { h - g } else { g - h };
+                    n += 1;
+                }
+            }
+        }
+        sum / n.max(1) as f64
+    };
+    ElevationStats {
+        ours: profile_quality(net, terrain, &ours),
+        draped: profile_quality(net, terrain, &draped),
+        roads_following_steep_terrain: forced,
+        max_seam_step: seam,
+        level_crossings: crossings,
+        min_clearance,
+        crossings_under_clearance: under,
+        bridge_mean_above_ground: structure_gap(true),
+        tunnel_mean_below_ground: structure_gap(false),
+    }
+}
+
+/// Seg_Axes of roads on different levels that cross: how many, the smallest height difference
+/// at the crossing points, and how many are under the clearance.
+fn clearances(net: &Network) -> (u64, f64, u64) {
+    use rstar::primitives::{GeomWithData, Line};
+    let mut pieces = Vec::new();
+    for (i, r) in net.roads.iter().enumerate() {
+        let st = polyline::stations(&r.seg_axis);
+        for k in 0..r.seg_axis.len().saturating_sub(1) {
+            let (a, b) = (r.seg_axis[k], r.seg_axis[k + 1]);
+            pieces.push(GeomWithData::new(
+                Line::new([a.x, a.y], [b.x, b.y]),
+                (i, r.cut_start + st[k], r.cut_start + st[k + 1]),
+            ));
+        }
+    }
+    let tree = rstar::RTree::bulk_load(pieces.clone());
+    let (mut n, mut min, mut under) = (0u64, f64::INFINITY, 0u64);
+    for p in &pieces {
+        let (i, s0, s1) = p.data;
+        let ri = &net.roads[i];
+        let env = rstar::RTreeObject::envelope(p.geom());
+        for q in tree.locate_in_envelope_intersecting(env) {
+            let (j, t0, t1) = q.data;
+            if j <= i || net.roads[j].attrs.level() == ri.attrs.level() {
+                continue;
+            }
+            let rj = &net.roads[j];
+            let pt = |l: &Line<[f64; 2]>| {
+                (
+                    roadgen_ir::Point2::new(l.from[0], l.from[1]),
+                    roadgen_ir::Point2::new(l.to[0], l.to[1]),
+                )
+            };
+            let ((a0, a1), (b0, b1)) = (pt(p.geom()), pt(q.geom()));
+            let Some((ta, tb)) = intersect::segments(a0, a1, b0, b1) else {
+                continue;
+            };
+            let (Some(pa), Some(pb)) = (&ri.profile, &rj.profile) else {
+                continue;
+            };
+            let d = (pa.height_at(s0 + ta * (s1 - s0)) - pb.height_at(t0 + tb * (t1 - t0))).abs();
+            n += 1;
+            min = min.min(d);
+            under += u64::from(d < MIN_CLEARANCE);
+        }
+    }
+    (n, if n == 0 { 0.0 } else { min }, under)
+}
