@@ -110,7 +110,7 @@ mod tests {
     #[test]
     fn a_line_is_its_own_smoothing() {
         let d: Vec<f64> = (0..20).map(|i| 3.0 + 0.5 * i as f64).collect();
-        let h = whittaker(&d, &vec![1.0; 20], 1e4);
+        let h = whittaker(&d, &[1.0; 20], 1e4);
         for (a, b) in h.iter().zip(&d) {
             assert!((a - b).abs() < 1e-6, "{a} {b}");
         }
@@ -129,8 +129,14 @@ mod tests {
         pinned[49] = 5.0;
         let h = whittaker(&pinned, &w, 1e3);
         assert!((h[0] - 5.0).abs() < 1e-4 && (h[49] - 5.0).abs() < 1e-4);
-        let rough: f64 = h.windows(3).map(|t| (t[0] - 2.0 * t[1] + t[2]).abs()).sum();
-        assert!(rough < 1.0, "{rough}");
+        let rough =
+            |v: &[f64]| -> f64 { v.windows(3).map(|t| (t[0] - 2.0 * t[1] + t[2]).abs()).sum() };
+        assert!(
+            rough(&h) < 0.05 * rough(&pinned),
+            "{} {}",
+            rough(&h),
+            rough(&pinned)
+        );
     }
 
     #[test]
