@@ -35,6 +35,8 @@ pub struct Junction {
     pub foes: Vec<Vec<bool>>,
     pub response: Vec<Vec<bool>>,
     pub intersection: Option<IntersectionId>,
+    /// Height of the junction, when the network has heights.
+    pub z: Option<f64>,
 }
 
 /// A movement through a junction: SUMO's connection and its internal lane.
@@ -45,6 +47,8 @@ pub struct Link {
     /// The internal lane's centre line and length.
     pub centre: Vec<Point2>,
     pub length: f64,
+    /// Heights of `centre` (the Intersection is flat; a turnaround is at its lane's end height).
+    pub heights: Option<Vec<f64>>,
 }
 
 pub struct Edge {
@@ -183,6 +187,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             foes: Vec::new(),
             response: Vec::new(),
             intersection: Some(x.id),
+            z: x.height,
         })
         .collect();
     // Dead ends, after the Intersections, in road order.
@@ -194,7 +199,14 @@ pub fn build(net: &Network) -> SumoNet<'_> {
         start_junction[r.id.0 as usize] = match r.start {
             Some(i) => i.0 as usize,
             None => {
-                junctions.push(dead_end(r.start_node, a, unit(sub(a, r.seg_axis[1])), half));
+                let z = r.profile.as_ref().map(|p| p.height_at(r.cut_start));
+                junctions.push(dead_end(
+                    r.start_node,
+                    a,
+                    unit(sub(a, r.seg_axis[1])),
+                    half,
+                    z,
+                ));
                 junctions.len() - 1
             }
         };
@@ -202,7 +214,8 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             Some(i) => i.0 as usize,
             None => {
                 let before = r.seg_axis[r.seg_axis.len() - 2];
-                junctions.push(dead_end(r.end_node, z, unit(sub(z, before)), half));
+                let h = r.profile.as_ref().map(|p| p.height_at(r.cut_end));
+                junctions.push(dead_end(r.end_node, z, unit(sub(z, before)), half, h));
                 junctions.len() - 1
             }
         };
@@ -290,12 +303,14 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             for il in out {
                 link_place[il.0 as usize] = (ji, j.links.len());
                 let il = &net.ilanes[il.0 as usize];
+                let z = net.intersections[il.intersection.0 as usize].height;
                 j.links.push(Link {
                     from: il.from,
                     to: il.to,
                     turn: il.turn,
                     centre: il.centre.clone(),
                     length: il.length,
+                    heights: z.map(|z| vec![z; il.centre.len()]),
                 });
             }
         }
@@ -335,7 +350,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     }
 }
 
-fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64) -> Junction {
+fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64, z: Option<f64>) -> Junction {
     Junction {
         id: node.to_string(),
         kind: JunctionKind::DeadEnd,
@@ -346,6 +361,7 @@ fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64) -> Junction
         foes: Vec::new(),
         response: Vec::new(),
         intersection: None,
+        z,
     }
 }
 
@@ -380,10 +396,15 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
         })
         .collect();
     let length = centre.windows(2).map(|w| w[0].distance(w[1])).sum();
+    let z = net.lanes[arriving.0 as usize]
+        .heights
+        .as_ref()
+        .and_then(|h| h.last().copied());
     Some(Link {
         from: arriving,
         to: leaving,
         turn: Turn::UTurn,
+        heights: z.map(|z| vec![z; centre.len()]),
         centre,
         length,
     })

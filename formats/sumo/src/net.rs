@@ -4,7 +4,7 @@
 use crate::model::{self, JunctionKind, Link, SumoNet, dir};
 use crate::permissions::disallow;
 use crate::tls;
-use crate::xml::{XSI, empty, f2, point, schema, shape, start};
+use crate::xml::{XSI, empty, f2, point, schema, shape3, start};
 use quick_xml::Writer;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
 use roadgen_ir::{Network, Point2, polyline_length};
@@ -139,7 +139,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                             ("speed", &f2(turn_speed(link, limit))),
                             ("length", &f2(link.length.max(0.1))),
                             ("width", &f2(from.width)),
-                            ("shape", &shape(&link.centre)),
+                            ("shape", &shape3(&link.centre, link.heights.as_deref())),
                         ],
                     )
                 })?;
@@ -181,7 +181,7 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                             ("speed", &speed),
                             ("length", &f2(polyline_length(&lane.centre).max(0.1))),
                             ("width", &f2(lane.width)),
-                            ("shape", &shape(&lane.centre)),
+                            ("shape", &shape3(&lane.centre, lane.heights.as_deref())),
                         ],
                     )?;
                 }
@@ -233,16 +233,25 @@ fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             .map(|k| format!("{}_0", m.internal_edge_id(ji, k)))
             .collect();
         let (x, y) = (f2(j.pos.x), f2(j.pos.y));
-        let (inc, int, outline) = (inc.join(" "), int.join(" "), shape(&j.shape));
-        let e = w.create_element("junction").with_attributes([
+        let z = j.z.map(f2);
+        let flat = j.z.map(|z| vec![z; j.shape.len()]);
+        let (inc, int) = (inc.join(" "), int.join(" "));
+        let outline = shape3(&j.shape, flat.as_deref());
+        let mut attrs = vec![
             ("id", j.id.as_str()),
             ("type", j.kind.sumo_name()),
             ("x", x.as_str()),
             ("y", y.as_str()),
+        ];
+        if let Some(z) = &z {
+            attrs.push(("z", z.as_str()));
+        }
+        attrs.extend([
             ("incLanes", inc.as_str()),
             ("intLanes", int.as_str()),
             ("shape", outline.as_str()),
         ]);
+        let e = w.create_element("junction").with_attributes(attrs);
         if j.links.is_empty() {
             e.write_empty()?;
             continue;

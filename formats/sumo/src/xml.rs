@@ -21,6 +21,21 @@ pub fn shape(points: &[Point2]) -> String {
     parts.join(" ")
 }
 
+/// A shape with a height per point (`x,y,z`), or 2D when there are no heights.
+pub fn shape3(points: &[Point2], heights: Option<&[f64]>) -> String {
+    match heights {
+        None => shape(points),
+        Some(z) => {
+            let parts: Vec<String> = points
+                .iter()
+                .zip(z)
+                .map(|(p, z)| format!("{},{}", point(*p), f2(*z)))
+                .collect();
+            parts.join(" ")
+        }
+    }
+}
+
 /// A writer with SUMO's indentation and the XML declaration written.
 pub fn start<W: Write>(out: W) -> io::Result<Writer<W>> {
     let mut w = Writer::new_with_indent(out, b' ', 4);
