@@ -308,22 +308,30 @@ fn run(cli: Cli) -> Result<()> {
             let input = output.join(format!("{}.osm", roadgen::demo::NAME));
             std::fs::write(&input, roadgen::demo::HILLTOWN_OSM)
                 .with_context(|| format!("{}: cannot write the demo input", input.display()))?;
-            let outcome = build_and_write(
+            let dem_path = output.join(format!("{}.dem.tif", roadgen::demo::NAME));
+            let dem = roadgen::demo::dem();
+            roadgen_dem::write_geotiff(&dem, &dem_path)?;
+            if !cli.quiet {
+                eprintln!(
+                    "demo DEM: {} x {} cells of 10 m, written to {}",
+                    dem.cols,
+                    dem.rows,
+                    dem_path.display()
+                );
+            }
+            let options = BuildOptions {
+                dems: vec![dem_path],
+                ..BuildOptions::default()
+            };
+            build_and_write(
                 &input,
                 &output,
                 roadgen::demo::NAME,
                 &formats,
-                &BuildOptions::default(),
+                &options,
                 &out,
                 &progress,
             )?;
-            let dem = roadgen::demo::dem(&outcome.graph().georef);
-            if let (Some((lo, hi)), false) = (dem.range(), cli.quiet) {
-                eprintln!(
-                    "demo DEM: {} x {} cells of {} m, {lo:.1}-{hi:.1} m (ready for the elevation passes, not yet used)",
-                    dem.cols, dem.rows, dem.dx
-                );
-            }
         }
         Command::Formats => {
             println!("Inputs (recognised by content, then by extension):");

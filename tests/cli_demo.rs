@@ -26,6 +26,7 @@ fn demo_runs_and_is_deterministic() {
         common::listing(&a),
         vec![
             "hilltown.con.xml",
+            "hilltown.dem.tif",
             "hilltown.edg.xml",
             "hilltown.geojson",
             "hilltown.net.xml",

@@ -128,6 +128,61 @@ pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
     })
 }
 
+/// Writes a DEM as a float32 GeoTIFF (PixelIsPoint, the grid's EPSG code, NaN voids as the GDAL
+/// nodata value −9999), readable by [`read_geotiff`] and by GDAL.
+pub fn write_geotiff(dem: &SourceDem, path: &Path) -> Result<(), ReadError> {
+    use tiff::encoder::{TiffEncoder, colortype};
+    let fail = |e: tiff::TiffError| ReadError::new(path, format!("cannot write the GeoTIFF: {e}"));
+    let file = std::fs::File::create(path)
+        .map_err(|e| ReadError::new(path, format!("cannot create: {e}")))?;
+    let mut enc = TiffEncoder::new(std::io::BufWriter::new(file)).map_err(fail)?;
+    let mut img = enc
+        .new_image::<colortype::Gray32Float>(dem.cols as u32, dem.rows as u32)
+        .map_err(fail)?;
+    let e = img.encoder();
+    e.write_tag(Tag::ModelPixelScaleTag, &[dem.dx, dem.dy, 0.0][..])
+        .map_err(fail)?;
+    e.write_tag(
+        Tag::ModelTiepointTag,
+        &[0.0, 0.0, 0.0, dem.x0, dem.y0, 0.0][..],
+    )
+    .map_err(fail)?;
+    let (model, crs_key) = if dem.epsg == 4326 {
+        (MODEL_GEOGRAPHIC, GEOGRAPHIC_TYPE)
+    } else {
+        (MODEL_PROJECTED, PROJECTED_CS_TYPE)
+    };
+    let code = u16::try_from(dem.epsg)
+        .map_err(|_| ReadError::new(path, format!("EPSG {} does not fit a GeoKey", dem.epsg)))?;
+    let keys: [u16; 16] = [
+        1,
+        1,
+        0,
+        3,
+        GT_MODEL_TYPE,
+        0,
+        1,
+        model,
+        GT_RASTER_TYPE,
+        0,
+        1,
+        RASTER_PIXEL_IS_POINT,
+        crs_key,
+        0,
+        1,
+        code,
+    ];
+    e.write_tag(Tag::GeoKeyDirectoryTag, &keys[..])
+        .map_err(fail)?;
+    e.write_tag(Tag::GdalNodata, "-9999").map_err(fail)?;
+    let data: Vec<f32> = dem
+        .values
+        .iter()
+        .map(|v| if v.is_nan() { -9999.0 } else { *v })
+        .collect();
+    img.write_data(&data).map_err(fail)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,7 +5,7 @@
 mod geotiff;
 mod hgt;
 
-pub use geotiff::read_geotiff;
+pub use geotiff::{read_geotiff, write_geotiff};
 pub use hgt::{read_hgt, read_hgt_zip};
 
 use roadgen_ir::{ReadError, SourceDem};

@@ -1,0 +1,108 @@
+//! Elevation on real data: the whole Andorra extract on its SRTM GeoTIFF clip, and the Andorra la
+//! Vella clip on the original `.hgt.zip` tile. Seams have no step, profiles are at least ten times
+//! smoother than the roads draped on the DEM, stay within a few metres of the ground outside
+//! bridges and tunnels, and bridges and tunnels leave the ground.
+
+mod common;
+
+use common::shared_data;
+use roadgen::{BuildOptions, build, pipeline::Silent};
+
+fn elevation(
+    input: &std::path::Path,
+    dem: std::path::PathBuf,
+) -> roadgen::passes::elevation::quality::ElevationStats {
+    let options = BuildOptions {
+        dems: vec![dem],
+        ..BuildOptions::default()
+    };
+    let o = build(input, &options, &Silent).unwrap();
+    // Every lane point has a height.
+    assert!(o.network().lanes.iter().all(|l| {
+        l.heights
+            .as_ref()
+            .is_some_and(|h| h.len() == l.centre.len())
+    }));
+    o.summary()
+        .network
+        .passes
+        .elevation
+        .clone()
+        .expect("elevation ran")
+}
+
+#[test]
+fn andorra_on_the_srtm_geotiff() {
+    let (Some(pbf), Some(tif)) = (
+        shared_data("andorra/andorra-2021-06-22.osm.pbf"),
+        shared_data("andorra/andorra_srtm3_dem.tif"),
+    ) else {
+        return;
+    };
+    let e = elevation(&pbf, tif);
+    assert!(e.max_seam_step <= 0.01, "{e:?}");
+    assert!(e.ours.roughness * 10.0 <= e.draped.roughness, "{e:?}");
+    // Bound, as measured: RMS 2.3 m, largest 15.9 m (where a grade limit was kept).
+    assert!(
+        e.ours.rms_deviation <= 3.0 && e.ours.max_deviation <= 20.0,
+        "{e:?}"
+    );
+    assert!(e.ours.p95_grade < e.draped.p95_grade, "{e:?}");
+    assert!(
+        e.ours.roads_over_grade_limit < e.draped.roads_over_grade_limit,
+        "{e:?}"
+    );
+    assert_eq!(
+        e.ours.roads_over_grade_limit,
+        e.roads_following_steep_terrain
+    );
+    assert!(e.bridge_mean_above_ground > 1.0, "{e:?}");
+    assert!(e.tunnel_mean_below_ground > 10.0, "{e:?}");
+    assert!(e.level_crossings > 0);
+}
+
+#[test]
+fn andorra_clip_on_the_hgt_zip_tile() {
+    let (Some(clip), Some(hgt)) = (
+        shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm"),
+        shared_data("andorra/N42E001.hgt.zip"),
+    ) else {
+        return;
+    };
+    let e = elevation(&clip, hgt);
+    assert!(e.max_seam_step <= 0.01, "{e:?}");
+    assert!(e.ours.roughness * 10.0 <= e.draped.roughness, "{e:?}");
+    assert!(e.ours.rms_deviation <= 3.0, "{e:?}");
+}
+
+#[test]
+fn a_dem_that_does_not_cover_the_roads_is_an_error_naming_a_way() {
+    let Some(bangkok) = shared_data("khlong_toei_bangkok/dem_1arcsec.tif") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("hilltown.osm");
+    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
+    let options = BuildOptions {
+        dems: vec![bangkok.clone()],
+        ..BuildOptions::default()
+    };
+    let Err(e) = build(&input, &options, &Silent) else {
+        panic!("a DEM of Bangkok covers no road of the demo town");
+    };
+    let e = e.to_string();
+    assert!(e.contains("no DEM covers way"), "{e}");
+    // With a flat height for what no DEM covers, it builds.
+    let options = BuildOptions {
+        dems: vec![bangkok],
+        flat_outside: Some(600.0),
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    assert!(
+        o.network()
+            .intersections
+            .iter()
+            .all(|i| i.height == Some(600.0))
+    );
+}
