@@ -18,6 +18,10 @@ pub struct Terrain {
     grids: Vec<Grid>,
     local: LocalProjection,
     georef: Georef,
+    /// Lon/lat of the nodes of a `LONLAT_CELL` grid over the network, interpolated between: the
+    /// projection is affine to well under a centimetre over a cell, and a full inverse projection
+    /// per sample was most of the elevation pass's time.
+    lonlat_grid: LonLatGrid,
     /// Height for points no DEM covers (`--flat-outside`), or `None`: such points are errors.
     pub outside: Option<f64>,
     /// Void cells filled from their neighbours.
@@ -46,9 +50,12 @@ impl Terrain {
                 same_crs,
             });
         }
+        let local = LocalProjection::from_georef(georef)?;
+        let lonlat_grid = LonLatGrid::new(&local, georef);
         Ok(Self {
             grids,
-            local: LocalProjection::from_georef(georef)?,
+            lonlat_grid,
+            local,
             georef: georef.clone(),
             outside,
             voids_filled,
@@ -64,8 +71,11 @@ impl Terrain {
                 g.dem
                     .sample(p.x + self.georef.origin.x, p.y + self.georef.origin.y)
             } else {
-                let (lon, lat) =
-                    *lonlat.get_or_insert_with(|| self.local.local_to_lonlat(&self.georef, p));
+                let (lon, lat) = *lonlat.get_or_insert_with(|| {
+                    self.lonlat_grid
+                        .at(p)
+                        .unwrap_or_else(|| self.local.local_to_lonlat(&self.georef, p))
+                });
                 match &g.to_grid {
                     None => g.dem.sample(lon, lat),
                     Some(proj) => proj
@@ -79,6 +89,61 @@ impl Terrain {
             }
         }
         self.outside
+    }
+}
+
+/// Side of the cells of [`LonLatGrid`] (metres).
+const LONLAT_CELL: f64 = 250.0;
+
+struct LonLatGrid {
+    x0: f64,
+    y0: f64,
+    cols: usize,
+    rows: usize,
+    /// Row-major from the south-west node.
+    nodes: Vec<(f64, f64)>,
+}
+
+impl LonLatGrid {
+    fn new(local: &LocalProjection, georef: &Georef) -> Self {
+        let b = georef.local_bbox;
+        let margin = 2.0 * LONLAT_CELL;
+        let (x0, y0) = (b.min_x - margin, b.min_y - margin);
+        let cols = ((b.max_x + margin - x0) / LONLAT_CELL).ceil() as usize + 1;
+        let rows = ((b.max_y + margin - y0) / LONLAT_CELL).ceil() as usize + 1;
+        let mut nodes = Vec::with_capacity(cols * rows);
+        for r in 0..rows {
+            for c in 0..cols {
+                let p = Point2::new(x0 + c as f64 * LONLAT_CELL, y0 + r as f64 * LONLAT_CELL);
+                nodes.push(local.local_to_lonlat(georef, p));
+            }
+        }
+        Self {
+            x0,
+            y0,
+            cols,
+            rows,
+            nodes,
+        }
+    }
+
+    fn at(&self, p: Point2) -> Option<(f64, f64)> {
+        let fx = (p.x - self.x0) / LONLAT_CELL;
+        let fy = (p.y - self.y0) / LONLAT_CELL;
+        if fx < 0.0 || fy < 0.0 {
+            return None;
+        }
+        let (c, r) = (fx.floor() as usize, fy.floor() as usize);
+        if c + 1 >= self.cols || r + 1 >= self.rows {
+            return None;
+        }
+        let (tx, ty) = (fx - c as f64, fy - r as f64);
+        let n = |c: usize, r: usize| self.nodes[r * self.cols + c];
+        let (a, b, d, e) = (n(c, r), n(c + 1, r), n(c, r + 1), n(c + 1, r + 1));
+        let mix = |a: f64, b: f64, d: f64, e: f64| {
+            (a * (1.0 - tx) + b * tx) * (1.0 - ty) + (d * (1.0 - tx) + e * tx) * ty
+        };
+        Some((mix(a.0, b.0, d.0, e.0), mix(a.1, b.1, d.1, e.1)))
     }
 }
 

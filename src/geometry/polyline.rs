@@ -46,6 +46,51 @@ pub fn point_at(points: &[Point2], s: f64) -> Point2 {
     lerp(points[i], points[i + 1], t)
 }
 
+/// The points at many arc lengths, computing the stations once (`point_at` per call is O(n)).
+pub fn points_at(points: &[Point2], at: impl IntoIterator<Item = f64>) -> Vec<Point2> {
+    let st = stations(points);
+    at.into_iter()
+        .map(|s| {
+            let (i, t) = locate(points, &st, s);
+            lerp(points[i], points[i + 1], t)
+        })
+        .collect()
+}
+
+/// For each of `queries` (which run along the polyline, as an offset of it does), the arc length
+/// of the nearest point, searching only a few pieces around the previous answer: O(n) for a whole
+/// offset line instead of O(n²).
+pub fn project_along(points: &[Point2], queries: &[Point2]) -> Vec<f64> {
+    const WINDOW: usize = 24;
+    let st = stations(points);
+    let pieces = points.len().saturating_sub(1);
+    let mut at = 0usize;
+    queries
+        .iter()
+        .map(|&p| {
+            let lo = at.saturating_sub(WINDOW);
+            let hi = (at + WINDOW).min(pieces);
+            let mut best = (f64::INFINITY, 0.0, at);
+            for k in lo..hi {
+                let (a, b) = (points[k], points[k + 1]);
+                let d = sub(b, a);
+                let len2 = d.x * d.x + d.y * d.y;
+                let t = if len2 > 0.0 {
+                    (super::dot(sub(p, a), d) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let dist = lerp(a, b, t).distance(p);
+                if dist < best.0 {
+                    best = (dist, st[k] + t * (st[k + 1] - st[k]), k);
+                }
+            }
+            at = best.2;
+            best.1
+        })
+        .collect()
+}
+
 /// Unit tangent at arc length `s`: the direction of the piece that holds it.
 pub fn tangent_at(points: &[Point2], s: f64) -> Point2 {
     let st = stations(points);
@@ -126,5 +171,11 @@ mod tests {
         assert_eq!(slice(&l, 10.0, 12.0), vec![p(10.0, 0.0), p(10.0, 2.0)]);
         let (s, d) = project(&l, p(12.0, 4.0));
         assert!((s - 14.0).abs() < 1e-12 && (d - 2.0).abs() < 1e-12);
+        assert_eq!(points_at(&l, [5.0, 15.0]), vec![p(5.0, 0.0), p(10.0, 5.0)]);
+        // An offset line projected in one sweep gives what a full projection gives.
+        let offset = [p(0.0, 1.0), p(9.0, 1.0), p(9.0, 10.0)];
+        let fast = project_along(&l, &offset);
+        let slow: Vec<f64> = offset.iter().map(|q| project(&l, *q).0).collect();
+        assert_eq!(fast, slow);
     }
 }

@@ -225,8 +225,8 @@ fn fit(
     let structure = r.attrs.bridge || r.attrs.tunnel;
     let mut data = Vec::with_capacity(n);
     let mut weights = vec![if structure { 0.0 } else { 1.0 }; n];
-    for k in 0..n {
-        let p = polyline::point_at(&r.axis, s0 + k as f64 * step);
+    let points = polyline::points_at(&r.axis, (0..n).map(|k| s0 + k as f64 * step));
+    for (k, &p) in points.iter().enumerate() {
         data.push(if structure && k > 0 && k + 1 < n {
             0.0
         } else {
@@ -289,14 +289,18 @@ fn lane_heights(net: &mut Network) {
     for lane in &mut net.lanes {
         let r = &net.roads[lane.road.0 as usize];
         let profile = r.profile.as_ref().expect("every road has a profile");
-        let heights = lane
-            .centre
-            .iter()
-            .map(|p| {
-                let (s, _) = polyline::project(&r.axis, *p);
-                profile.height_at(s.clamp(r.cut_start, r.cut_end))
-            })
+        // Backward lanes run against the axis: project them in the axis' direction.
+        let mut along: Vec<Point2> = lane.centre.clone();
+        if !lane.forward {
+            along.reverse();
+        }
+        let mut heights: Vec<f64> = polyline::project_along(&r.axis, &along)
+            .into_iter()
+            .map(|s| profile.height_at(s.clamp(r.cut_start, r.cut_end)))
             .collect();
+        if !lane.forward {
+            heights.reverse();
+        }
         lane.heights = Some(heights);
     }
 }

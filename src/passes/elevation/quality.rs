@@ -56,7 +56,7 @@ fn percentile(v: &mut [f64], f: f64) -> f64 {
 fn profile_quality(
     net: &Network,
     terrain: &Terrain,
-    height: &dyn Fn(&Road, f64) -> f64,
+    height: &dyn Fn(&Road, f64, roadgen_ir::Point2) -> f64,
 ) -> ProfileQuality {
     let mut grades = Vec::new();
     let mut over = 0;
@@ -64,7 +64,10 @@ fn profile_quality(
     let (mut dev, mut dev_n, mut dev_max) = (0.0, 0usize, 0.0f64);
     for r in &net.roads {
         let (s0, step, n) = stations(r);
-        let hs: Vec<f64> = (0..n).map(|k| height(r, s0 + k as f64 * step)).collect();
+        let points = polyline::points_at(&r.axis, (0..n).map(|k| s0 + k as f64 * step));
+        let hs: Vec<f64> = (0..n)
+            .map(|k| height(r, s0 + k as f64 * step, points[k]))
+            .collect();
         let limit = design::max_grade(r.attrs.speed_kmh);
         let mut road_over = false;
         for w in hs.windows(2) {
@@ -77,7 +80,10 @@ fn profile_quality(
         let len = r.cut_end - r.cut_start;
         let m = (len / STEP).floor() as usize;
         if m >= 2 {
-            let h5: Vec<f64> = (0..=m).map(|k| height(r, s0 + k as f64 * STEP)).collect();
+            let at = polyline::points_at(&r.axis, (0..=m).map(|k| s0 + k as f64 * STEP));
+            let h5: Vec<f64> = (0..=m)
+                .map(|k| height(r, s0 + k as f64 * STEP, at[k]))
+                .collect();
             for t in h5.windows(3) {
                 let d2 = t[0] - 2.0 * t[1] + t[2];
                 rough += d2 * d2;
@@ -86,8 +92,7 @@ fn profile_quality(
         }
         if !(r.attrs.bridge || r.attrs.tunnel) {
             for (k, h) in hs.iter().enumerate() {
-                let p = polyline::point_at(&r.axis, s0 + k as f64 * step);
-                if let Some(g) = terrain.height(p) {
+                if let Some(g) = terrain.height(points[k]) {
                     let d = (h - g).abs();
                     dev += d * d;
                     dev_n += 1;
@@ -107,12 +112,11 @@ fn profile_quality(
 }
 
 pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats {
-    let ours = |r: &Road, s: f64| r.profile.as_ref().map_or(0.0, |p| p.height_at(s));
-    let draped = |r: &Road, s: f64| {
-        terrain
-            .height(polyline::point_at(&r.axis, s))
-            .unwrap_or(0.0)
+    // Heights at arc length `s` of a road, whose point there is `p`.
+    let ours = |r: &Road, s: f64, _: roadgen_ir::Point2| {
+        r.profile.as_ref().map_or(0.0, |p| p.height_at(s))
     };
+    let draped = |_: &Road, _: f64, p: roadgen_ir::Point2| terrain.height(p).unwrap_or(0.0);
     let mut seam = 0.0f64;
     for r in &net.roads {
         let Some(p) = &r.profile else { continue };
@@ -133,10 +137,11 @@ pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats 
             }
         }) {
             let (s0, step, m) = stations(r);
+            let points = polyline::points_at(&r.axis, (0..m).map(|k| s0 + k as f64 * step));
             for k in 1..m.saturating_sub(1) {
                 let s = s0 + k as f64 * step;
-                if let Some(g) = terrain.height(polyline::point_at(&r.axis, s)) {
-                    let h = ours(r, s);
+                if let Some(g) = terrain.height(points[k]) {
+                    let h = ours(r, s, points[k]);
                     sum += if bridge { h - g } else { g - h };
                     n += 1;
                 }
