@@ -138,10 +138,11 @@ pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats 
         }) {
             let (s0, step, m) = stations(r);
             let points = polyline::points_at(&r.axis, (0..m).map(|k| s0 + k as f64 * step));
-            for k in 1..m.saturating_sub(1) {
+            let interior = points.iter().enumerate().skip(1).take(m.saturating_sub(2));
+            for (k, &p) in interior {
                 let s = s0 + k as f64 * step;
-                if let Some(g) = terrain.height(points[k]) {
-                    let h = ours(r, s, points[k]);
+                if let Some(g) = terrain.height(p) {
+                    let h = ours(r, s, p);
                     sum += if bridge { h - g } else { g - h };
                     n += 1;
                 }
