@@ -35,6 +35,10 @@ const MAX_CUT_FILL: f64 = 3.0;
 /// Steepest road allowed between two Intersections' heights, and the rounds spent getting there.
 const RELAX_GRADE: f64 = 0.25;
 const RELAX_ROUNDS: usize = 50;
+/// A bump that makes room for a clearance spreads over this far either side (metres), and needs
+/// at least the smaller distance to the road's ends.
+const BUMP_HALF_WIDTH: f64 = 80.0;
+const BUMP_MIN_HALF_WIDTH: f64 = 15.0;
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     if b.options.dems.is_empty() {
@@ -80,6 +84,12 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         graph.diagnostics.warn(
             "road steeper than its grade limit where the terrain is (profile follows the ground)",
             || format!("way {way}"),
+        );
+    }
+    for (way, other, short) in clear_crossings(net) {
+        graph.diagnostics.warn(
+            "crossing of levels without room for the clearance (too near a junction)",
+            || format!("way {way} over way {other}: {short:.1} m short"),
         );
     }
     lane_heights(net);
@@ -282,6 +292,51 @@ fn fit(
         },
         kept,
     ))
+}
+
+/// Where a road passes over another (higher `layer`, a bridge over a road, a road over a tunnel)
+/// with less than `MIN_CLEARANCE` between them, the upper road's profile is raised there by a
+/// smooth bump (raised cosine) that vanishes before its ends, so its Intersections stay where they
+/// are. Returns the crossings where the bump has no room: (upper way, lower way, metres missing).
+fn clear_crossings(net: &mut Network) -> Vec<(i64, i64, f64)> {
+    let mut short = Vec::new();
+    for ((i, si), (j, sj)) in quality::crossings(net) {
+        let (ri, rj) = (&net.roads[i], &net.roads[j]);
+        let rank = |r: &Road| {
+            (
+                r.attrs.layer,
+                i8::from(r.attrs.bridge) - i8::from(r.attrs.tunnel),
+            )
+        };
+        let ((up, su), (down, sd)) = if rank(ri) >= rank(rj) {
+            ((i, si), (j, sj))
+        } else {
+            ((j, sj), (i, si))
+        };
+        let (Some(pu), Some(pd)) = (&net.roads[up].profile, &net.roads[down].profile) else {
+            continue;
+        };
+        // A few centimetres more: the bump's top falls between stations.
+        let deficit = quality::MIN_CLEARANCE + 0.05 - (pu.height_at(su) - pd.height_at(sd));
+        if deficit <= 0.0 {
+            continue;
+        }
+        let r = &net.roads[up];
+        let half = (su - r.cut_start).min(r.cut_end - su).min(BUMP_HALF_WIDTH);
+        if half < BUMP_MIN_HALF_WIDTH {
+            short.push((r.way_id, net.roads[down].way_id, deficit));
+            continue;
+        }
+        let p = net.roads[up].profile.as_mut().expect("profile");
+        for (k, h) in p.heights.iter_mut().enumerate() {
+            let s = p.s0 + k as f64 * p.step;
+            let x = (s - su) / half;
+            if x.abs() < 1.0 {
+                *h += deficit * (0.5 + 0.5 * (std::f64::consts::PI * x).cos());
+            }
+        }
+    }
+    short
 }
 
 /// Heights of every lane point from its road's profile (station of the nearest axis point).

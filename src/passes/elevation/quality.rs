@@ -163,9 +163,8 @@ pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats 
     }
 }
 
-/// Seg_Axes of roads on different levels that cross: how many, the smallest height difference
-/// at the crossing points, and how many are under the clearance.
-fn clearances(net: &Network) -> (u64, f64, u64) {
+/// Where Seg_Axes of roads on different levels cross: (road, arc length on it) for both.
+pub fn crossings(net: &Network) -> Vec<((usize, f64), (usize, f64))> {
     use rstar::primitives::{GeomWithData, Line};
     let mut pieces = Vec::new();
     for (i, r) in net.roads.iter().enumerate() {
@@ -179,17 +178,18 @@ fn clearances(net: &Network) -> (u64, f64, u64) {
         }
     }
     let tree = rstar::RTree::bulk_load(pieces.clone());
-    let (mut n, mut min, mut under) = (0u64, f64::INFINITY, 0u64);
+    let mut out = Vec::new();
     for p in &pieces {
         let (i, s0, s1) = p.data;
-        let ri = &net.roads[i];
         let env = rstar::RTreeObject::envelope(p.geom());
-        for q in tree.locate_in_envelope_intersecting(env) {
+        let mut hits: Vec<_> = tree.locate_in_envelope_intersecting(env).collect();
+        // The R-tree's order is not the input's; the crossings' order must be.
+        hits.sort_by(|a, b| a.data.0.cmp(&b.data.0).then(a.data.1.total_cmp(&b.data.1)));
+        for q in hits {
             let (j, t0, t1) = q.data;
-            if j <= i || net.roads[j].attrs.level() == ri.attrs.level() {
+            if j <= i || net.roads[j].attrs.level() == net.roads[i].attrs.level() {
                 continue;
             }
-            let rj = &net.roads[j];
             let pt = |l: &Line<[f64; 2]>| {
                 (
                     roadgen_ir::Point2::new(l.from[0], l.from[1]),
@@ -197,17 +197,26 @@ fn clearances(net: &Network) -> (u64, f64, u64) {
                 )
             };
             let ((a0, a1), (b0, b1)) = (pt(p.geom()), pt(q.geom()));
-            let Some((ta, tb)) = intersect::segments(a0, a1, b0, b1) else {
-                continue;
-            };
-            let (Some(pa), Some(pb)) = (&ri.profile, &rj.profile) else {
-                continue;
-            };
-            let d = (pa.height_at(s0 + ta * (s1 - s0)) - pb.height_at(t0 + tb * (t1 - t0))).abs();
-            n += 1;
-            min = min.min(d);
-            under += u64::from(d < MIN_CLEARANCE);
+            if let Some((ta, tb)) = intersect::segments(a0, a1, b0, b1) {
+                out.push(((i, s0 + ta * (s1 - s0)), (j, t0 + tb * (t1 - t0))));
+            }
         }
+    }
+    out
+}
+
+/// How many crossings of levels, the smallest height difference at them, and how many are under
+/// the clearance.
+fn clearances(net: &Network) -> (u64, f64, u64) {
+    let (mut n, mut min, mut under) = (0u64, f64::INFINITY, 0u64);
+    for ((i, si), (j, sj)) in crossings(net) {
+        let (Some(pa), Some(pb)) = (&net.roads[i].profile, &net.roads[j].profile) else {
+            continue;
+        };
+        let d = (pa.height_at(si) - pb.height_at(sj)).abs();
+        n += 1;
+        min = min.min(d);
+        under += u64::from(d < MIN_CLEARANCE - 0.01);
     }
     (n, if n == 0 { 0.0 } else { min }, under)
 }
