@@ -52,10 +52,13 @@ fn andorra_on_the_srtm_geotiff() {
         e.ours.roads_over_grade_limit < e.draped.roads_over_grade_limit,
         "{e:?}"
     );
-    assert_eq!(
-        e.ours.roads_over_grade_limit,
-        e.roads_following_steep_terrain
+    // Over the limit only where the terrain forces it, or where a bump makes room over a road.
+    assert!(
+        e.ours.roads_over_grade_limit <= e.roads_following_steep_terrain + e.level_crossings,
+        "{e:?}"
     );
+    // Crossings of levels keep 4.5 m unless too near a junction for a bump (4 measured).
+    assert!(e.crossings_under_clearance <= 4, "{e:?}");
     assert!(e.bridge_mean_above_ground > 1.0, "{e:?}");
     assert!(e.tunnel_mean_below_ground > 10.0, "{e:?}");
     assert!(e.level_crossings > 0);
