@@ -34,6 +34,8 @@ pub struct OutputFile {
 pub struct OutputFormat {
     pub name: &'static str,
     pub description: &'static str,
+    /// Written by `--formats all` (the default); others only when named.
+    pub in_all: bool,
     /// Most formats are one file; SUMO's plain XML is four.
     pub files: &'static [OutputFile],
 }
@@ -42,6 +44,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
     OutputFormat {
         name: "report",
         description: "what was read and built: counts, lengths, junctions, quality checks, warnings (JSON)",
+        in_all: true,
         files: &[OutputFile {
             extension: "report.json",
             write: write_report,
@@ -50,6 +53,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
     OutputFormat {
         name: "geojson",
         description: "Links, Intersections, Seg_Axes, lanes, I_Lanes, Connectors as GeoJSON layers (WGS84)",
+        in_all: true,
         files: &[OutputFile {
             extension: "geojson",
             write: write_geojson,
@@ -58,14 +62,25 @@ pub const OUTPUTS: &[OutputFormat] = &[
     OutputFormat {
         name: "preview",
         description: "a picture of the network: Intersections, Links, lanes, I_Lanes (PNG)",
+        in_all: true,
         files: &[OutputFile {
             extension: "preview.png",
             write: write_preview,
         }],
     },
     OutputFormat {
+        name: "profiles",
+        description: "longitudinal profiles of the longest roads against the ground (PNG; needs --dem)",
+        in_all: false,
+        files: &[OutputFile {
+            extension: "profiles.png",
+            write: write_profiles,
+        }],
+    },
+    OutputFormat {
         name: "sumo",
         description: "SUMO network with our junction shapes, lanes and internal lanes (sumo -n)",
+        in_all: true,
         files: &[OutputFile {
             extension: "net.xml",
             write: write_sumo,
@@ -74,6 +89,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
     OutputFormat {
         name: "sumo-plain",
         description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
+        in_all: true,
         files: &[
             OutputFile {
                 extension: "nod.xml",
@@ -110,6 +126,31 @@ pub const OUTPUTS: &[OutputFormat] = &[
         ],
     },
 ];
+
+/// Roads drawn in the profile picture: the longest with a profile.
+const PROFILES_SHOWN: usize = 6;
+
+fn write_profiles(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
+    let mut roads: Vec<&roadgen_ir::Road> = outcome
+        .network()
+        .roads
+        .iter()
+        .filter(|r| r.profile.is_some())
+        .collect();
+    // Longest first; ties by id, so the picture is the same every time.
+    roads.sort_by(|a, b| {
+        (b.cut_end - b.cut_start)
+            .total_cmp(&(a.cut_end - a.cut_start))
+            .then(a.id.cmp(&b.id))
+    });
+    let profiles: Vec<&roadgen_ir::Profile> = roads
+        .iter()
+        .take(PROFILES_SHOWN)
+        .filter_map(|r| r.profile.as_ref())
+        .collect();
+    let png = roadgen_preview::render_profiles_png(&profiles, 1600).map_err(io::Error::other)?;
+    out.write_all(&png)
+}
 
 fn write_sumo(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
     roadgen_sumo::write_net(outcome.network(), out)
@@ -164,7 +205,7 @@ pub struct OutputError {
 /// `all`, or a comma-separated list of output format names.
 pub fn parse_formats(list: &str) -> Result<Vec<&'static OutputFormat>, String> {
     if list.trim() == "all" {
-        return Ok(OUTPUTS.iter().collect());
+        return Ok(OUTPUTS.iter().filter(|f| f.in_all).collect());
     }
     let mut chosen = Vec::new();
     for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {

@@ -67,6 +67,8 @@ pub struct Profile {
     pub s0: f64,
     pub step: f64,
     pub heights: Vec<f64>,
+    /// The DEM's ground height at the same stations (what a draped road would follow).
+    pub ground: Vec<f64>,
 }
 
 impl Profile {

@@ -162,3 +162,74 @@ pub fn render_png(net: &Network, view: View) -> Result<Vec<u8>, String> {
     }
     c.pixmap.encode_png().map_err(|e| e.to_string())
 }
+
+/// Longitudinal profiles like the paper's Fig. 5, one panel per road, stacked: the ground under
+/// the road (the DEM draped, grey) and the road's profile (orange), each panel scaled to its own
+/// range; bridge and tunnel stretches show as the orange line leaving the grey one.
+pub fn render_profiles_png(
+    profiles: &[&roadgen_ir::Profile],
+    width: u32,
+) -> Result<Vec<u8>, String> {
+    let panel_h = (width / 4).max(60);
+    let height = panel_h * profiles.len().max(1) as u32;
+    let mut pixmap = Pixmap::new(width, height).ok_or("picture too large")?;
+    pixmap.fill(Color::from_rgba8(250, 250, 250, 255));
+    for (i, p) in profiles.iter().enumerate() {
+        let top = (i as u32 * panel_h) as f32;
+        let n = p.heights.len();
+        let lo = p
+            .heights
+            .iter()
+            .chain(&p.ground)
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let hi = p
+            .heights
+            .iter()
+            .chain(&p.ground)
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        let span = (hi - lo).max(1.0);
+        let margin = 8.0f32;
+        let (w, h) = (width as f32 - 2.0 * margin, panel_h as f32 - 2.0 * margin);
+        let xy = |k: usize, v: f64| {
+            (
+                margin + w * k as f32 / (n.max(2) - 1) as f32,
+                top + margin + h * (1.0 - ((v - lo) / span) as f32),
+            )
+        };
+        for (values, rgba, px) in [
+            (&p.ground, [150u8, 150, 150, 255], 1.5f32),
+            (&p.heights, [230, 120, 20, 255], 2.5),
+        ] {
+            let mut pb = PathBuilder::new();
+            for (k, v) in values.iter().enumerate() {
+                let (x, y) = xy(k, *v);
+                if k == 0 {
+                    pb.move_to(x, y);
+                } else {
+                    pb.line_to(x, y);
+                }
+            }
+            if let Some(path) = pb.finish() {
+                let mut paint = Paint::default();
+                paint.set_color_rgba8(rgba[0], rgba[1], rgba[2], rgba[3]);
+                paint.anti_alias = true;
+                let stroke = Stroke {
+                    width: px,
+                    line_cap: LineCap::Round,
+                    line_join: LineJoin::Round,
+                    ..Stroke::default()
+                };
+                pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+            }
+        }
+        // A thin separator between panels.
+        if let Some(rect) = tiny_skia::Rect::from_xywh(0.0, top, width as f32, 1.0) {
+            let mut paint = Paint::default();
+            paint.set_color_rgba8(200, 200, 200, 255);
+            pixmap.fill_rect(rect, &paint, Transform::identity(), None);
+        }
+    }
+    pixmap.encode_png().map_err(|e| e.to_string())
+}

@@ -234,13 +234,16 @@ fn fit(
     let (s0, step, n) = stations(r);
     let structure = r.attrs.bridge || r.attrs.tunnel;
     let mut data = Vec::with_capacity(n);
+    let mut ground_at = Vec::with_capacity(n);
     let mut weights = vec![if structure { 0.0 } else { 1.0 }; n];
     let points = polyline::points_at(&r.axis, (0..n).map(|k| s0 + k as f64 * step));
     for (k, &p) in points.iter().enumerate() {
+        let g = ground(p, r.way_id)?;
+        ground_at.push(g);
         data.push(if structure && k > 0 && k + 1 < n {
             0.0
         } else {
-            ground(p, r.way_id)?
+            g
         });
     }
     let pin = |i: Option<IntersectionId>| i.and_then(|i| net.intersections[i.0 as usize].height);
@@ -289,6 +292,7 @@ fn fit(
             s0,
             step,
             heights: h,
+            ground: ground_at,
         },
         kept,
     ))
