@@ -3,28 +3,45 @@
 //! longitudinal grade; the paper's "0.08%" is its 8 % for 30 km/h). We take a road's speed limit
 //! as its design speed.
 //!
-//! | design speed (km/h) | 120 | 100 | 80 | 60 | 40 | 30 | 20 |
-//! | ---                 | --- | --- | -- | -- | -- | -- | -- |
-//! | maximum grade (%)   | 3   | 4   | 5  | 6  | 7  | 8  | 9  |
+//! | design speed (km/h)            | 120    | 100   | 80    | 60    | 40   | 30   | 20   |
+//! | ---                            | ---    | ---   | ---   | ---   | ---  | ---  | ---  |
+//! | maximum grade (%)              | 3      | 4     | 5     | 6     | 7    | 8    | 9    |
+//! | min. crest curve radius (m)    | 11 000 | 6 500 | 3 000 | 1 400 | 450  | 250  | 100  |
+//! | min. sag curve radius (m)      | 4 000  | 3 000 | 2 000 | 1 000 | 450  | 250  | 100  |
+//!
+//! (the radii are the code's limit values, not its larger recommended ones).
 
-const TABLE: [(f64, f64); 7] = [
-    (120.0, 0.03),
-    (100.0, 0.04),
-    (80.0, 0.05),
-    (60.0, 0.06),
-    (40.0, 0.07),
-    (30.0, 0.08),
-    (20.0, 0.09),
+/// (design speed, maximum grade, minimum crest radius, minimum sag radius).
+const TABLE: [(f64, f64, f64, f64); 7] = [
+    (120.0, 0.03, 11_000.0, 4_000.0),
+    (100.0, 0.04, 6_500.0, 3_000.0),
+    (80.0, 0.05, 3_000.0, 2_000.0),
+    (60.0, 0.06, 1_400.0, 1_000.0),
+    (40.0, 0.07, 450.0, 450.0),
+    (30.0, 0.08, 250.0, 250.0),
+    (20.0, 0.09, 100.0, 100.0),
 ];
 
-/// Maximum grade (a fraction) for a design speed: the row of the nearest tabled speed at or
-/// above it (slower roads than 20 km/h get 20 km/h's 9 %).
-pub fn max_grade(speed_kmh: f64) -> f64 {
+/// The row for a design speed: the nearest tabled speed at or above it (roads slower than
+/// 20 km/h get 20 km/h's row, faster than 120 km/h 120 km/h's).
+fn row(speed_kmh: f64) -> (f64, f64, f64, f64) {
     TABLE
         .iter()
         .rev()
-        .find(|(v, _)| *v >= speed_kmh - 1e-9)
-        .map_or(TABLE[0].1, |(_, g)| *g)
+        .find(|r| r.0 >= speed_kmh - 1e-9)
+        .copied()
+        .unwrap_or(TABLE[0])
+}
+
+/// Maximum grade (a fraction).
+pub fn max_grade(speed_kmh: f64) -> f64 {
+    row(speed_kmh).1
+}
+
+/// Minimum vertical curve radius (metres) of a crest (`crest`) or a sag.
+pub fn min_vertical_radius(speed_kmh: f64, crest: bool) -> f64 {
+    let r = row(speed_kmh);
+    if crest { r.2 } else { r.3 }
 }
 
 #[cfg(test)]
@@ -37,5 +54,7 @@ mod tests {
         assert_eq!(max_grade(50.0), 0.06);
         assert_eq!(max_grade(30.0), 0.08);
         assert_eq!(max_grade(10.0), 0.09);
+        assert_eq!(super::min_vertical_radius(50.0, true), 1_400.0);
+        assert_eq!(super::min_vertical_radius(50.0, false), 1_000.0);
     }
 }

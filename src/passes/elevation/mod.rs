@@ -28,6 +28,10 @@ use roadgen_ir::{IntersectionId, Network, Point2, Profile, Road};
 pub const STEP: f64 = 5.0;
 /// The smoother's length scale (metres): ground features shorter than this are smoothed away.
 const SMOOTHING_LENGTH: f64 = 50.0;
+/// Rounds of quadrupling the smoothing where vertical curves are too tight, and how far from the
+/// ground (metres) that may take the profile.
+const SMOOTHING_ROUNDS: usize = 4;
+const MAX_SMOOTHING_DEVIATION: f64 = 4.0;
 /// Weight of a pinned end against the ground samples' 1.
 const PIN: f64 = 1e8;
 /// The grade limit is kept only where it changes no height by more than this (metres).
@@ -260,12 +264,36 @@ fn fit(
     } else {
         weights[n - 1] = weights[n - 1].max(1.0);
     }
-    let lambda = (SMOOTHING_LENGTH / step.max(0.5)).powi(4);
+    // Smoother and smoother until every vertical curve is as wide as the design speed asks, while
+    // the profile stays within `MAX_SMOOTHING_DEVIATION` of the ground.
+    let base = (SMOOTHING_LENGTH / step.max(0.5)).powi(4);
+    let speed = r.attrs.speed_kmh;
     let mut h = if n < 3 {
         data.clone()
     } else {
-        smooth::whittaker(&data, &weights, lambda)
+        smooth::whittaker(&data, &weights, base)
     };
+    for round in 1..=SMOOTHING_ROUNDS {
+        let tight = h.windows(3).any(|t| {
+            let d2 = t[0] - 2.0 * t[1] + t[2];
+            step * step / d2.abs().max(1e-12) < design::min_vertical_radius(speed, d2 < 0.0)
+        });
+        if !tight || n < 3 {
+            break;
+        }
+        let smoother = smooth::whittaker(&data, &weights, base * 4f64.powi(round as i32));
+        let off = smoother
+            .iter()
+            .zip(&data)
+            .zip(&weights)
+            .filter(|(_, w)| **w == 1.0)
+            .map(|((a, b), _)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if off > MAX_SMOOTHING_DEVIATION {
+            break;
+        }
+        h = smoother;
+    }
     // Pinned ends exactly at their Intersections' heights: no step at the seams.
     if let Some(v) = a {
         h[0] = v;

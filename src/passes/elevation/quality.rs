@@ -17,6 +17,10 @@ pub struct ProfileQuality {
     pub roads_over_grade_limit: u64,
     /// RMS of the second difference of h over 5 m steps (metres).
     pub roughness: f64,
+    /// 5 m stations where the vertical curve is tighter than the design minimum (crest or sag),
+    /// outside bridges and tunnels, and their share of all such stations.
+    pub stations_under_vertical_radius: u64,
+    pub share_under_vertical_radius: f64,
     /// RMS and largest |h − ground| outside bridges and tunnels (metres).
     pub rms_deviation: f64,
     pub max_deviation: f64,
@@ -61,6 +65,7 @@ fn profile_quality(
     let mut grades = Vec::new();
     let mut over = 0;
     let (mut rough, mut rough_n) = (0.0, 0usize);
+    let (mut tight, mut curve_n) = (0u64, 0u64);
     let (mut dev, mut dev_n, mut dev_max) = (0.0, 0usize, 0.0f64);
     for r in &net.roads {
         let (s0, step, n) = stations(r);
@@ -88,6 +93,13 @@ fn profile_quality(
                 let d2 = t[0] - 2.0 * t[1] + t[2];
                 rough += d2 * d2;
                 rough_n += 1;
+                if !(r.attrs.bridge || r.attrs.tunnel) {
+                    // Curvature d2 / STEP², negative over a crest.
+                    let radius = STEP * STEP / d2.abs().max(1e-12);
+                    let min = design::min_vertical_radius(r.attrs.speed_kmh, d2 < 0.0);
+                    tight += u64::from(radius < min);
+                    curve_n += 1;
+                }
             }
         }
         if !(r.attrs.bridge || r.attrs.tunnel) {
@@ -106,6 +118,8 @@ fn profile_quality(
         p95_grade: percentile(&mut grades, 0.95),
         roads_over_grade_limit: over,
         roughness: (rough / rough_n.max(1) as f64).sqrt(),
+        stations_under_vertical_radius: tight,
+        share_under_vertical_radius: tight as f64 / curve_n.max(1) as f64,
         rms_deviation: (dev / dev_n.max(1) as f64).sqrt(),
         max_deviation: dev_max,
     }
