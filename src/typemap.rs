@@ -21,6 +21,11 @@ pub struct ClassSpec {
     pub design_speed: f64,
     pub side_friction: f64,
     pub superelevation: f64,
+    /// Longitudinal design limits (fractions, metres); `None`: from the design-speed table of the
+    /// elevation pass (JTG B01-2014) at the class's road speed.
+    pub max_grade: Option<f64>,
+    pub min_crest_radius: Option<f64>,
+    pub min_sag_radius: Option<f64>,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -35,6 +40,9 @@ struct PartialClass {
     design_speed: Option<f64>,
     side_friction: Option<f64>,
     superelevation: Option<f64>,
+    max_grade: Option<f64>,
+    min_crest_radius: Option<f64>,
+    min_sag_radius: Option<f64>,
 }
 
 impl PartialClass {
@@ -50,6 +58,9 @@ impl PartialClass {
             design_speed: self.design_speed.or(base.design_speed),
             side_friction: self.side_friction.or(base.side_friction),
             superelevation: self.superelevation.or(base.superelevation),
+            max_grade: self.max_grade.or(base.max_grade),
+            min_crest_radius: self.min_crest_radius.or(base.min_crest_radius),
+            min_sag_radius: self.min_sag_radius.or(base.min_sag_radius),
         }
     }
 
@@ -68,7 +79,23 @@ impl PartialClass {
             superelevation: self
                 .superelevation
                 .ok_or_else(|| missing("superelevation"))?,
+            max_grade: self.max_grade,
+            min_crest_radius: self.min_crest_radius,
+            min_sag_radius: self.min_sag_radius,
         };
+        let optional = [
+            ("max_grade", spec.max_grade),
+            ("min_crest_radius", spec.min_crest_radius),
+            ("min_sag_radius", spec.min_sag_radius),
+        ];
+        if let Some((f, Some(v))) = optional
+            .iter()
+            .find(|(_, v)| v.is_some_and(|v| !(v.is_finite() && v > 0.0)))
+        {
+            return Err(format!(
+                "class '{class}': '{f}' must be a positive number, not {v}"
+            ));
+        }
         let positive = [
             ("lane_width", spec.lane_width),
             ("speed", spec.speed),

@@ -109,3 +109,51 @@ fn a_dem_that_does_not_cover_the_roads_is_an_error_naming_a_way() {
             .all(|i| i.height == Some(600.0))
     );
 }
+
+/// The demo town on its own DEM; with a typemap that allows 50 % grades no road is over its limit.
+#[test]
+fn grade_limits_come_from_the_typemap_where_it_gives_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("hilltown.osm");
+    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
+    let dem = dir.path().join("hill.tif");
+    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
+    let options = BuildOptions {
+        dems: vec![dem],
+        ..BuildOptions::default()
+    };
+    let built_in = elevation_of(&input, &options);
+    assert!(built_in.ours.roads_over_grade_limit > 0, "{built_in:?}");
+    assert!(
+        built_in.ours.roughness * 10.0 <= built_in.draped.roughness,
+        "{built_in:?}"
+    );
+    let toml = dir.path().join("steep.toml");
+    let classes = [
+        "residential",
+        "tertiary",
+        "secondary",
+        "primary",
+        "service",
+        "unclassified",
+    ];
+    let text: String = classes
+        .iter()
+        .map(|c| format!("[classes.{c}]\nmax_grade = 0.5\n"))
+        .collect();
+    std::fs::write(&toml, text).unwrap();
+    let steep = BuildOptions {
+        typemap: roadgen::typemap::Typemap::load(&toml).unwrap(),
+        ..options
+    };
+    let e = elevation_of(&input, &steep);
+    assert_eq!(e.ours.roads_over_grade_limit, 0, "{e:?}");
+}
+
+fn elevation_of(
+    input: &std::path::Path,
+    options: &BuildOptions,
+) -> roadgen::passes::elevation::quality::ElevationStats {
+    let o = build(input, options, &Silent).unwrap();
+    o.summary().network.passes.elevation.clone().unwrap()
+}

@@ -44,6 +44,40 @@ pub fn min_vertical_radius(speed_kmh: f64, crest: bool) -> f64 {
     if crest { r.2 } else { r.3 }
 }
 
+/// A road's longitudinal limits: the typemap's for its class where it gives them, else the
+/// table's at its speed limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    pub max_grade: f64,
+    pub min_crest_radius: f64,
+    pub min_sag_radius: f64,
+}
+
+impl Limits {
+    pub fn of(typemap: &crate::typemap::Typemap, attrs: &roadgen_ir::RoadAttrs) -> Self {
+        let c = typemap.class(&attrs.class);
+        let v = attrs.speed_kmh;
+        Self {
+            max_grade: c.and_then(|c| c.max_grade).unwrap_or_else(|| max_grade(v)),
+            min_crest_radius: c
+                .and_then(|c| c.min_crest_radius)
+                .unwrap_or_else(|| min_vertical_radius(v, true)),
+            min_sag_radius: c
+                .and_then(|c| c.min_sag_radius)
+                .unwrap_or_else(|| min_vertical_radius(v, false)),
+        }
+    }
+
+    /// Minimum radius of a vertical curve whose second difference is `d2` (negative: a crest).
+    pub fn min_radius(&self, d2: f64) -> f64 {
+        if d2 < 0.0 {
+            self.min_crest_radius
+        } else {
+            self.min_sag_radius
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

@@ -75,14 +75,22 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         })
     };
     intersection_heights(net, &ground)?;
+    let limits: Vec<design::Limits> = net
+        .roads
+        .iter()
+        .map(|r| design::Limits::of(&b.options.typemap, &r.attrs))
+        .collect();
     let mut forced = Vec::new();
-    for i in 0..net.roads.len() {
-        let r = &net.roads[i];
-        let (profile, kept_limit) = fit(r, net, &ground)?;
+    let mut profiles = Vec::with_capacity(net.roads.len());
+    for (r, lim) in net.roads.iter().zip(&limits) {
+        let (profile, kept_limit) = fit(r, *lim, net, &ground)?;
         if !kept_limit {
             forced.push(r.way_id);
         }
-        net.roads[i].profile = Some(profile);
+        profiles.push(profile);
+    }
+    for (r, p) in net.roads.iter_mut().zip(profiles) {
+        r.profile = Some(p);
     }
     for way in &forced {
         graph.diagnostics.warn(
@@ -97,7 +105,12 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         );
     }
     lane_heights(net);
-    b.stats.elevation = Some(quality::measure(net, &terrain, forced.len() as u64));
+    b.stats.elevation = Some(quality::measure(
+        net,
+        &terrain,
+        &limits,
+        forced.len() as u64,
+    ));
     Ok(())
 }
 
@@ -232,6 +245,7 @@ pub fn stations(r: &Road) -> (f64, f64, usize) {
 /// The profile of one road, and whether its grade limit could be kept.
 fn fit(
     r: &Road,
+    limits: design::Limits,
     net: &Network,
     ground: &dyn Fn(Point2, i64) -> Result<f64, BuildError>,
 ) -> Result<(Profile, bool), BuildError> {
@@ -267,7 +281,6 @@ fn fit(
     // Smoother and smoother until every vertical curve is as wide as the design speed asks, while
     // the profile stays within `MAX_SMOOTHING_DEVIATION` of the ground.
     let base = (SMOOTHING_LENGTH / step.max(0.5)).powi(4);
-    let speed = r.attrs.speed_kmh;
     let mut h = if n < 3 {
         data.clone()
     } else {
@@ -276,7 +289,7 @@ fn fit(
     for round in 1..=SMOOTHING_ROUNDS {
         let tight = h.windows(3).any(|t| {
             let d2 = t[0] - 2.0 * t[1] + t[2];
-            step * step / d2.abs().max(1e-12) < design::min_vertical_radius(speed, d2 < 0.0)
+            step * step / d2.abs().max(1e-12) < limits.min_radius(d2)
         });
         if !tight || n < 3 {
             break;
@@ -301,7 +314,7 @@ fn fit(
     if let Some(v) = z {
         h[n - 1] = v;
     }
-    let grade = design::max_grade(r.attrs.speed_kmh);
+    let grade = limits.max_grade;
     let mut limited = h.clone();
     let feasible = smooth::limit_grade(&mut limited, grade * step, (a.is_some(), z.is_some()));
     let small = limited

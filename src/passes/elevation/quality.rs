@@ -2,7 +2,7 @@
 //! the DEM at the same stations (the baseline the paper beats): grades, roughness, distance from the
 //! ground, steps at the seams, and clearance where roads on different levels cross.
 
-use super::{STEP, design, stations};
+use super::{STEP, design::Limits, stations};
 use crate::geometry::{intersect, polyline};
 use crate::terrain::Terrain;
 use roadgen_ir::{Network, Road};
@@ -60,6 +60,7 @@ fn percentile(v: &mut [f64], f: f64) -> f64 {
 fn profile_quality(
     net: &Network,
     terrain: &Terrain,
+    limits: &[Limits],
     height: &dyn Fn(&Road, f64, roadgen_ir::Point2) -> f64,
 ) -> ProfileQuality {
     let mut grades = Vec::new();
@@ -67,13 +68,13 @@ fn profile_quality(
     let (mut rough, mut rough_n) = (0.0, 0usize);
     let (mut tight, mut curve_n) = (0u64, 0u64);
     let (mut dev, mut dev_n, mut dev_max) = (0.0, 0usize, 0.0f64);
-    for r in &net.roads {
+    for (r, lim) in net.roads.iter().zip(limits) {
         let (s0, step, n) = stations(r);
         let points = polyline::points_at(&r.axis, (0..n).map(|k| s0 + k as f64 * step));
         let hs: Vec<f64> = (0..n)
             .map(|k| height(r, s0 + k as f64 * step, points[k]))
             .collect();
-        let limit = design::max_grade(r.attrs.speed_kmh);
+        let limit = lim.max_grade;
         let mut road_over = false;
         for w in hs.windows(2) {
             let g = (w[1] - w[0]).abs() / step.max(1e-9);
@@ -96,7 +97,7 @@ fn profile_quality(
                 if !(r.attrs.bridge || r.attrs.tunnel) {
                     // Curvature d2 / STEP², negative over a crest.
                     let radius = STEP * STEP / d2.abs().max(1e-12);
-                    let min = design::min_vertical_radius(r.attrs.speed_kmh, d2 < 0.0);
+                    let min = lim.min_radius(d2);
                     tight += u64::from(radius < min);
                     curve_n += 1;
                 }
@@ -125,7 +126,7 @@ fn profile_quality(
     }
 }
 
-pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats {
+pub fn measure(net: &Network, terrain: &Terrain, limits: &[Limits], forced: u64) -> ElevationStats {
     // Heights at arc length `s` of a road, whose point there is `p`.
     let ours = |r: &Road, s: f64, _: roadgen_ir::Point2| {
         r.profile.as_ref().map_or(0.0, |p| p.height_at(s))
@@ -165,8 +166,8 @@ pub fn measure(net: &Network, terrain: &Terrain, forced: u64) -> ElevationStats 
         sum / n.max(1) as f64
     };
     ElevationStats {
-        ours: profile_quality(net, terrain, &ours),
-        draped: profile_quality(net, terrain, &draped),
+        ours: profile_quality(net, terrain, limits, &ours),
+        draped: profile_quality(net, terrain, limits, &draped),
         roads_following_steep_terrain: forced,
         max_seam_step: seam,
         level_crossings: crossings,
