@@ -62,6 +62,11 @@ fn andorra_on_the_srtm_geotiff() {
     assert!(e.bridge_mean_above_ground > 1.0, "{e:?}");
     assert!(e.tunnel_mean_below_ground > 10.0, "{e:?}");
     assert!(e.level_crossings > 0);
+    // The road mask (Ω₁) covers the road polygons' area to within 2 % (overlaps count once).
+    assert!(
+        (e.road_mask_area - e.road_polygon_area).abs() <= 0.02 * e.road_polygon_area,
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -72,8 +77,19 @@ fn andorra_clip_on_the_hgt_zip_tile() {
     ) else {
         return;
     };
-    let e = elevation(&clip, hgt);
+    let e = elevation(&clip, hgt.clone());
     assert!(e.max_seam_step <= 0.01, "{e:?}");
+    // Several DEMs: one that covers nothing here first, then the tile: the same heights.
+    if let Some(bangkok) = shared_data("khlong_toei_bangkok/dem_1arcsec.tif") {
+        let options = BuildOptions {
+            dems: vec![bangkok, hgt],
+            ..BuildOptions::default()
+        };
+        let both = build(&clip, &options, &Silent).unwrap();
+        let b = both.summary().network.passes.elevation.clone().unwrap();
+        assert_eq!(b.ours.roughness, e.ours.roughness);
+        assert_eq!(b.ours.rms_deviation, e.ours.rms_deviation);
+    }
     assert!(e.ours.roughness * 10.0 <= e.draped.roughness, "{e:?}");
     assert!(e.ours.rms_deviation <= 3.0, "{e:?}");
 }

@@ -33,6 +33,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         ilanes: Vec::new(),
         connectors: Vec::new(),
         conflicts: Vec::new(),
+        road_mask: None,
         diagnostics: Diagnostics::default(),
     });
     b.axes = axes;

@@ -94,3 +94,24 @@ impl SourceDem {
         self.values.iter().filter(|v| v.is_nan()).count()
     }
 }
+
+/// Which cells of a regular grid in the local CRS lie on the road surface (Links ∪ Intersections):
+/// the paper's Ω₁, kept for meshing the terrain around the roads. Cell (col, row) has its centre at
+/// `(x0 + (col + 0.5)·cell, y0 + (row + 0.5)·cell)`, row 0 the southern one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RoadMask {
+    pub cols: usize,
+    pub rows: usize,
+    pub x0: f64,
+    pub y0: f64,
+    pub cell: f64,
+    /// Row-major, south row first.
+    #[serde(skip)]
+    pub on_road: Vec<bool>,
+}
+
+impl RoadMask {
+    pub fn cells_on_road(&self) -> usize {
+        self.on_road.iter().filter(|b| **b).count()
+    }
+}

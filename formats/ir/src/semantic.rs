@@ -212,5 +212,8 @@ pub struct Network {
     pub ilanes: Vec<ILane>,
     pub connectors: Vec<Connector>,
     pub conflicts: Vec<Conflict>,
+    /// The road surface on a grid (elevation pass, with a DEM): where the terrain gives way to the
+    /// roads.
+    pub road_mask: Option<crate::RoadMask>,
     pub diagnostics: Diagnostics,
 }

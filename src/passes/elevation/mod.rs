@@ -11,10 +11,13 @@
 //!    than `MAX_CUT_FILL` of cut or fill; where the terrain itself is steeper the profile follows
 //!    it and the road is counted.
 //!
+//! 4. The road area on a 5 m grid (the paper's Ω₁, [`mask`]) is kept for meshing the terrain.
+//!
 //! The measured quality of our profiles and of the same roads draped onto the DEM is in
 //! [`quality`].
 
 mod design;
+pub mod mask;
 pub mod quality;
 mod smooth;
 
@@ -105,6 +108,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         );
     }
     lane_heights(net);
+    net.road_mask = Some(mask::road_mask(net));
     b.stats.elevation = Some(quality::measure(
         net,
         &terrain,

@@ -43,6 +43,9 @@ pub struct ElevationStats {
     /// roads (metres, over their interior stations): positive when they do not follow the ground.
     pub bridge_mean_above_ground: f64,
     pub tunnel_mean_below_ground: f64,
+    /// Area of the road mask (Ω₁) and of the Link and Intersection polygons it rasterises (m²).
+    pub road_mask_area: f64,
+    pub road_polygon_area: f64,
 }
 
 /// Vertical clearance a crossing of levels should have (metres).
@@ -175,6 +178,17 @@ pub fn measure(net: &Network, terrain: &Terrain, limits: &[Limits], forced: u64)
         crossings_under_clearance: under,
         bridge_mean_above_ground: structure_gap(true),
         tunnel_mean_below_ground: structure_gap(false),
+        road_mask_area: net
+            .road_mask
+            .as_ref()
+            .map_or(0.0, |m| m.cells_on_road() as f64 * m.cell * m.cell),
+        road_polygon_area: net
+            .links
+            .iter()
+            .map(|l| &l.polygon)
+            .chain(net.intersections.iter().map(|i| &i.polygon))
+            .map(|r| crate::geometry::polygon::area(r))
+            .sum(),
     }
 }
 
