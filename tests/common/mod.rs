@@ -7,8 +7,18 @@ use std::process::Command;
 /// A file under `../shared/data`. Outside CI, a missing `../shared` skips the test with a printed
 /// reason (a user's clone); in CI (`CI=true`) it fails, so the real-data tests always run there.
 pub fn shared_data(relative: &str) -> Option<PathBuf> {
+    shared("data", relative)
+}
+
+/// A validator script from `../shared/tools`, with the same skip-or-fail rule as [`shared_data`].
+pub fn shared_tool(name: &str) -> Option<PathBuf> {
+    shared("tools", name)
+}
+
+fn shared(folder: &str, relative: &str) -> Option<PathBuf> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
+        .join("../shared")
+        .join(folder)
         .join(relative);
     if path.exists() {
         return Some(path);
@@ -79,27 +89,6 @@ pub fn osm_way(id: i64, refs: &[i64], tags: &[(&str, &str)]) -> String {
         s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
     }
     s + "</way>\n"
-}
-
-/// A validator script from `../shared/tools`, with the same skip-or-fail rule as [`shared_data`].
-pub fn shared_tool(name: &str) -> Option<PathBuf> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/tools")
-        .join(name);
-    if path.exists() {
-        return Some(path);
-    }
-    if std::env::var("CI").is_ok_and(|v| v == "true" || v == "1") {
-        panic!(
-            "{} is missing; CI must run with ../shared beside the clone",
-            path.display()
-        );
-    }
-    eprintln!(
-        "skipped: {} is not here (../shared is not beside this clone)",
-        path.display()
-    );
-    None
 }
 
 /// Runs a validator script and returns its `key: value` lines (first occurrence of each key),
