@@ -148,6 +148,11 @@ fn write_profiles(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> 
         .take(PROFILES_SHOWN)
         .filter_map(|r| r.profile.as_ref())
         .collect();
+    if profiles.is_empty() {
+        return Err(io::Error::other(
+            "no road has a profile: --formats profiles needs --dem",
+        ));
+    }
     let png = roadgen_preview::render_profiles_png(&profiles, 1600).map_err(io::Error::other)?;
     out.write_all(&png)
 }

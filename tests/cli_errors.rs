@@ -326,3 +326,27 @@ fn a_good_build_writes_only_its_outputs() {
         assert_eq!(mode & 0o777, 0o644);
     }
 }
+
+#[test]
+fn profiles_without_a_dem_is_a_clear_error_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "good.osm", GOOD.as_bytes());
+    let out = dir.path().join("out");
+    let f = Command::cargo_bin("roadgen")
+        .unwrap()
+        .arg("build")
+        .arg(&input)
+        .arg("--formats")
+        .arg("report,profiles")
+        .arg("-o")
+        .arg(&out)
+        .arg("-q")
+        .assert()
+        .failure();
+    let stderr = String::from_utf8_lossy(&f.get_output().stderr);
+    assert!(
+        stderr.contains("good.profiles.png") && stderr.contains("needs --dem"),
+        "{stderr}"
+    );
+    assert!(listing(&out).is_empty(), "{:?}", listing(&out));
+}
