@@ -373,6 +373,26 @@ pub fn table(s: &Summary) -> String {
         "                 axis smoothing moved the axes by at most {:.2} m",
         n.passes.max_smoothing_deviation
     );
+    if let Some(e) = &n.passes.elevation {
+        let _ = writeln!(
+            t,
+            "elevation        roughness {:.3} m (draped on the DEM {:.3} m), grade p95 {:.1} % ({:.1} %), {} roads over their limit where the terrain is steeper",
+            e.ours.roughness,
+            e.draped.roughness,
+            100.0 * e.ours.p95_grade,
+            100.0 * e.draped.p95_grade,
+            e.roads_following_steep_terrain
+        );
+        let _ = writeln!(
+            t,
+            "                 {:.2} m RMS from the ground (largest {:.1} m), seams {:.3} m, {} crossings of levels ({} under 4.5 m)",
+            e.ours.rms_deviation,
+            e.ours.max_deviation,
+            e.max_seam_step,
+            e.level_crossings,
+            e.crossings_under_clearance
+        );
+    }
     let _ = writeln!(
         t,
         "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {}, overlapping Intersection pairs {}, seam gaps {}",
