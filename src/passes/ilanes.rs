@@ -14,8 +14,6 @@ use crate::geometry::{self, bezier, polyline};
 use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, Point2, RoadId, Turn};
 use std::collections::{BTreeMap, BTreeSet};
 
-/// Turns sharper than this (radians) from straight ahead are left or right turns.
-const STRAIGHT_WITHIN: f64 = 0.52;
 /// The way on at a junction may bend by up to this (radians, 60°) and still be straight on.
 const CONTINUATION_WITHIN: f64 = 1.05;
 
@@ -28,16 +26,9 @@ fn start_heading(l: &Lane) -> Point2 {
     geometry::unit(geometry::sub(l.centre[1], l.centre[0]))
 }
 
-fn classify(from: &Lane, to: &Lane) -> (Turn, f64) {
-    let a = geometry::signed_angle(end_heading(from), start_heading(to));
-    let turn = if a > STRAIGHT_WITHIN {
-        Turn::Left
-    } else if a < -STRAIGHT_WITHIN {
-        Turn::Right
-    } else {
-        Turn::Straight
-    };
-    (turn, a)
+/// The angle (radians, left positive) from the end of `from` to the start of `to`.
+fn turn_angle(from: &Lane, to: &Lane) -> f64 {
+    geometry::signed_angle(end_heading(from), start_heading(to))
 }
 
 /// The movement classes a `turn:lanes` entry allows (`none` and empty mean straight on).
@@ -97,12 +88,17 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         let mut pairs: BTreeMap<(LaneId, LaneId), Turn> = BTreeMap::new();
         for (in_road, in_lanes) in &ins {
             // Targets: every other leg with outgoing lanes, ordered from the sharpest right turn.
+            // The movement is filled in by `relabel`, from the targets' angles to each other.
             let mut targets: Vec<(f64, Turn, &Vec<LaneId>, RoadId)> = outs
                 .iter()
                 .filter(|(r, _)| *r != in_road)
                 .map(|(r, v)| {
-                    let (t, a) = classify(lane(in_lanes[0]), lane(v[0]));
-                    (a, t, v, *r)
+                    (
+                        turn_angle(lane(in_lanes[0]), lane(v[0])),
+                        Turn::Straight,
+                        v,
+                        *r,
+                    )
                 })
                 .collect();
             targets.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -171,7 +167,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                 let best = ins
                     .iter()
                     .filter(|(r, _)| *r != out_road)
-                    .map(|(r, v)| (classify(lane(v[0]), lane(*id)).1.abs(), r, v))
+                    .map(|(r, v)| (turn_angle(lane(v[0]), lane(*id)).abs(), r, v))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, r, v)) = best {
                     let turn = leg_turn[&(*r, *out_road)];

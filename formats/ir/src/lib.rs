@@ -28,7 +28,7 @@ pub use graph::{
     End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph, Segment,
     SegmentId,
 };
-pub use raster::{Raster, RoadMask, SourceDem};
+pub use raster::{RoadMask, SourceDem};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
     Link, LinkId, Network, Profile, Road, RoadId, Side, Sign, Turn,

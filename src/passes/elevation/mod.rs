@@ -129,21 +129,26 @@ fn intersection_heights(
             by_intersection[i.0 as usize].push(k);
         }
     }
-    for (x, inter) in net.intersections.iter().enumerate() {
-        let legs = &by_intersection[x];
+    // The paper's rule: the mean ground height of the outline's vertices.
+    let outline_mean = |x: usize| -> Result<f64, BuildError> {
+        let way = by_intersection[x]
+            .first()
+            .map_or(0, |&k| net.roads[k].way_id);
+        let poly = &net.intersections[x].polygon;
+        let mut sum = 0.0;
+        for v in poly {
+            sum += ground(*v, way)?;
+        }
+        Ok(sum / poly.len() as f64)
+    };
+    for (x, legs) in by_intersection.iter().enumerate() {
         let grounded = legs.iter().any(|&k| {
             let a = &net.roads[k].attrs;
             !(a.bridge || a.tunnel)
         });
-        if !grounded && !legs.is_empty() {
-            continue;
+        if grounded || legs.is_empty() {
+            heights[x] = Some(outline_mean(x)?);
         }
-        let way = legs.first().map_or(0, |&k| net.roads[k].way_id);
-        let mut sum = 0.0;
-        for v in &inter.polygon {
-            sum += ground(*v, way)?;
-        }
-        heights[x] = Some(sum / inter.polygon.len() as f64);
     }
     // Intersections on bridges or in tunnels: the mean of their neighbours, spread a few rounds.
     for _ in 0..8 {
@@ -173,35 +178,14 @@ fn intersection_heights(
             break;
         }
     }
-    for x in 0..heights.len() {
-        if heights[x].is_none() {
-            let way = by_intersection[x]
-                .first()
-                .map_or(0, |&k| net.roads[k].way_id);
-            let poly = &net.intersections[x].polygon;
-            let mut sum = 0.0;
-            for v in poly {
-                sum += ground(*v, way)?;
-            }
-            heights[x] = Some(sum / poly.len() as f64);
-        }
-    }
-    let mut heights: Vec<f64> = heights.into_iter().map(|h| h.expect("set")).collect();
+    // Still none (a structure with no grounded neighbour): its own outline after all.
+    let mut heights: Vec<f64> = heights
+        .iter()
+        .enumerate()
+        .map(|(x, h)| h.map_or_else(|| outline_mean(x), Ok))
+        .collect::<Result<_, _>>()?;
     relax(net, &mut heights);
-    for (x, inter) in net.intersections.iter_mut().enumerate() {
-        let h = match Some(heights[x]) {
-            Some(h) => h,
-            None => {
-                let way = by_intersection[x]
-                    .first()
-                    .map_or(0, |&k| net.roads[k].way_id);
-                let mut sum = 0.0;
-                for v in &inter.polygon {
-                    sum += ground(*v, way)?;
-                }
-                sum / inter.polygon.len() as f64
-            }
-        };
+    for (inter, h) in net.intersections.iter_mut().zip(heights) {
         inter.height = Some(h);
     }
     Ok(())

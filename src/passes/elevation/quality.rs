@@ -62,7 +62,6 @@ fn percentile(v: &mut [f64], f: f64) -> f64 {
 /// Quality of one set of profiles: `height(road, s)` gives the height at arc length `s`.
 fn profile_quality(
     net: &Network,
-    terrain: &Terrain,
     limits: &[Limits],
     height: &dyn Fn(&Road, f64, roadgen_ir::Point2) -> f64,
 ) -> ProfileQuality {
@@ -106,14 +105,13 @@ fn profile_quality(
                 }
             }
         }
-        if !(r.attrs.bridge || r.attrs.tunnel) {
-            for (k, h) in hs.iter().enumerate() {
-                if let Some(g) = terrain.height(points[k]) {
-                    let d = (h - g).abs();
-                    dev += d * d;
-                    dev_n += 1;
-                    dev_max = dev_max.max(d);
-                }
+        // The profile keeps the ground at these very stations.
+        if let (false, Some(p)) = (r.attrs.bridge || r.attrs.tunnel, &r.profile) {
+            for (h, g) in hs.iter().zip(&p.ground) {
+                let d = (h - g).abs();
+                dev += d * d;
+                dev_n += 1;
+                dev_max = dev_max.max(d);
             }
         }
     }
@@ -147,30 +145,31 @@ pub fn measure(net: &Network, terrain: &Terrain, limits: &[Limits], forced: u64)
     let (crossings, min_clearance, under) = clearances(net);
     let structure_gap = |bridge: bool| {
         let (mut sum, mut n) = (0.0, 0usize);
-        for r in net.roads.iter().filter(|r| {
+        let roads = net.roads.iter().filter(|r| {
             if bridge {
                 r.attrs.bridge
             } else {
                 r.attrs.tunnel
             }
-        }) {
-            let (s0, step, m) = stations(r);
-            let points = polyline::points_at(&r.axis, (0..m).map(|k| s0 + k as f64 * step));
-            let interior = points.iter().enumerate().skip(1).take(m.saturating_sub(2));
-            for (k, &p) in interior {
-                let s = s0 + k as f64 * step;
-                if let Some(g) = terrain.height(p) {
-                    let h = ours(r, s, p);
-                    sum += if bridge { h - g } else { g - h };
-                    n += 1;
-                }
+        });
+        for p in roads.filter_map(|r| r.profile.as_ref()) {
+            let m = p.heights.len();
+            let interior = p
+                .heights
+                .iter()
+                .zip(&p.ground)
+                .skip(1)
+                .take(m.saturating_sub(2));
+            for (h, g) in interior {
+                sum += if bridge { h - g } else { g - h };
+                n += 1;
             }
         }
         sum / n.max(1) as f64
     };
     ElevationStats {
-        ours: profile_quality(net, terrain, limits, &ours),
-        draped: profile_quality(net, terrain, limits, &draped),
+        ours: profile_quality(net, limits, &ours),
+        draped: profile_quality(net, limits, &draped),
         roads_following_steep_terrain: forced,
         max_seam_step: seam,
         level_crossings: crossings,
