@@ -29,6 +29,7 @@ enum Command {
     #[command(after_help = "Examples:
   roadgen build andorra.osm.pbf -o out
   roadgen build andorra.osm.pbf --dem N42E001.hgt.zip --formats sumo,profiles -o out
+  roadgen build andorra.osm.pbf --dem andorra_dem.tif --formats opendrive -o out
   roadgen build roads.shp --crs 25831 --formats report -o out
   roadgen build city.osm --typemap my-types.toml --classes track --name city -o out")]
     Build {

@@ -87,6 +87,15 @@ pub const OUTPUTS: &[OutputFormat] = &[
         }],
     },
     OutputFormat {
+        name: "opendrive",
+        description: "ASAM OpenDRIVE 1.8: roads, lanes, elevation, junctions with connecting roads",
+        in_all: true,
+        files: &[OutputFile {
+            extension: "xodr",
+            write: |o, _, out| roadgen_opendrive::write_xodr(o.network(), out),
+        }],
+    },
+    OutputFormat {
         name: "sumo-plain",
         description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
         in_all: true,

@@ -262,6 +262,7 @@ fn network_summary(
     }
     let mut passes = stats.clone();
     passes.max_smoothing_deviation = round(passes.max_smoothing_deviation, 3);
+    passes.max_bend_move = round(passes.max_bend_move, 3);
     let mut quality = quality;
     for v in [
         &mut quality.max_link_overlap,
@@ -370,8 +371,8 @@ pub fn table(s: &Summary) -> String {
     );
     let _ = writeln!(
         t,
-        "                 axis smoothing moved the axes by at most {:.2} m",
-        n.passes.max_smoothing_deviation
+        "                 axis smoothing moved the axes by at most {:.2} m; tight bends of {} roads eased, by at most {:.2} m",
+        n.passes.max_smoothing_deviation, n.passes.eased_roads, n.passes.max_bend_move
     );
     if let Some(e) = &n.passes.elevation {
         let _ = writeln!(

@@ -34,7 +34,8 @@ fn demo_runs_and_is_deterministic() {
             "hilltown.osm",
             "hilltown.preview.png",
             "hilltown.report.json",
-            "hilltown.tll.xml"
+            "hilltown.tll.xml",
+            "hilltown.xodr"
         ]
     );
     let (b, _) = run("b");

@@ -313,7 +313,8 @@ fn a_good_build_writes_only_its_outputs() {
             "good.nod.xml",
             "good.preview.png",
             "good.report.json",
-            "good.tll.xml"
+            "good.tll.xml",
+            "good.xodr"
         ]
     );
     #[cfg(unix)]

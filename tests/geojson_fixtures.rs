@@ -4,51 +4,9 @@
 
 mod common;
 
-use common::{osm_node as node, osm_way as way};
+use common::fixtures::{roundabout, star};
 use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
-
-/// A junction at the origin with legs 60 m long at the given angles (degrees) and classes.
-fn star(legs: &[(f64, &str)]) -> String {
-    let mut s = String::from("<osm version=\"0.6\">\n") + &node(1, 0.0, 0.0);
-    for (i, (a, _)) in legs.iter().enumerate() {
-        s += &node(
-            i as i64 + 2,
-            60.0 * a.to_radians().cos(),
-            60.0 * a.to_radians().sin(),
-        );
-    }
-    for (i, (_, class)) in legs.iter().enumerate() {
-        s += &way(i as i64 + 10, &[1, i as i64 + 2], &[("highway", class)]);
-    }
-    s + "</osm>\n"
-}
-
-fn roundabout() -> String {
-    let mut s = String::from("<osm version=\"0.6\">\n");
-    let ring: Vec<i64> = (0..12).map(|k| 100 + k).collect();
-    for (k, id) in ring.iter().enumerate() {
-        let a = (k as f64 * 30.0).to_radians();
-        s += &node(*id, 15.0 * a.cos(), 15.0 * a.sin());
-    }
-    let mut refs = ring.clone();
-    refs.push(ring[0]);
-    s += &way(
-        1,
-        &refs,
-        &[("highway", "tertiary"), ("junction", "roundabout")],
-    );
-    for (i, k) in [0usize, 3, 6, 9].iter().enumerate() {
-        let a = (*k as f64 * 30.0).to_radians();
-        s += &node(i as i64 + 2, 70.0 * a.cos(), 70.0 * a.sin());
-        s += &way(
-            i as i64 + 10,
-            &[ring[*k], i as i64 + 2],
-            &[("highway", "secondary")],
-        );
-    }
-    s + "</osm>\n"
-}
 
 fn check(name: &str, osm: &str) {
     let dir = tempfile::tempdir().unwrap();

@@ -14,7 +14,7 @@ fn clip_reference_lines_within_5_cm() {
     let o = build(&clip, &BuildOptions::default(), &Silent).unwrap();
     let (mut records, mut worst) = (0usize, 0.0f64);
     for r in &o.network().roads {
-        let fitted = fit(&r.seg_axis, 0.05);
+        let fitted = fit(&r.seg_axis, 0.05).records;
         let d = deviation(&r.seg_axis, &fitted);
         worst = worst.max(d);
         records += fitted.len();

@@ -6,8 +6,10 @@ use roadgen_ir::Point2;
 
 /// Mitres longer than this many offset distances are cut back (very sharp corners).
 const MITRE_LIMIT: f64 = 4.0;
-/// How many pieces ahead a loop is looked for.
+/// How many pieces ahead a loop is looked for at the least, and how far along the axis (metres):
+/// a loop on the inside of a bend spans about the bend, which fine sampling cuts into many pieces.
 const LOOP_WINDOW: usize = 40;
+const LOOP_REACH: f64 = 40.0;
 
 /// A point of an offset line with the arc length of the axis point it came from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,7 +67,11 @@ fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
     let mut i = 0;
     while i + 3 < pts.len() {
         let mut cut = None;
-        for j in (i + 2..(i + 2 + LOOP_WINDOW).min(pts.len() - 1)).rev() {
+        let mut end = (i + 2 + LOOP_WINDOW).min(pts.len() - 1);
+        while end < pts.len() - 1 && pts[end].s - pts[i].s < LOOP_REACH {
+            end += 1;
+        }
+        for j in (i + 2..end).rev() {
             if let Some((t, u)) =
                 super::intersect::segments(pts[i].p, pts[i + 1].p, pts[j].p, pts[j + 1].p)
             {

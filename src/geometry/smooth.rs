@@ -13,6 +13,8 @@ use roadgen_ir::Point2;
 const MIN_PIECE: f64 = 2.0;
 /// Each piece is sampled about every `SPACING` metres.
 const SPACING: f64 = 2.0;
+/// The most the curve turns between two samples (radians, 3°).
+const MAX_TURN: f64 = 0.052;
 /// Vertices turning by less than this (radians) are left straight: nothing to smooth.
 const STRAIGHT: f64 = 0.02;
 /// The largest distance between the smoothed axis and the input (metres); sharp corners of the input
@@ -50,9 +52,12 @@ pub fn catmull_rom(points: &[Point2]) -> Vec<Point2> {
             super::signed_angle(sub(b, a), sub(c, b)).abs() > STRAIGHT
         };
         let curved = (i > 0 && bends(p0, p1, p2)) || (i + 2 < n && bends(p1, p2, p3));
-        if len >= MIN_PIECE && curved {
-            let (m1, m2) = tangents(p0, p1, p2, p3);
-            let pieces = (len / SPACING).ceil() as usize;
+        let (m1, m2) = tangents(p0, p1, p2, p3);
+        // Samples every SPACING metres, and close enough that the curve turns at most MAX_TURN
+        // between two (a chord then strays from the curve by under len·turn/8).
+        let turn = super::signed_angle(m1, m2).abs();
+        let pieces = ((len / SPACING).ceil() as usize).max((turn / MAX_TURN).ceil() as usize);
+        if curved && (len >= MIN_PIECE || pieces > 1) {
             let sample = |k: f64| -> Vec<Point2> {
                 (1..pieces)
                     .map(|j| hermite(p1, scale(m1, k), p2, scale(m2, k), j as f64 / pieces as f64))
@@ -73,6 +78,118 @@ pub fn catmull_rom(points: &[Point2]) -> Vec<Point2> {
     }
     super::polyline::dedup(&mut out);
     out
+}
+
+/// Pieces near a tight bend are cut to this length (metres) before the bend is eased, so the
+/// easing has vertices to spread the turn over.
+const BEND_SPACING: f64 = 1.0;
+/// Easing rounds at most (each moves a vertex half way to its neighbours' midpoint).
+const BEND_ROUNDS: usize = 400;
+/// Vertices this many places either side of a tight one are eased with it.
+const BEND_REACH: usize = 3;
+
+/// Radius of the bend at vertex `i`: the shorter of its two pieces over its turn (infinite if
+/// straight). On an evenly sampled circle that is its radius; a turn next to a short piece counts
+/// as tight, as it is for the offsets (an offset by `t` on the inside reverses a piece shorter than
+/// about t·turn/2).
+fn bend_radius(p: &[Point2], i: usize) -> f64 {
+    let (a, b) = (sub(p[i], p[i - 1]), sub(p[i + 1], p[i]));
+    let turn = super::signed_angle(a, b).abs();
+    if turn < 1e-9 {
+        f64::INFINITY
+    } else {
+        super::norm(a).min(super::norm(b)) / turn
+    }
+}
+
+/// The radius of a polyline's tightest bend (see `bend_radius`).
+pub fn tightest_bend(p: &[Point2]) -> f64 {
+    (1..p.len().saturating_sub(1))
+        .map(|i| bend_radius(p, i))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Eases the bends of an axis that turn tighter than `min_radius`: a street corner drawn with one
+/// vertex, which the spline keeps nearly sharp, would fold the lanes and the kerb on its inside
+/// (an offset by more than the radius loops back). Vertices around each tight bend are moved
+/// towards their neighbours' midpoint (curve shortening) until every bend is wide enough, or until
+/// one more round would move a vertex more than `max_move` from the spline; the ends never move.
+/// Returns the radius of the tightest bend left and the farthest a vertex moved.
+pub fn widen_bends(points: &mut Vec<Point2>, min_radius: f64, max_move: f64) -> (f64, f64) {
+    let tight = |p: &[Point2]| -> Vec<usize> {
+        (1..p.len().saturating_sub(1))
+            .filter(|&i| bend_radius(p, i) < min_radius)
+            .collect()
+    };
+    let tightest = tightest_bend;
+    if points.len() < 3 || tight(points).is_empty() {
+        return (tightest(points), 0.0);
+    }
+    // Pieces within reach of a tight vertex are cut short; the rest of the axis stays as it is.
+    let mut near = vec![false; points.len() - 1];
+    for i in tight(points) {
+        let reach = 4 * BEND_REACH;
+        for n in near
+            .iter_mut()
+            .take((i + reach).min(points.len() - 1))
+            .skip(i.saturating_sub(reach))
+        {
+            *n = true;
+        }
+    }
+    let mut dense = vec![points[0]];
+    for (w, &near) in points.windows(2).zip(&near) {
+        let pieces = if near {
+            (w[0].distance(w[1]) / BEND_SPACING).ceil().max(1.0) as usize
+        } else {
+            1
+        };
+        for k in 1..=pieces {
+            dense.push(super::lerp(w[0], w[1], k as f64 / pieces as f64));
+        }
+    }
+    let origin = dense.clone();
+    let n = dense.len();
+    let mut t = tight(&dense);
+    for _ in 0..BEND_ROUNDS {
+        let (Some(&first), Some(&last)) = (t.first(), t.last()) else {
+            break;
+        };
+        // Only the vertices near tight ones move, so a round looks at their span only.
+        let (lo, hi) = (
+            first.saturating_sub(BEND_REACH).max(1),
+            (last + BEND_REACH).min(n - 2),
+        );
+        let mut active = vec![false; hi + 1 - lo];
+        for &i in &t {
+            for k in i.saturating_sub(BEND_REACH).max(lo)..=(i + BEND_REACH).min(hi) {
+                active[k - lo] = true;
+            }
+        }
+        // A round that would move a vertex too far is not made: stopping part of a bend while
+        // the rest moves on would leave a kink.
+        let before: Vec<Point2> = dense[lo - 1..=hi + 1].to_vec();
+        for i in (lo..=hi).filter(|&i| active[i - lo]) {
+            let (prev, here, next) = (before[i - lo], before[i + 1 - lo], before[i + 2 - lo]);
+            dense[i] = super::lerp(here, super::lerp(prev, next, 0.5), 0.5);
+        }
+        if (lo..=hi).any(|i| dense[i].distance(origin[i]) > max_move) {
+            dense[lo - 1..=hi + 1].copy_from_slice(&before);
+            break;
+        }
+        // Bends change only where vertices moved and next to them.
+        let (a, b) = (lo.saturating_sub(1).max(1), (hi + 1).min(n - 2));
+        t = (a..=b)
+            .filter(|&i| bend_radius(&dense, i) < min_radius)
+            .collect();
+    }
+    let moved = dense
+        .iter()
+        .zip(&origin)
+        .map(|(a, b)| a.distance(*b))
+        .fold(0.0, f64::max);
+    *points = dense;
+    (tightest(points), moved)
 }
 
 /// Hermite tangents at p1 and p2 of the centripetal (alpha = 1/2) Catmull-Rom piece, for the
@@ -110,6 +227,43 @@ fn hermite(p1: Point2, m1: Point2, p2: Point2, m2: Point2, t: f64) -> Point2 {
 mod tests {
     use super::*;
     use crate::geometry::polyline::distance_to;
+
+    #[test]
+    fn a_street_corner_is_eased_to_the_radius_asked() {
+        let input = vec![
+            Point2::new(0.0, 0.0),
+            Point2::new(50.0, 0.0),
+            Point2::new(50.0, 50.0),
+        ];
+        let mut axis = catmull_rom(&input);
+        let before = axis.clone();
+        let (tightest, _) = widen_bends(&mut axis, 5.0, 3.0);
+        assert!(tightest >= 5.0, "{tightest}");
+        assert_eq!(axis[0], before[0]);
+        assert_eq!(axis.last(), before.last());
+        // A 5 m fillet of a right angle lies (√2 − 1)·5 ≈ 2.1 m inside the corner.
+        let moved = axis
+            .iter()
+            .map(|p| distance_to(&before, *p))
+            .fold(0.0, f64::max);
+        assert!(moved > 1.5 && moved <= 3.0, "{moved}");
+    }
+
+    #[test]
+    fn a_hairpin_too_narrow_moves_no_further_than_allowed() {
+        // Legs 2 m apart: no 5 m radius fits; the easing stops at 3 m.
+        let input = vec![
+            Point2::new(0.0, 0.0),
+            Point2::new(40.0, 0.0),
+            Point2::new(40.0, 2.0),
+            Point2::new(0.0, 2.0),
+        ];
+        let mut axis = catmull_rom(&input);
+        let before = axis.clone();
+        let (tightest, _) = widen_bends(&mut axis, 5.0, 3.0);
+        assert!(tightest < 5.0);
+        assert!(axis.iter().all(|p| distance_to(&before, *p) <= 3.0 + 1e-9));
+    }
 
     #[test]
     fn passes_through_vertices_and_stays_close() {

@@ -5,7 +5,8 @@
 
 use super::Build;
 use crate::BuildError;
-use crate::geometry::{offset, polyline};
+use crate::geometry::offset;
+use crate::passes::intersections::seg_end_point;
 use roadgen_ir::{Lane, LaneId, Side};
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
@@ -40,11 +41,11 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                     .into_iter()
                     .map(|o| o.p)
                     .collect();
-                // Exact ends, as the I_Lanes will be built on them.
-                let len = polyline::length(&r.seg_axis);
+                // Exact ends on the cut lines (as the Links' and Intersections' cut points are
+                // computed), as the I_Lanes will be built on them.
                 let last = centre.len() - 1;
-                centre[0] = offset::point_at(&r.seg_axis, 0.0, off);
-                centre[last] = offset::point_at(&r.seg_axis, len, off);
+                centre[0] = seg_end_point(r, false, off);
+                centre[last] = seg_end_point(r, true, off);
                 let (from, to) = if forward {
                     (r.start, r.end)
                 } else {

@@ -7,6 +7,7 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{offset, polygon, polyline, simplify};
+use crate::passes::intersections::seg_end_point;
 use roadgen_ir::{Link, LinkId, Point2, Road, Side, Sign};
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
@@ -102,14 +103,14 @@ fn boundary(r: &Road, side: Side) -> Vec<Point2> {
         -r.attrs.width / 2.0
     };
     let (s0, s1) = (r.cut_start, r.cut_end);
-    let mut out = vec![offset::point_at(&r.axis, s0, d)];
+    let mut out = vec![seg_end_point(r, false, d)];
     out.extend(
         offset::offset(&r.axis, d)
             .into_iter()
             .filter(|o| o.s > s0 + 1e-6 && o.s < s1 - 1e-6)
             .map(|o| o.p),
     );
-    out.push(offset::point_at(&r.axis, s1, d));
+    out.push(seg_end_point(r, true, d));
     polyline::dedup(&mut out);
     out
 }

@@ -25,6 +25,10 @@ use std::path::Path;
 pub struct Stats {
     /// Largest distance from a smoothed axis to its input polyline (metres).
     pub max_smoothing_deviation: f64,
+    /// Roads whose tight bends were eased (turning tighter than half their width), and the
+    /// farthest the easing moved an axis off its spline (metres).
+    pub eased_roads: u64,
+    pub max_bend_move: f64,
     /// Corner tangent distances shortened for very acute angles (or cuts shortened below them).
     pub clamped_corners: u64,
     /// Intersections drawn as the convex polygon of their cut points (rounded outline not simple).

@@ -1,29 +1,57 @@
 //! Pass `roads`: one Road per segment that leads between junctions (segments inside a joined
 //! junction belong to its Intersection), with its axis smoothed (centripetal Catmull-Rom through
-//! the OSM vertices). Records the largest distance between a smoothed axis and its input.
+//! the OSM vertices), then its bends eased where they turn tighter than half the road's width (a
+//! corner drawn with one vertex). Records the largest distance between a smoothed axis and its
+//! input.
 
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{polyline, smooth};
 use roadgen_ir::{Diagnostics, LinkId, Network, Point2, Road, RoadGraph, RoadId};
 
+/// The kerb on the inside of a bend keeps at least this radius (metres): the axis bends no
+/// tighter than half the road's width plus this.
+const MIN_INNER_RADIUS: f64 = 2.0;
+/// How far (metres) easing a tight bend may move the axis off the spline through the input.
+pub const MAX_BEND_MOVE: f64 = 3.0;
+/// The warning for a bend that could not be eased enough.
+pub const TIGHT_BEND: &str =
+    "bend tighter than half the road's width even after easing (lane borders fold on its inside)";
+
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let graph = b.graph.as_ref().expect("graph passes ran");
     let mut max_dev: f64 = 0.0;
+    let mut tight = Vec::new();
+    let (mut eased, mut max_move) = (0u64, 0.0f64);
     let axes: Vec<Vec<Point2>> = graph
         .segments
         .iter()
         .map(|s| {
-            let axis = smooth::catmull_rom(&s.points);
-            let dev = axis
+            let spline = smooth::catmull_rom(&s.points);
+            let dev = spline
                 .iter()
                 .map(|p| polyline::distance_to(&s.points, *p))
                 .fold(0.0, f64::max);
             max_dev = max_dev.max(dev);
+            let mut axis = spline.clone();
+            let min_radius = s.attrs.width / 2.0 + MIN_INNER_RADIUS;
+            let (tightest, moved) = smooth::widen_bends(&mut axis, min_radius, MAX_BEND_MOVE);
+            if tightest < s.attrs.width / 2.0 {
+                tight.push(s.way_id);
+            }
+            if axis != spline {
+                // The eased bend as a curve again, sampled as finely as the spline is.
+                axis = smooth::catmull_rom(&axis);
+                eased += 1;
+                max_move = max_move.max(moved);
+            }
             axis
         })
         .collect();
     b.stats.max_smoothing_deviation = max_dev;
+    b.stats.eased_roads = eased;
+    b.stats.max_bend_move = max_move;
+
     b.network = Some(Network {
         georef: graph.georef.clone(),
         roads: roads_of(graph, &axes),
@@ -37,6 +65,10 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         diagnostics: Diagnostics::default(),
     });
     b.axes = axes;
+    let d = &mut b.graph_mut().diagnostics;
+    for way in tight {
+        d.warn(TIGHT_BEND, || format!("way {way}"));
+    }
     Ok(())
 }
 

@@ -43,8 +43,24 @@ fn dpoly(c: &[f64; 4], p: f64) -> f64 {
     c[1] + p * (2.0 * c[2] + p * 3.0 * c[3])
 }
 
-/// Arc length of a cubic over p ∈ [0, 1]: Gauss–Legendre on 8 sub-intervals of 5 nodes each.
+/// Arc length of a cubic over p ∈ [0, 1]: 5-point Gauss–Legendre on halves of the range, halved
+/// again wherever a half and its two halves disagree (sharp turns, where the speed nearly
+/// vanishes), to well under a micrometre.
 fn arc_length(u: &[f64; 4], v: &[f64; 4]) -> f64 {
+    let whole = gauss(u, v, 0.0, 1.0);
+    adaptive(u, v, 0.0, 1.0, whole, 24)
+}
+
+fn adaptive(u: &[f64; 4], v: &[f64; 4], a: f64, b: f64, whole: f64, depth: u32) -> f64 {
+    let m = (a + b) / 2.0;
+    let (left, right) = (gauss(u, v, a, m), gauss(u, v, m, b));
+    if depth == 0 || (left + right - whole).abs() <= 1e-10 {
+        return left + right;
+    }
+    adaptive(u, v, a, m, left, depth - 1) + adaptive(u, v, m, b, right, depth - 1)
+}
+
+fn gauss(u: &[f64; 4], v: &[f64; 4], a: f64, b: f64) -> f64 {
     const NODES: [(f64, f64); 5] = [
         (0.0, 0.568_888_888_888_888_9),
         (-0.538_469_310_105_683_1, 0.478_628_670_499_366_5),
@@ -52,17 +68,14 @@ fn arc_length(u: &[f64; 4], v: &[f64; 4]) -> f64 {
         (-0.906_179_845_938_664, 0.236_926_885_056_189_1),
         (0.906_179_845_938_664, 0.236_926_885_056_189_1),
     ];
-    const PARTS: usize = 8;
-    let mut total = 0.0;
-    for k in 0..PARTS {
-        let (a, b) = (k as f64 / PARTS as f64, (k + 1) as f64 / PARTS as f64);
-        let (mid, half) = ((a + b) / 2.0, (b - a) / 2.0);
-        for (x, w) in NODES {
+    let (mid, half) = ((a + b) / 2.0, (b - a) / 2.0);
+    NODES
+        .iter()
+        .map(|(x, w)| {
             let p = mid + half * x;
-            total += w * half * dpoly(u, p).hypot(dpoly(v, p));
-        }
-    }
-    total
+            w * half * dpoly(u, p).hypot(dpoly(v, p))
+        })
+        .sum()
 }
 
 /// A record from its start point, heading and the cubic in world coordinates relative to the
@@ -121,6 +134,14 @@ fn tangents(points: &[Point2]) -> Vec<Point2> {
         .collect()
 }
 
+fn tangents_with_ends(points: &[Point2], ends: Option<(Point2, Point2)>) -> Vec<Point2> {
+    let mut t = tangents(points);
+    if let (Some((a, b)), Some(last)) = (ends, t.len().checked_sub(1)) {
+        (t[0], t[last]) = (a, b);
+    }
+    t
+}
+
 /// The Hermite piece from vertex `i` to vertex `j`, its start at arc length `s`.
 fn hermite(points: &[Point2], t: &[Point2], i: usize, j: usize, s: f64) -> ParamPoly3 {
     let (p0, p1) = (points[i], points[j]);
@@ -136,9 +157,13 @@ fn hermite(points: &[Point2], t: &[Point2], i: usize, j: usize, s: f64) -> Param
     record(s, p0, t0, c, d)
 }
 
-/// Distance from `q` to a record: the nearest of 64 samples, refined by a ternary search of the
-/// parameter around it.
 fn distance_to(r: &ParamPoly3, q: Point2) -> f64 {
+    nearest(r, q).0
+}
+
+/// The point of a record nearest to `q`: its distance and parameter. The nearest of 64 samples,
+/// refined by a ternary search of the parameter around it.
+pub fn nearest(r: &ParamPoly3, q: Point2) -> (f64, f64) {
     const SAMPLES: usize = 64;
     let mut best = (f64::INFINITY, 0.0);
     for k in 0..=SAMPLES {
@@ -158,7 +183,39 @@ fn distance_to(r: &ParamPoly3, q: Point2) -> f64 {
             lo = m1;
         }
     }
-    r.point((lo + hi) / 2.0).distance(q).min(best.0)
+    let p = (lo + hi) / 2.0;
+    let d = r.point(p).distance(q);
+    if d < best.0 { (d, p) } else { best }
+}
+
+/// Whether record `r` (from vertex `i` to `j`) keeps every vertex, and the quarter points of every
+/// piece between them, within `tolerance`.
+fn within(points: &[Point2], r: &ParamPoly3, i: usize, j: usize, tolerance: f64) -> bool {
+    let mut params = Vec::with_capacity(j - i + 1);
+    for q in &points[i..=j] {
+        let (d, p) = nearest(r, *q);
+        if d > tolerance {
+            return false;
+        }
+        params.push(p);
+    }
+    (i..j).all(|k| {
+        let (p0, p1) = (params[k - i], params[k + 1 - i]);
+        [0.25, 0.5, 0.75].iter().all(|f| {
+            segment_distance(points[k], points[k + 1], r.point(p0 + f * (p1 - p0))) <= tolerance
+        })
+    })
+}
+
+fn segment_distance(a: Point2, b: Point2, q: Point2) -> f64 {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((q.x - a.x) * dx + (q.y - a.y) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    q.distance(Point2::new(a.x + t * dx, a.y + t * dy))
 }
 
 /// Largest distance from the polyline's vertices to the nearest of the records.
@@ -174,37 +231,163 @@ pub fn deviation(points: &[Point2], records: &[ParamPoly3]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The polyline as Hermite records keeping every vertex within `tolerance`: a piece that strays
-/// further is split at its middle vertex, down to single polyline pieces (which hold their two
-/// vertices exactly). Pieces meet in position and heading (the vertex tangents are shared).
-pub fn fit(points: &[Point2], tolerance: f64) -> Vec<ParamPoly3> {
-    let t = tangents(points);
-    let mut pieces = Vec::new();
-    // Depth-first, left to right, so pieces come out in order.
-    let mut stack = vec![(0usize, points.len() - 1)];
-    while let Some((i, j)) = stack.pop() {
-        let r = hermite(points, &t, i, j, 0.0);
-        let fits = j - i <= 1
-            || points[i..=j]
-                .iter()
-                .all(|q| distance_to(&r, *q) <= tolerance);
-        if fits {
-            pieces.push((i, j));
-        } else {
-            let m = (i + j) / 2;
-            stack.push((m, j));
-            stack.push((i, m));
+/// A polyline's records and where they start on it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fitted {
+    pub records: Vec<ParamPoly3>,
+    /// `joints[k]`: the vertex of `points` record `k` starts at; the last entry is the last vertex.
+    pub joints: Vec<usize>,
+    /// The polyline as fitted: the input with points added on it (see [`densify`]).
+    pub points: Vec<Point2>,
+}
+
+/// The polyline as Hermite records within `tolerance` of it both ways (every vertex near the
+/// curve, and the curve near every polyline piece). Each record is as long as it can be: from its
+/// first vertex, the last vertex that still fits is found by galloping then bisecting. Down to
+/// single polyline pieces, which hold their two vertices exactly. Pieces meet in position and
+/// heading (the vertex tangents are shared), so the line is G1.
+pub fn fit(points: &[Point2], tolerance: f64) -> Fitted {
+    fit_with_ends(points, tolerance, None)
+}
+
+/// Pieces from vertex `from` to `to`, each the longest that fits: galloping 1, 2, 4, ... vertices
+/// ahead, then bisecting beyond the last that fitted.
+fn gallop(
+    from: usize,
+    to: usize,
+    fits: &dyn Fn(usize, usize) -> bool,
+    pieces: &mut Vec<(usize, usize)>,
+) {
+    let mut i = from;
+    while i < to {
+        let (mut good, mut step) = (i + 1, 1);
+        while good < to && fits(i, (good + step).min(to)) {
+            good = (good + step).min(to);
+            step *= 2;
         }
+        let mut bad = (good + step).min(to + 1);
+        while bad - good > 1 {
+            let mid = (good + bad) / 2;
+            if fits(i, mid) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        pieces.push((i, good));
+        i = good;
+    }
+}
+
+/// How much of each end of a reference line is straight (metres), where its end piece is long
+/// enough: readers that sample a road every half metre (pyxodr) take a lane's end direction from
+/// the last half metre, so a curve there would put the lane's end beside the connecting road's.
+pub const STRAIGHT_END: f64 = 0.6;
+
+/// Adds a point on the first and the last piece, [`STRAIGHT_END`] from the ends (or 90 % of a
+/// shorter piece), and returns their indices: the pieces to them become straight records.
+fn straight_ends(points: &mut Vec<Point2>) -> (usize, usize) {
+    let at = |a: Point2, b: Point2| {
+        let len = a.distance(b);
+        let d = STRAIGHT_END.min(0.9 * len);
+        (len > 1e-6).then(|| Point2::new(a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len))
+    };
+    let n = points.len();
+    // One piece is straight already; so is an end whose next piece goes on straight.
+    if n < 3 {
+        return (0, n.saturating_sub(1));
+    }
+    let bends = |a: Point2, b: Point2, c: Point2| {
+        ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)).abs()
+            > 1e-9 * a.distance(b) * b.distance(c)
+    };
+    let start = at(points[0], points[1]).filter(|_| bends(points[0], points[1], points[2]));
+    let end = at(points[n - 1], points[n - 2])
+        .filter(|_| bends(points[n - 3], points[n - 2], points[n - 1]));
+    if let Some(p) = end {
+        points.insert(n - 1, p);
+    }
+    if let Some(p) = start {
+        points.insert(1, p);
+    }
+    let last = points.len() - 1;
+    (
+        usize::from(start.is_some()),
+        if end.is_some() { last - 1 } else { last },
+    )
+}
+
+/// [`fit`] with the headings at the two ends given (unit vectors), where the line must leave and
+/// arrive square to a cut line rather than along its first and last pieces.
+pub fn fit_with_ends(points: &[Point2], tolerance: f64, ends: Option<(Point2, Point2)>) -> Fitted {
+    let mut points = densify_with_ends(points, tolerance, ends);
+    let (a, b) = straight_ends(&mut points);
+    let points = &points[..];
+    let t = tangents_with_ends(points, ends);
+    let last = points.len() - 1;
+    let fits = |i: usize, j: usize| {
+        j - i <= 1 || within(points, &hermite(points, &t, i, j, 0.0), i, j, tolerance)
+    };
+    let mut pieces = Vec::new();
+    // The straight end pieces are records of their own.
+    for (from, to) in [(0, a), (a, b), (b, last)] {
+        gallop(from, to, &fits, &mut pieces);
     }
     let mut s = 0.0;
-    pieces
+    let mut joints: Vec<usize> = pieces.iter().map(|p| p.0).collect();
+    joints.push(points.len() - 1);
+    let records = pieces
         .into_iter()
         .map(|(i, j)| {
             let r = hermite(points, &t, i, j, s);
             s += r.length;
             r
         })
-        .collect()
+        .collect();
+    Fitted {
+        records,
+        joints,
+        points: points.to_vec(),
+    }
+}
+
+/// The polyline with points added on long pieces next to a corner, where a G1 curve turning at the
+/// corner would stray from the piece: a Hermite piece whose end tangent is φ off its chord bulges
+/// up to (4/27)·L·sin φ, so pieces next to a corner are cut to half the tolerance's worth of that.
+/// The added points lie on the polyline; its shape and arc lengths do not change.
+pub fn densify(points: &[Point2], tolerance: f64) -> Vec<Point2> {
+    densify_with_ends(points, tolerance, None)
+}
+
+fn densify_with_ends(
+    points: &[Point2],
+    tolerance: f64,
+    ends: Option<(Point2, Point2)>,
+) -> Vec<Point2> {
+    const BULGE: f64 = 4.0 / 27.0;
+    let t = tangents_with_ends(points, ends);
+    let mut out = Vec::with_capacity(points.len());
+    out.push(points[0]);
+    for k in 0..points.len().saturating_sub(1) {
+        let (a, b) = (points[k], points[k + 1]);
+        let len = a.distance(b);
+        if len > 0.0 {
+            let dir = Point2::new((b.x - a.x) / len, (b.y - a.y) / len);
+            let room = |tan: Point2| {
+                let sin = (tan.x * dir.y - tan.y * dir.x).abs();
+                0.5 * tolerance / (BULGE * sin.max(1e-12))
+            };
+            let (ra, rb) = (room(t[k]), room(t[k + 1]));
+            if ra < len / 2.0 {
+                out.push(Point2::new(a.x + ra * dir.x, a.y + ra * dir.y));
+            }
+            if rb < len / 2.0 {
+                out.push(Point2::new(b.x - rb * dir.x, b.y - rb * dir.y));
+            }
+        }
+        out.push(b);
+    }
+    out
 }
 
 #[cfg(test)]
@@ -220,7 +403,7 @@ mod tests {
         let pts: Vec<Point2> = (0..=10)
             .map(|i| p(3.0 * i as f64, 4.0 * i as f64))
             .collect();
-        let r = fit(&pts, 0.01);
+        let r = fit(&pts, 0.01).records;
         assert_eq!(r.len(), 1);
         assert!((r[0].length - 50.0).abs() < 1e-9, "{}", r[0].length);
         assert!((r[0].hdg - 4f64.atan2(3.0)).abs() < 1e-12);
@@ -236,7 +419,7 @@ mod tests {
                 p(50.0 * a.cos(), 50.0 * a.sin())
             })
             .collect();
-        let r = fit(&pts, 0.05);
+        let r = fit(&pts, 0.05).records;
         assert!(deviation(&pts, &r) <= 0.05);
         for w in r.windows(2) {
             assert!(w[0].point(1.0).distance(p(w[1].x, w[1].y)) < 1e-9);

@@ -1,5 +1,14 @@
-//! ASAM OpenDRIVE 1.8 writer for roadgen. In progress: [`geometry`] turns our reference lines
-//! (smoothed Seg_Axes, Bezier I_Lanes) into `paramPoly3` plan-view records with their exact arc
-//! lengths; the writer that uses them comes next.
+//! ASAM OpenDRIVE 1.8 writer for roadgen. [`geometry`] turns our reference lines (smoothed
+//! Seg_Axes, Bezier I_Lanes) into `paramPoly3` records, [`plan`] evaluates them as readers do,
+//! [`profile`] turns longitudinal profiles into `elevation` records, [`model`] is OpenDRIVE's view
+//! of the network (roads, connecting roads, junctions), and [`write_xodr`] writes it.
 
+pub mod borders;
 pub mod geometry;
+pub mod model;
+pub mod plan;
+pub mod profile;
+pub mod read;
+mod write;
+
+pub use write::write_xodr;

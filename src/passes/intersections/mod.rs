@@ -192,6 +192,9 @@ fn merge_groups(
     (merged > 0).then_some((group, merged))
 }
 
+/// The shortest Seg_Axis the cuts leave, where the road is long enough (metres).
+const MIN_SEG_AXIS: f64 = 0.8;
+
 /// Pass body.
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let (works, want_start, want_end) = {
@@ -222,7 +225,10 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     for r in &mut net.roads {
         let len = polyline::length(&r.axis);
         let (a, z) = (want_start[r.id.0 as usize], want_end[r.id.0 as usize]);
-        let min_link = (0.2 * len).min(1.0);
+        // What the cuts leave of a road: 1 m, or half of a short one, and never under 0.8 m
+        // unless the road itself is shorter (OpenDRIVE readers sample roads every half metre;
+        // pyxodr fails on a road with fewer than two samples).
+        let min_link = (0.5 * len).clamp(MIN_SEG_AXIS, 1.0).min(0.9 * len);
         let room = len - min_link;
         let (a, z) = if a + z > room {
             b.stats.short_roads += 1;
@@ -288,24 +294,32 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     Ok(())
 }
 
-/// The cut of a leg and its two cut points (right, left of the outward direction), computed on the
-/// road's own axis so the Links get the very same coordinates.
+/// The cut of a leg and its two cut points (right, left of the outward direction): square to the
+/// Seg_Axis's end piece, so the Links, the lanes and every writer's lanes end on the same line.
 pub fn cut_points(r: &Road, at_end: bool) -> (f64, Point2, Point2) {
     let hw = r.attrs.width / 2.0;
     if at_end {
-        let s = r.cut_end;
-        let outward_cut = polyline::length(&r.axis) - s;
+        let outward_cut = polyline::length(&r.axis) - r.cut_end;
         (
             outward_cut,
-            offset::point_at(&r.axis, s, hw),
-            offset::point_at(&r.axis, s, -hw),
+            seg_end_point(r, true, hw),
+            seg_end_point(r, true, -hw),
         )
     } else {
-        let s = r.cut_start;
         (
-            s,
-            offset::point_at(&r.axis, s, -hw),
-            offset::point_at(&r.axis, s, hw),
+            r.cut_start,
+            seg_end_point(r, false, -hw),
+            seg_end_point(r, false, hw),
         )
     }
+}
+
+/// The point `d` left of the Seg_Axis's start or end, square to its end piece.
+pub fn seg_end_point(r: &Road, at_end: bool, d: f64) -> Point2 {
+    let s = if at_end {
+        polyline::length(&r.seg_axis)
+    } else {
+        0.0
+    };
+    offset::point_at(&r.seg_axis, s, d)
 }

@@ -1,0 +1,509 @@
+//! OpenDRIVE's view of a roadgen network, built once before writing:
+//! - a `road` per road segment, its reference line the Seg_Axis, right lanes (negative ids) the
+//!   forward L_Lanes and left lanes the backward ones (right-hand traffic), a `laneOffset` where
+//!   the divider is not on the axis (one-way roads, uneven lane counts), the lane widths following
+//!   the Link boundaries where those are not the plain offset of the axis ([`crate::borders`]),
+//!   the elevation as a reader sees our profile ([`crate::profile`]);
+//! - a `junction` per Intersection, a connecting road per I_Lane: its reference line the I_Lane's
+//!   Bezier, started and ended on the lane centres the incoming and outgoing roads' records give
+//!   (so linked lanes meet to float precision), one lane `-1` centred on it (`laneOffset` = half
+//!   its width, widths eased from the incoming to the outgoing lane's);
+//! - priorities from the I_Lane conflicts, the 1.8 `boundary` around each junction, and a
+//!   `junctionGroup` per roundabout.
+
+use crate::borders;
+use crate::geometry::{self, ParamPoly3};
+use crate::plan::ReferenceLine;
+use crate::profile::{self, Poly3};
+use roadgen_ir::{ILane, Intersection, Lane, Network, Point2, Road};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// Largest distance between a Seg_Axis and its records (metres). The limit is 5 cm; lane
+/// borders add the records' heading error times the lane offset, so the axis gets less.
+pub const REFERENCE_LINE_TOLERANCE: f64 = 0.02;
+
+/// The profile is sampled this often along the reference line for its elevation records (metres).
+const ELEVATION_SAMPLING: f64 = 1.0;
+
+pub struct OdrRoad<'a> {
+    pub road: &'a Road,
+    pub line: ReferenceLine,
+    /// t of the border between the right (forward) and the left (backward) lanes: the divider of
+    /// a two-way road, the far edge of a one-way one.
+    pub lane_offset: Vec<Poly3>,
+    /// Right lanes from the centre out (ids −1, −2, ...), then left lanes from the centre out.
+    pub right: Vec<&'a Lane>,
+    pub left: Vec<&'a Lane>,
+    /// The width of all right (left) lanes together, from the Link boundaries; each lane takes
+    /// its share of it (`share`).
+    pub right_width: Vec<Poly3>,
+    pub left_width: Vec<Poly3>,
+    pub elevation: Vec<Poly3>,
+}
+
+/// Where a connecting road meets an ordinary road.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Contact {
+    /// Index into [`OdrNet::roads`] (= the xodr road id).
+    pub road: usize,
+    pub at_end: bool,
+    pub lane: i32,
+}
+
+pub struct Connecting<'a> {
+    pub id: usize,
+    pub ilane: &'a ILane,
+    pub junction: usize,
+    pub line: ReferenceLine,
+    pub width: (f64, f64),
+    pub height: f64,
+    pub from: Contact,
+    pub to: Contact,
+    pub speed_kmh: f64,
+}
+
+/// A piece of a junction's 1.8 boundary, counter-clockwise.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Segment {
+    /// Across a road's end, from one outer lane to the other.
+    Joint {
+        road: usize,
+        at_end: bool,
+        from_lane: i32,
+        to_lane: i32,
+    },
+    /// Along the outer edge of a connecting road's lane.
+    Lane {
+        road: usize,
+        lane: i32,
+        /// Walked from the road's end to its start.
+        reversed: bool,
+    },
+}
+
+pub struct OdrJunction<'a> {
+    pub intersection: &'a Intersection,
+    /// Indices into [`OdrNet::connecting`].
+    pub connecting: Vec<usize>,
+    /// (high, low) connecting road ids: `low` gives way.
+    pub priorities: Vec<(usize, usize)>,
+    /// Empty when a road loops back to the same junction (its two ends cannot be told apart).
+    pub boundary: Vec<Segment>,
+}
+
+pub struct OdrNet<'a> {
+    pub net: &'a Network,
+    pub roads: Vec<OdrRoad<'a>>,
+    pub connecting: Vec<Connecting<'a>>,
+    pub junctions: Vec<OdrJunction<'a>>,
+    /// Junction ids of each roundabout, for `junctionGroup type="roundabout"`.
+    pub roundabouts: Vec<Vec<usize>>,
+}
+
+impl<'a> OdrNet<'a> {
+    pub fn new(net: &'a Network) -> Self {
+        let roads: Vec<OdrRoad> = net.roads.iter().map(|r| road(net, r)).collect();
+        let mut lane_place = vec![(0usize, 0i32); net.lanes.len()];
+        for (i, r) in roads.iter().enumerate() {
+            for (k, l) in r.right.iter().enumerate() {
+                lane_place[l.id.0 as usize] = (i, -(k as i32 + 1));
+            }
+            for (k, l) in r.left.iter().enumerate() {
+                lane_place[l.id.0 as usize] = (i, k as i32 + 1);
+            }
+        }
+        let connecting: Vec<Connecting> = net
+            .ilanes
+            .iter()
+            .enumerate()
+            .map(|(k, il)| connecting_road(net, &roads, &lane_place, roads.len() + k, il))
+            .collect();
+        let junctions = net
+            .intersections
+            .iter()
+            .map(|i| junction(net, i, &roads, &connecting))
+            .collect();
+        Self {
+            net,
+            roundabouts: roundabouts(net),
+            roads,
+            connecting,
+            junctions,
+        }
+    }
+}
+
+fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
+    let line = ReferenceLine::fit(&r.seg_axis, REFERENCE_LINE_TOLERANCE, cut_tangents(net, r));
+    let lanes: Vec<&Lane> = [r.left_link, r.right_link]
+        .iter()
+        .flat_map(|l| net.links[l.0 as usize].lanes.iter())
+        .map(|id| &net.lanes[id.0 as usize])
+        .collect();
+    // Right lanes from the centre out: the forward lane furthest left first.
+    let mut right: Vec<&Lane> = lanes.iter().copied().filter(|l| l.forward).collect();
+    right.sort_by(|a, b| b.offset.total_cmp(&a.offset));
+    let mut left: Vec<&Lane> = lanes.iter().copied().filter(|l| !l.forward).collect();
+    left.sort_by(|a, b| a.offset.total_cmp(&b.offset));
+    let boundary = |link: roadgen_ir::LinkId| {
+        borders::road_coordinates(&line, &net.links[link.0 as usize].boundary)
+    };
+    let (right_b, left_b) = (boundary(r.right_link), boundary(r.left_link));
+    let min = borders::MIN_WIDTH;
+    let total = |lanes: &[&Lane]| lanes.iter().map(|l| l.width).sum::<f64>();
+    let (rt, lt) = (total(&right), total(&left));
+    let (lane_offset, right_width, left_width) = match (right.first(), left.first()) {
+        (Some(l), Some(_)) => {
+            let d = l.offset + l.width / 2.0;
+            let rw = borders::fit(right_b.iter().map(|&(s, t)| (s, d - t)), min, rt);
+            let lw = borders::fit(left_b.iter().map(|&(s, t)| (s, t - d)), min, lt);
+            (vec![Poly3::constant(0.0, d)], rw, lw)
+        }
+        (Some(l), None) => {
+            let d = l.offset + l.width / 2.0;
+            let lo = borders::fit(left_b.iter().copied(), f64::NEG_INFINITY, d);
+            let rw = borders::fit(
+                right_b.iter().map(|&(s, t)| (s, borders::at(&lo, s) - t)),
+                min,
+                rt,
+            );
+            (lo, rw, Vec::new())
+        }
+        (None, Some(l)) => {
+            let d = l.offset - l.width / 2.0;
+            let lo = borders::fit(right_b.iter().copied(), f64::NEG_INFINITY, d);
+            let lw = borders::fit(
+                left_b.iter().map(|&(s, t)| (s, t - borders::at(&lo, s))),
+                min,
+                lt,
+            );
+            (lo, Vec::new(), lw)
+        }
+        (None, None) => (vec![Poly3::constant(0.0, 0.0)], Vec::new(), Vec::new()),
+    };
+    let elevation = match &r.profile {
+        Some(p) => {
+            // What a reader sees: at each s, our profile's height where the reference line is;
+            // sampled evenly and at the profile's own stations (where its grade may change).
+            let n = (line.length / ELEVATION_SAMPLING).ceil().max(1.0) as usize;
+            let mut at: Vec<f64> = (0..=n).map(|k| line.length * k as f64 / n as f64).collect();
+            at.extend(
+                (0..p.heights.len()).map(|k| line.s_at(p.s0 + k as f64 * p.step - r.cut_start)),
+            );
+            at.sort_by(f64::total_cmp);
+            let stations: Vec<(f64, f64)> = at
+                .into_iter()
+                .map(|s| {
+                    let u = line.project(line.pose(s).0);
+                    (s, p.height_at(r.cut_start + u))
+                })
+                .collect();
+            profile::elevation(&stations)
+        }
+        None => vec![Poly3::constant(0.0, 0.0)],
+    };
+    OdrRoad {
+        road: r,
+        line,
+        lane_offset,
+        right,
+        left,
+        right_width,
+        left_width,
+        elevation,
+    }
+}
+
+/// The road's direction square to its two cut lines (from the Links' cut points, which the
+/// Intersections share), so lane borders end on the cut lines.
+fn cut_tangents(net: &Network, r: &Road) -> Option<(Point2, Point2)> {
+    let (left, right) = (
+        &net.links[r.left_link.0 as usize].boundary,
+        &net.links[r.right_link.0 as usize].boundary,
+    );
+    let square = |l: Point2, rt: Point2| {
+        let (dx, dy) = (l.x - rt.x, l.y - rt.y);
+        let len = dx.hypot(dy);
+        // Rotating the right-to-left normal a quarter turn clockwise gives the direction.
+        (len > 1e-6).then(|| Point2::new(dy / len, -dx / len))
+    };
+    Some((
+        square(*left.first()?, *right.first()?)?,
+        square(*left.last()?, *right.last()?)?,
+    ))
+}
+
+impl OdrRoad<'_> {
+    /// A lane's share of its side's width (by its nominal width), and the shares of the lanes
+    /// between it and the centre.
+    fn shares(&self, lane: i32) -> (f64, f64) {
+        let lanes = if lane < 0 { &self.right } else { &self.left };
+        let total: f64 = lanes.iter().map(|l| l.width).sum();
+        let k = lane.unsigned_abs() as usize - 1;
+        let inner: f64 = lanes[..k].iter().map(|l| l.width).sum();
+        (lanes[k].width / total, inner / total)
+    }
+
+    /// A lane's width records: its share of its side's.
+    pub fn lane_width(&self, lane: i32) -> Vec<Poly3> {
+        let (share, _) = self.shares(lane);
+        let side = if lane < 0 {
+            &self.right_width
+        } else {
+            &self.left_width
+        };
+        side.iter()
+            .map(|p| Poly3 {
+                s: p.s,
+                a: p.a * share,
+                b: p.b * share,
+                c: p.c * share,
+                d: p.d * share,
+            })
+            .collect()
+    }
+
+    /// t of a lane's centre at `s`, from the records as written.
+    pub fn lane_centre_t(&self, lane: i32, s: f64) -> f64 {
+        let (share, inner) = self.shares(lane);
+        let (side, sign) = if lane < 0 {
+            (&self.right_width, -1.0)
+        } else {
+            (&self.left_width, 1.0)
+        };
+        borders::at(&self.lane_offset, s) + sign * (inner + share / 2.0) * borders::at(side, s)
+    }
+
+    /// A lane's width at `s`.
+    pub fn lane_width_at(&self, lane: i32, s: f64) -> f64 {
+        borders::at(&self.lane_width(lane), s)
+    }
+
+    /// A lane's centre and its direction of travel where it meets a junction.
+    fn lane_end(&self, lane: i32, at_end: bool) -> (Point2, f64) {
+        let s = if at_end { self.line.length } else { 0.0 };
+        let (_, hdg) = self.line.pose(s);
+        let travel = if lane < 0 {
+            hdg
+        } else {
+            hdg + std::f64::consts::PI
+        };
+        (self.line.point(s, self.lane_centre_t(lane, s)), travel)
+    }
+
+    pub fn lane_count(&self) -> (i32, i32) {
+        (self.right.len() as i32, self.left.len() as i32)
+    }
+}
+
+fn connecting_road<'a>(
+    net: &'a Network,
+    roads: &[OdrRoad],
+    lane_place: &[(usize, i32)],
+    id: usize,
+    il: &'a ILane,
+) -> Connecting<'a> {
+    let (lf, lt) = (&net.lanes[il.from.0 as usize], &net.lanes[il.to.0 as usize]);
+    let (rf, nf) = lane_place[il.from.0 as usize];
+    let (rt, nt) = lane_place[il.to.0 as usize];
+    // A forward lane leaves its road at the road's end and enters one at its start.
+    let from = Contact {
+        road: rf,
+        at_end: lf.forward,
+        lane: nf,
+    };
+    let to = Contact {
+        road: rt,
+        at_end: !lt.forward,
+        lane: nt,
+    };
+    let (p0, h0) = roads[rf].lane_end(nf, from.at_end);
+    let (p3, h3) = roads[rt].lane_end(nt, to.at_end);
+    // Keep the I_Lane's handle lengths: its shape, on the ends the records give.
+    let c = &il.control;
+    let chord = p0.distance(p3);
+    let handle = |d: f64| if d > 1e-3 { d } else { chord / 3.0 };
+    let (k0, k1) = (handle(c[0].distance(c[1])), handle(c[2].distance(c[3])));
+    let control = [
+        p0,
+        Point2::new(p0.x + k0 * h0.cos(), p0.y + k0 * h0.sin()),
+        Point2::new(p3.x - k1 * h3.cos(), p3.y - k1 * h3.sin()),
+        p3,
+    ];
+    let record: ParamPoly3 = geometry::bezier(0.0, &control);
+    let intersection = &net.intersections[il.intersection.0 as usize];
+    let speed = |l: &Lane| net.roads[l.road.0 as usize].attrs.speed_kmh;
+    Connecting {
+        id,
+        ilane: il,
+        junction: intersection.id.0 as usize,
+        line: ReferenceLine::single(record),
+        width: (
+            roads[rf].lane_width_at(
+                nf,
+                if from.at_end {
+                    roads[rf].line.length
+                } else {
+                    0.0
+                },
+            ),
+            roads[rt].lane_width_at(
+                nt,
+                if to.at_end {
+                    roads[rt].line.length
+                } else {
+                    0.0
+                },
+            ),
+        ),
+        height: intersection.height.unwrap_or(0.0),
+        from,
+        to,
+        speed_kmh: speed(lf).min(speed(lt)),
+    }
+}
+
+impl Connecting<'_> {
+    pub fn lane_offset(&self) -> Poly3 {
+        let mut p = Poly3::ease(0.0, self.width.0, self.width.1, self.line.length);
+        p.a /= 2.0;
+        p.c /= 2.0;
+        p.d /= 2.0;
+        p
+    }
+
+    pub fn lane_width(&self) -> Poly3 {
+        Poly3::ease(0.0, self.width.0, self.width.1, self.line.length)
+    }
+}
+
+fn junction<'a>(
+    net: &'a Network,
+    i: &'a Intersection,
+    roads: &[OdrRoad],
+    connecting: &[Connecting],
+) -> OdrJunction<'a> {
+    let first = net.roads.len();
+    let conn: Vec<usize> = i.ilanes.iter().map(|il| il.0 as usize).collect();
+    let mine: BTreeSet<usize> = conn.iter().map(|&k| first + k).collect();
+    let mut priorities = BTreeSet::new();
+    for c in &net.conflicts {
+        let (a, b) = (first + c.a.0 as usize, first + c.b.0 as usize);
+        if !mine.contains(&a) {
+            continue;
+        }
+        if let Some(y) = c.yields {
+            let low = first + y.0 as usize;
+            let high = if low == a { b } else { a };
+            priorities.insert((high, low));
+        }
+    }
+    OdrJunction {
+        intersection: i,
+        boundary: boundary(net, i, roads, connecting, &conn),
+        connecting: conn,
+        priorities: priorities.into_iter().collect(),
+    }
+}
+
+/// The junction's outline in 1.8 terms, counter-clockwise: across each road's end (a joint),
+/// then along the connecting road that follows the kerb to the next road: the one from this
+/// road into the next (its right edge), or else one from the next road into this (its left edge).
+fn boundary(
+    net: &Network,
+    i: &Intersection,
+    roads: &[OdrRoad],
+    connecting: &[Connecting],
+    conn: &[usize],
+) -> Vec<Segment> {
+    // Legs counter-clockwise: the Links are listed clockwise, a road's two Links side by side.
+    let mut legs: Vec<usize> = Vec::new();
+    for (link, _) in i.links.iter().rev() {
+        let road = net.links[link.0 as usize].road.0 as usize;
+        if legs.last() != Some(&road) {
+            legs.push(road);
+        }
+    }
+    if legs.len() > 1 && legs.first() == legs.last() {
+        legs.pop();
+    }
+    let mut at_end = Vec::with_capacity(legs.len());
+    for &r in &legs {
+        let road = &net.roads[r];
+        match (road.start == Some(i.id), road.end == Some(i.id)) {
+            (true, true) => return Vec::new(),
+            (_, e) => at_end.push(e),
+        }
+    }
+    let mut out = Vec::new();
+    for (k, (&a, &a_end)) in legs.iter().zip(&at_end).enumerate() {
+        let (right, left) = roads[a].lane_count();
+        // Counter-clockwise across a road's end: from its left to its right lanes where it ends
+        // here, the other way where it starts here.
+        let (l, r) = (left, -right);
+        let (from_lane, to_lane) = if a_end { (l, r) } else { (r, l) };
+        out.push(Segment::Joint {
+            road: a,
+            at_end: a_end,
+            from_lane,
+            to_lane,
+        });
+        let b = legs[(k + 1) % legs.len()];
+        if b == a {
+            continue;
+        }
+        let between = |from: usize, to: usize| {
+            let mut found: Vec<&Connecting> = conn
+                .iter()
+                .map(|&c| &connecting[c])
+                .filter(|c| c.from.road == from && c.to.road == to)
+                .collect();
+            // The outermost lanes follow the kerb most closely.
+            found.sort_by_key(|c| (-c.from.lane.abs(), -c.to.lane.abs(), c.id));
+            found.first().map(|c| c.id)
+        };
+        if let Some(id) = between(a, b) {
+            out.push(Segment::Lane {
+                road: id,
+                lane: -1,
+                reversed: false,
+            });
+        } else if let Some(id) = between(b, a) {
+            // Its left edge (the centre lane's border), walked backwards.
+            out.push(Segment::Lane {
+                road: id,
+                lane: 0,
+                reversed: true,
+            });
+        }
+    }
+    out
+}
+
+/// Intersections of each roundabout: the ones joined by roundabout ring roads.
+fn roundabouts(net: &Network) -> Vec<Vec<usize>> {
+    let n = net.intersections.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for r in net.roads.iter().filter(|r| r.attrs.roundabout) {
+        if let (Some(a), Some(b)) = (r.start, r.end) {
+            let (a, b) = (a.0 as usize, b.0 as usize);
+            if net.intersections[a].roundabout && net.intersections[b].roundabout {
+                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for i in (0..n).filter(|&i| net.intersections[i].roundabout) {
+        let root = find(&mut parent, i);
+        groups.entry(root).or_default().push(i);
+    }
+    groups.into_values().filter(|g| g.len() > 1).collect()
+}

@@ -1,0 +1,510 @@
+//! `.xodr`: the header, the roads, the connecting roads, the junctions and the roundabout groups,
+//! in the order the 1.8 schema wants them (header, roads, controllers, junctions, groups).
+
+use crate::model::{Connecting, OdrJunction, OdrNet, OdrRoad, Segment};
+use crate::profile::Poly3;
+use quick_xml::Writer;
+use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
+use roadgen_ir::Network;
+use std::io::{self, Write};
+
+pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
+    let m = OdrNet::new(net);
+    let mut w = Writer::new_with_indent(out, b' ', 1);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    open(&mut w, "OpenDRIVE", &[])?;
+    header(&mut w, net)?;
+    for r in &m.roads {
+        road(&mut w, r)?;
+    }
+    for c in &m.connecting {
+        connecting(&mut w, &m, c)?;
+    }
+    for (id, j) in m.junctions.iter().enumerate() {
+        junction(&mut w, &m, id, j)?;
+    }
+    for (k, group) in m.roundabouts.iter().enumerate() {
+        let id = format!("roundabout_{k}");
+        open(
+            &mut w,
+            "junctionGroup",
+            &[("id", &id), ("type", "roundabout")],
+        )?;
+        for j in group {
+            empty(&mut w, "junctionReference", &[("junction", &j.to_string())])?;
+        }
+        close(&mut w, "junctionGroup")?;
+    }
+    close(&mut w, "OpenDRIVE")?;
+    w.into_inner().write_all(b"\n")
+}
+
+/// Our coordinates are projected coordinates minus the origin: the `offset` (as netconvert
+/// writes it) takes them back, the `geoReference` names the projected CRS. No date, so the same
+/// input gives the same bytes.
+fn header<W: Write>(w: &mut Writer<W>, net: &Network) -> io::Result<()> {
+    let g = &net.georef;
+    let b = g.local_bbox;
+    open(
+        w,
+        "header",
+        &[
+            ("revMajor", "1"),
+            ("revMinor", "8"),
+            ("name", "roadgen"),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("vendor", "roadgen"),
+            ("north", &num(b.max_y)),
+            ("south", &num(b.min_y)),
+            ("east", &num(b.max_x)),
+            ("west", &num(b.min_x)),
+        ],
+    )?;
+    open(w, "geoReference", &[])?;
+    w.write_event(Event::CData(BytesCData::new(g.proj.as_str())))?;
+    close(w, "geoReference")?;
+    empty(
+        w,
+        "offset",
+        &[
+            ("x", &num(g.origin.x)),
+            ("y", &num(g.origin.y)),
+            ("z", "0"),
+            ("hdg", "0"),
+        ],
+    )?;
+    close(w, "header")
+}
+
+/// OpenDRIVE's road type for an OSM highway class, where one says more than `unknown`.
+fn road_type(class: &str) -> &'static str {
+    match class {
+        "motorway" | "motorway_link" => "motorway",
+        "trunk" | "trunk_link" => "townExpressway",
+        "primary" | "primary_link" | "secondary" | "secondary_link" => "townArterial",
+        "tertiary" | "tertiary_link" => "townCollector",
+        "residential" | "unclassified" => "townLocal",
+        "living_street" => "townPlayStreet",
+        "service" => "townPrivate",
+        "track" => "lowSpeed",
+        _ => "unknown",
+    }
+}
+
+fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
+    let a = &r.road.attrs;
+    let id = r.road.id.0.to_string();
+    let len = num(r.line.length);
+    let mut attrs = vec![("id", id.as_str()), ("length", &len), ("junction", "-1")];
+    attrs.push(("rule", "RHT"));
+    if let Some(n) = &a.name {
+        attrs.push(("name", n));
+    }
+    open(w, "road", &attrs)?;
+    let ends = [("predecessor", r.road.start), ("successor", r.road.end)];
+    if ends.iter().any(|e| e.1.is_some()) {
+        open(w, "link", &[])?;
+        for (tag, end) in ends {
+            if let Some(j) = end {
+                let j = j.0.to_string();
+                empty(w, tag, &[("elementType", "junction"), ("elementId", &j)])?;
+            }
+        }
+        close(w, "link")?;
+    }
+    road_type_element(w, a.class.as_str(), a.speed_kmh)?;
+    plan_view(w, &r.line.records)?;
+    elevation(w, &r.elevation)?;
+    open(w, "lanes", &[])?;
+    let on_axis = matches!(r.lane_offset.as_slice(), [p] if *p == Poly3::constant(0.0, 0.0));
+    if !on_axis {
+        for p in &r.lane_offset {
+            poly(w, "laneOffset", "s", p)?;
+        }
+    }
+    open(w, "laneSection", &[("s", "0")])?;
+    if !r.left.is_empty() {
+        open(w, "left", &[])?;
+        for k in (0..r.left.len()).rev() {
+            road_lane(w, r, k as i32 + 1, k + 1 == r.left.len(), a.speed_kmh)?;
+        }
+        close(w, "left")?;
+    }
+    // The centre line: the divider of a two-way road, the left edge of a one-way one.
+    centre_lane(w, "solid")?;
+    if !r.right.is_empty() {
+        open(w, "right", &[])?;
+        for k in 0..r.right.len() {
+            road_lane(w, r, -(k as i32 + 1), k + 1 == r.right.len(), a.speed_kmh)?;
+        }
+        close(w, "right")?;
+    }
+    close(w, "laneSection")?;
+    close(w, "lanes")?;
+    structures(w, r)?;
+    close(w, "road")
+}
+
+fn road_type_element<W: Write>(w: &mut Writer<W>, class: &str, speed: f64) -> io::Result<()> {
+    open(w, "type", &[("s", "0"), ("type", road_type(class))])?;
+    empty(w, "speed", &[("max", &num(speed)), ("unit", "km/h")])?;
+    close(w, "type")
+}
+
+/// A bridge or tunnel object over the whole road (our roads are split where a way's `bridge` or
+/// `tunnel` tag changes). OSM rarely says what a bridge is made of; `concrete` is the common case.
+fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
+    let a = &r.road.attrs;
+    if !a.bridge && !a.tunnel {
+        return Ok(());
+    }
+    let len = num(r.line.length);
+    let id = format!(
+        "{}_{}",
+        if a.bridge { "bridge" } else { "tunnel" },
+        r.road.id.0
+    );
+    open(w, "objects", &[])?;
+    if a.bridge {
+        empty(
+            w,
+            "bridge",
+            &[
+                ("id", &id),
+                ("s", "0"),
+                ("length", &len),
+                ("type", "concrete"),
+            ],
+        )?;
+    } else {
+        empty(
+            w,
+            "tunnel",
+            &[
+                ("id", &id),
+                ("s", "0"),
+                ("length", &len),
+                ("type", "standard"),
+            ],
+        )?;
+    }
+    close(w, "objects")
+}
+
+fn road_lane<W: Write>(
+    w: &mut Writer<W>,
+    r: &OdrRoad,
+    id: i32,
+    outermost: bool,
+    speed: f64,
+) -> io::Result<()> {
+    open(w, "lane", &[("id", &id.to_string()), ("type", "driving")])?;
+    for p in r.lane_width(id) {
+        poly(w, "width", "sOffset", &p)?;
+    }
+    // Each lane's mark is on its outer border: the road's edge, or between lanes of one direction.
+    let (kind, change) = if outermost {
+        ("solid", "none")
+    } else {
+        ("broken", "both")
+    };
+    road_mark(w, kind, Some(change))?;
+    empty(
+        w,
+        "speed",
+        &[("sOffset", "0"), ("max", &num(speed)), ("unit", "km/h")],
+    )?;
+    close(w, "lane")
+}
+
+fn centre_lane<W: Write>(w: &mut Writer<W>, mark: &str) -> io::Result<()> {
+    open(w, "center", &[])?;
+    open(w, "lane", &[("id", "0"), ("type", "none")])?;
+    road_mark(w, mark, None)?;
+    close(w, "lane")?;
+    close(w, "center")
+}
+
+fn road_mark<W: Write>(w: &mut Writer<W>, kind: &str, change: Option<&str>) -> io::Result<()> {
+    let mut attrs = vec![("sOffset", "0"), ("type", kind), ("color", "standard")];
+    if kind != "none" {
+        attrs.push(("weight", "standard"));
+        attrs.push(("width", "0.12"));
+    }
+    if let Some(c) = change {
+        attrs.push(("laneChange", c));
+    }
+    empty(w, "roadMark", &attrs)
+}
+
+fn plan_view<W: Write>(
+    w: &mut Writer<W>,
+    records: &[crate::geometry::ParamPoly3],
+) -> io::Result<()> {
+    open(w, "planView", &[])?;
+    for r in records {
+        open(
+            w,
+            "geometry",
+            &[
+                ("s", &num(r.s)),
+                ("x", &num(r.x)),
+                ("y", &num(r.y)),
+                ("hdg", &num(r.hdg)),
+                ("length", &num(r.length)),
+            ],
+        )?;
+        empty(
+            w,
+            "paramPoly3",
+            &[
+                ("aU", &num(r.u[0])),
+                ("bU", &num(r.u[1])),
+                ("cU", &num(r.u[2])),
+                ("dU", &num(r.u[3])),
+                ("aV", &num(r.v[0])),
+                ("bV", &num(r.v[1])),
+                ("cV", &num(r.v[2])),
+                ("dV", &num(r.v[3])),
+                ("pRange", "normalized"),
+            ],
+        )?;
+        close(w, "geometry")?;
+    }
+    close(w, "planView")
+}
+
+fn elevation<W: Write>(w: &mut Writer<W>, records: &[Poly3]) -> io::Result<()> {
+    open(w, "elevationProfile", &[])?;
+    for p in records {
+        poly(w, "elevation", "s", p)?;
+    }
+    close(w, "elevationProfile")
+}
+
+fn connecting<W: Write>(w: &mut Writer<W>, m: &OdrNet, c: &Connecting) -> io::Result<()> {
+    let id = c.id.to_string();
+    let junction = c.junction.to_string();
+    let len = num(c.line.length);
+    open(
+        w,
+        "road",
+        &[
+            ("id", &id),
+            ("length", &len),
+            ("junction", &junction),
+            ("rule", "RHT"),
+        ],
+    )?;
+    open(w, "link", &[])?;
+    for (tag, end) in [("predecessor", c.from), ("successor", c.to)] {
+        let road = end.road.to_string();
+        let contact = if end.at_end { "end" } else { "start" };
+        empty(
+            w,
+            tag,
+            &[
+                ("elementType", "road"),
+                ("elementId", &road),
+                ("contactPoint", contact),
+            ],
+        )?;
+    }
+    close(w, "link")?;
+    let class = m.roads[c.from.road].road.attrs.class.as_str();
+    road_type_element(w, class, c.speed_kmh)?;
+    plan_view(w, &c.line.records)?;
+    elevation(w, &[Poly3::constant(0.0, c.height)])?;
+    open(w, "lanes", &[])?;
+    poly(w, "laneOffset", "s", &c.lane_offset())?;
+    open(w, "laneSection", &[("s", "0")])?;
+    centre_lane(w, "none")?;
+    open(w, "right", &[])?;
+    open(w, "lane", &[("id", "-1"), ("type", "driving")])?;
+    open(w, "link", &[])?;
+    empty(w, "predecessor", &[("id", &c.from.lane.to_string())])?;
+    empty(w, "successor", &[("id", &c.to.lane.to_string())])?;
+    close(w, "link")?;
+    poly(w, "width", "sOffset", &c.lane_width())?;
+    road_mark(w, "none", None)?;
+    empty(
+        w,
+        "speed",
+        &[
+            ("sOffset", "0"),
+            ("max", &num(c.speed_kmh)),
+            ("unit", "km/h"),
+        ],
+    )?;
+    close(w, "lane")?;
+    close(w, "right")?;
+    close(w, "laneSection")?;
+    close(w, "lanes")?;
+    close(w, "road")
+}
+
+fn junction<W: Write>(w: &mut Writer<W>, m: &OdrNet, id: usize, j: &OdrJunction) -> io::Result<()> {
+    let nodes: Vec<String> = j.intersection.nodes.iter().map(i64::to_string).collect();
+    let name = format!("node {}", nodes.join(" "));
+    open(
+        w,
+        "junction",
+        &[
+            ("id", &id.to_string()),
+            ("name", &name),
+            ("type", "default"),
+        ],
+    )?;
+    for (k, &c) in j.connecting.iter().enumerate() {
+        let c = &m.connecting[c];
+        open(
+            w,
+            "connection",
+            &[
+                ("id", &k.to_string()),
+                ("incomingRoad", &c.from.road.to_string()),
+                ("connectingRoad", &c.id.to_string()),
+                ("contactPoint", "start"),
+            ],
+        )?;
+        empty(
+            w,
+            "laneLink",
+            &[("from", &c.from.lane.to_string()), ("to", "-1")],
+        )?;
+        close(w, "connection")?;
+    }
+    for (high, low) in &j.priorities {
+        empty(
+            w,
+            "priority",
+            &[("high", &high.to_string()), ("low", &low.to_string())],
+        )?;
+    }
+    if !j.boundary.is_empty() {
+        open(w, "boundary", &[])?;
+        for seg in &j.boundary {
+            match seg {
+                Segment::Joint {
+                    road,
+                    at_end,
+                    from_lane,
+                    to_lane,
+                } => empty(
+                    w,
+                    "segment",
+                    &[
+                        ("type", "joint"),
+                        ("roadId", &road.to_string()),
+                        ("contactPoint", if *at_end { "end" } else { "start" }),
+                        ("jointLaneStart", &from_lane.to_string()),
+                        ("jointLaneEnd", &to_lane.to_string()),
+                    ],
+                )?,
+                Segment::Lane {
+                    road,
+                    lane,
+                    reversed,
+                } => {
+                    // The schema takes `start`/`end` here (a number must be above 0).
+                    let (from, to) = if *reversed {
+                        ("end", "start")
+                    } else {
+                        ("start", "end")
+                    };
+                    empty(
+                        w,
+                        "segment",
+                        &[
+                            ("type", "lane"),
+                            ("roadId", &road.to_string()),
+                            ("boundaryLane", &lane.to_string()),
+                            ("sStart", from),
+                            ("sEnd", to),
+                        ],
+                    )?
+                }
+            }
+        }
+        close(w, "boundary")?;
+    }
+    close(w, "junction")
+}
+
+fn poly<W: Write>(w: &mut Writer<W>, name: &str, s_name: &str, p: &Poly3) -> io::Result<()> {
+    empty(
+        w,
+        name,
+        &[
+            (s_name, &num(p.s)),
+            ("a", &num(p.a)),
+            ("b", &num(p.b)),
+            ("c", &num(p.c)),
+            ("d", &num(p.d)),
+        ],
+    )
+}
+
+/// A number with ten significant digits (enough for µm on a 10 km network and for the smallest
+/// cubic coefficients), trailing zeros dropped, one spelling of zero.
+pub fn num(v: f64) -> String {
+    const DIGITS: i32 = 10;
+    debug_assert!(v.is_finite(), "a non-finite number in the OpenDRIVE model");
+    if v == 0.0 || !v.is_finite() {
+        return "0".to_owned();
+    }
+    let exp = v.abs().log10().floor() as i32;
+    let s = if (-5..DIGITS).contains(&exp) {
+        let decimals = (DIGITS - 1 - exp).max(0) as usize;
+        trim(format!("{v:.decimals$}"))
+    } else {
+        let m = format!("{:.*e}", (DIGITS - 1) as usize, v);
+        let (mantissa, e) = m.split_once('e').expect("exponent");
+        format!("{}e{e}", trim(mantissa.to_owned()))
+    };
+    if s == "-0" { "0".to_owned() } else { s }
+}
+
+fn trim(s: String) -> String {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    }
+}
+
+fn open<W: Write>(w: &mut Writer<W>, name: &str, attrs: &[(&str, &str)]) -> io::Result<()> {
+    let mut e = BytesStart::new(name);
+    for a in attrs {
+        e.push_attribute(*a);
+    }
+    w.write_event(Event::Start(e))
+}
+
+fn close<W: Write>(w: &mut Writer<W>, name: &str) -> io::Result<()> {
+    w.write_event(Event::End(BytesEnd::new(name)))
+}
+
+fn empty<W: Write>(w: &mut Writer<W>, name: &str, attrs: &[(&str, &str)]) -> io::Result<()> {
+    let mut e = BytesStart::new(name);
+    for a in attrs {
+        e.push_attribute(*a);
+    }
+    w.write_event(Event::Empty(e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::num;
+
+    #[test]
+    fn numbers_are_short_and_exact_enough() {
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(3.5), "3.5");
+        assert_eq!(num(-1234.56789012345), "-1234.56789");
+        assert_eq!(num(1.0e-7), "1e-7");
+        assert_eq!(num(0.000123456789012), "0.000123456789");
+        assert_eq!(num(-2.5e-12), "-2.5e-12");
+    }
+}
