@@ -152,8 +152,8 @@ fn andorra_whole_reads_back() {
     assert!(f.reference_line <= 0.05, "{f:?}");
     assert!(f.elevation <= 0.01, "{f:?}");
     assert!(f.link_gap <= 0.01 && f.link_step <= 0.01, "{f:?}");
-    // Not yet the 10 cm everywhere: as measured, 0.27 m on the worst Link that is neither
+    // Not yet the 10 cm everywhere: as measured, 0.15 m on the worst Link that is neither
     // cut back nor in a bend tighter than half its width, 36 of 6,990 Links beyond 10 cm.
-    assert!(f.lane_borders_regular <= 0.3, "{f:?}");
+    assert!(f.lane_borders_regular <= 0.2, "{f:?}");
     assert!(f.far_links <= 40, "{f:?}");
 }

@@ -28,8 +28,19 @@ pub fn at(records: &[Poly3], s: f64) -> f64 {
     records[k].at(s)
 }
 
-/// (s, t) of the boundary's points, sorted by s.
-pub fn road_coordinates(line: &ReferenceLine, boundary: &[Point2]) -> Vec<(f64, f64)> {
+/// (s, t) of the boundary's points, sorted by s. `half_width` bounds how far the boundary is from
+/// the line (for the nearby search: boundary points follow each other along the road).
+pub fn road_coordinates(
+    line: &ReferenceLine,
+    boundary: &[Point2],
+    half_width: f64,
+) -> Vec<(f64, f64)> {
+    let hint = std::cell::Cell::new(0usize);
+    let locate = |b: Point2| {
+        let (u, piece) = line.project_near(b, hint.get(), half_width + 1.0);
+        hint.set(piece);
+        locate_from(line, b, u)
+    };
     let lerp =
         |a: Point2, b: Point2, f: f64| Point2::new(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
     let mut out = Vec::new();
@@ -40,19 +51,11 @@ pub fn road_coordinates(line: &ReferenceLine, boundary: &[Point2]) -> Vec<(f64, 
                 lerp(w[0], w[1], k as f64 / n as f64),
                 lerp(w[0], w[1], (k + 1) as f64 / n as f64),
             );
-            sample(
-                line,
-                a,
-                b,
-                locate(line, a),
-                locate(line, b),
-                MAX_HALVINGS,
-                &mut out,
-            );
+            sample(&locate, a, b, locate(a), locate(b), MAX_HALVINGS, &mut out);
         }
     }
     if let Some(&last) = boundary.last() {
-        out.push(locate(line, last));
+        out.push(locate(last));
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0));
     out
@@ -61,7 +64,7 @@ pub fn road_coordinates(line: &ReferenceLine, boundary: &[Point2]) -> Vec<(f64, 
 /// Pushes the piece `a`–`b` (located at `la`, `lb`) without its end, halved while its two ends
 /// are further apart in s than the sample spacing.
 fn sample(
-    line: &ReferenceLine,
+    locate: &dyn Fn(Point2) -> (f64, f64),
     a: Point2,
     b: Point2,
     la: (f64, f64),
@@ -74,15 +77,15 @@ fn sample(
         return;
     }
     let m = Point2::new((a.x + b.x) / 2.0, (a.y + b.y) / 2.0);
-    let lm = locate(line, m);
-    sample(line, a, m, la, lm, halvings - 1, out);
-    sample(line, m, b, lm, lb, halvings - 1, out);
+    let lm = locate(m);
+    sample(locate, a, m, la, lm, halvings - 1, out);
+    sample(locate, m, b, lm, lb, halvings - 1, out);
 }
 
-/// A point in road coordinates: from its nearest point on our polyline, the reader's s refined
-/// until the offset is square to the reference line.
-fn locate(line: &ReferenceLine, b: Point2) -> (f64, f64) {
-    let mut s = line.s_at(line.project(b));
+/// A point in road coordinates: from its nearest point `u` on our polyline, the reader's s
+/// refined until the offset is square to the reference line.
+fn locate_from(line: &ReferenceLine, b: Point2, u: f64) -> (f64, f64) {
+    let mut s = line.s_at(u);
     for _ in 0..6 {
         let (p, h) = line.pose(s);
         let ds = (b.x - p.x) * h.cos() + (b.y - p.y) * h.sin();

@@ -161,31 +161,52 @@ fn distance_to(r: &ParamPoly3, q: Point2) -> f64 {
     nearest(r, q).0
 }
 
-/// The point of a record nearest to `q`: its distance and parameter. The nearest of 64 samples,
-/// refined by a ternary search of the parameter around it.
+/// The point of a record nearest to `q`: its distance and parameter. The nearest of 24 samples,
+/// refined by a golden-section search of the parameter around it; in the record's own frame, on
+/// squared distances (this runs for every vertex the fit tries).
 pub fn nearest(r: &ParamPoly3, q: Point2) -> (f64, f64) {
-    const SAMPLES: usize = 64;
+    const SAMPLES: usize = 24;
+    const ROUNDS: usize = 36;
+    let (cos, sin) = (r.hdg.cos(), r.hdg.sin());
+    let (dx, dy) = (q.x - r.x, q.y - r.y);
+    let (qu, qv) = (dx * cos + dy * sin, -dx * sin + dy * cos);
+    let d2 = |p: f64| {
+        let (u, v) = (poly(&r.u, p) - qu, poly(&r.v, p) - qv);
+        u * u + v * v
+    };
     let mut best = (f64::INFINITY, 0.0);
     for k in 0..=SAMPLES {
         let t = k as f64 / SAMPLES as f64;
-        let d = r.point(t).distance(q);
+        let d = d2(t);
         if d < best.0 {
             best = (d, t);
         }
     }
     let step = 1.0 / SAMPLES as f64;
     let (mut lo, mut hi) = ((best.1 - step).max(0.0), (best.1 + step).min(1.0));
-    for _ in 0..40 {
-        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-        if r.point(m1).distance(q) < r.point(m2).distance(q) {
-            hi = m2;
+    const G: f64 = 0.618_033_988_749_894_9;
+    let (mut a, mut b) = (hi - G * (hi - lo), lo + G * (hi - lo));
+    let (mut fa, mut fb) = (d2(a), d2(b));
+    for _ in 0..ROUNDS {
+        if fa < fb {
+            hi = b;
+            (b, fb) = (a, fa);
+            a = hi - G * (hi - lo);
+            fa = d2(a);
         } else {
-            lo = m1;
+            lo = a;
+            (a, fa) = (b, fb);
+            b = lo + G * (hi - lo);
+            fb = d2(b);
         }
     }
     let p = (lo + hi) / 2.0;
-    let d = r.point(p).distance(q);
-    if d < best.0 { (d, p) } else { best }
+    let d = d2(p);
+    if d < best.0 {
+        (d.sqrt(), p)
+    } else {
+        (best.0.sqrt(), best.1)
+    }
 }
 
 /// Whether record `r` (from vertex `i` to `j`) keeps every vertex, and the quarter points of every

@@ -146,7 +146,11 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     let mut left: Vec<&Lane> = lanes.iter().copied().filter(|l| !l.forward).collect();
     left.sort_by(|a, b| a.offset.total_cmp(&b.offset));
     let boundary = |link: roadgen_ir::LinkId| {
-        borders::road_coordinates(&line, &net.links[link.0 as usize].boundary)
+        borders::road_coordinates(
+            &line,
+            &net.links[link.0 as usize].boundary,
+            r.attrs.width / 2.0,
+        )
     };
     let (right_b, left_b) = (boundary(r.right_link), boundary(r.left_link));
     let min = borders::MIN_WIDTH;
@@ -191,10 +195,13 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
                 (0..p.heights.len()).map(|k| line.s_at(p.s0 + k as f64 * p.step - r.cut_start)),
             );
             at.sort_by(f64::total_cmp);
+            let mut hint = 0;
             let stations: Vec<(f64, f64)> = at
                 .into_iter()
                 .map(|s| {
-                    let u = line.project(line.pose(s).0);
+                    // The reference line is within centimetres of the polyline.
+                    let (u, piece) = line.project_near(line.pose(s).0, hint, 0.5);
+                    hint = piece;
                     (s, p.height_at(r.cut_start + u))
                 })
                 .collect();

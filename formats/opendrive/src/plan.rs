@@ -78,8 +78,33 @@ impl ReferenceLine {
 
     /// Arc length along our polyline of its point nearest to `q`.
     pub fn project(&self, q: Point2) -> f64 {
-        let mut best = (f64::INFINITY, 0.0);
-        for (i, w) in self.points.windows(2).enumerate() {
+        self.project_range(q, 0, self.points.len() - 1).1
+    }
+
+    /// [`Self::project`] for points that follow each other along the line: the pieces around
+    /// `hint` (the piece the last point fell on) are searched first, the whole line only if
+    /// nothing there is within `near` metres. Returns the arc length and the piece.
+    pub fn project_near(&self, q: Point2, hint: usize, near: f64) -> (f64, usize) {
+        const BEHIND: usize = 8;
+        const AHEAD: usize = 64;
+        let pieces = self.points.len() - 1;
+        let (lo, hi) = (hint.saturating_sub(BEHIND), (hint + AHEAD).min(pieces));
+        let (d, u, i) = self.project_range(q, lo, hi);
+        if d <= near {
+            return (u, i);
+        }
+        let (_, u, i) = self.project_range(q, 0, pieces);
+        (u, i)
+    }
+
+    /// The nearest point to `q` on pieces `lo..hi`: its distance, arc length and piece.
+    fn project_range(&self, q: Point2, lo: usize, hi: usize) -> (f64, f64, usize) {
+        let mut best = (f64::INFINITY, 0.0, lo);
+        for (k, w) in self.points[lo..=hi.max(lo + 1).min(self.points.len() - 1)]
+            .windows(2)
+            .enumerate()
+        {
+            let i = lo + k;
             let (dx, dy) = (w[1].x - w[0].x, w[1].y - w[0].y);
             let len2 = dx * dx + dy * dy;
             let f = if len2 > 0.0 {
@@ -89,10 +114,10 @@ impl ReferenceLine {
             };
             let d = q.distance(Point2::new(w[0].x + f * dx, w[0].y + f * dy));
             if d < best.0 {
-                best = (d, self.u[i] + f * (self.u[i + 1] - self.u[i]));
+                best = (d, self.u[i] + f * (self.u[i + 1] - self.u[i]), i);
             }
         }
-        best.1
+        best
     }
 
     /// Position and heading of the reference line at `s`, as a reader computes them.
