@@ -1,5 +1,5 @@
 //! Lane borders that follow the Link boundaries. Each boundary (cut into pieces of at most
-//! [`SAMPLE_SPACING`]) is located in the road's own coordinates (s along the reference line as
+//! a metre) is located in the road's own coordinates (s along the reference line as
 //! readers evaluate it, t across it), and the lane offset and the lane widths are fitted to those
 //! as cubic records. Where the `clearance` pass cut a Link back, or a bend's inner kerb lost its
 //! loop, the lanes narrow with the Link instead of running over its edge.

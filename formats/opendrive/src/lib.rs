@@ -5,6 +5,7 @@
 
 pub mod borders;
 pub mod geometry;
+pub mod junction;
 pub mod model;
 pub mod plan;
 pub mod profile;

@@ -1,7 +1,8 @@
 //! `.xodr`: the header, the roads, the connecting roads, the junctions and the roundabout groups,
 //! in the order the 1.8 schema wants them (header, roads, controllers, junctions, groups).
 
-use crate::model::{Connecting, OdrJunction, OdrNet, OdrRoad, Segment};
+use crate::junction::{OdrJunction, Segment};
+use crate::model::{Connecting, OdrNet, OdrRoad};
 use crate::profile::Poly3;
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};

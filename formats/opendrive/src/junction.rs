@@ -1,0 +1,166 @@
+//! OpenDRIVE junctions: one per Intersection, its connecting roads, the priorities from the
+//! I_Lane conflicts, its 1.8 boundary, and the roundabout groups.
+
+use crate::model::{Connecting, OdrRoad};
+use roadgen_ir::{Intersection, Network};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// A piece of a junction's 1.8 boundary, counter-clockwise.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Segment {
+    /// Across a road's end, from one outer lane to the other.
+    Joint {
+        road: usize,
+        at_end: bool,
+        from_lane: i32,
+        to_lane: i32,
+    },
+    /// Along the outer edge of a connecting road's lane.
+    Lane {
+        road: usize,
+        lane: i32,
+        /// Walked from the road's end to its start.
+        reversed: bool,
+    },
+}
+
+pub struct OdrJunction<'a> {
+    pub intersection: &'a Intersection,
+    /// Indices into [`crate::model::OdrNet::connecting`].
+    pub connecting: Vec<usize>,
+    /// (high, low) connecting road ids: `low` gives way.
+    pub priorities: Vec<(usize, usize)>,
+    /// Empty when a road loops back to the same junction (its two ends cannot be told apart).
+    pub boundary: Vec<Segment>,
+}
+
+pub(crate) fn junction<'a>(
+    net: &'a Network,
+    i: &'a Intersection,
+    roads: &[OdrRoad],
+    connecting: &[Connecting],
+) -> OdrJunction<'a> {
+    let first = net.roads.len();
+    let conn: Vec<usize> = i.ilanes.iter().map(|il| il.0 as usize).collect();
+    let mine: BTreeSet<usize> = conn.iter().map(|&k| first + k).collect();
+    let mut priorities = BTreeSet::new();
+    for c in &net.conflicts {
+        let (a, b) = (first + c.a.0 as usize, first + c.b.0 as usize);
+        if !mine.contains(&a) {
+            continue;
+        }
+        if let Some(y) = c.yields {
+            let low = first + y.0 as usize;
+            let high = if low == a { b } else { a };
+            priorities.insert((high, low));
+        }
+    }
+    OdrJunction {
+        intersection: i,
+        boundary: boundary(net, i, roads, connecting, &conn),
+        connecting: conn,
+        priorities: priorities.into_iter().collect(),
+    }
+}
+
+/// The junction's outline in 1.8 terms, counter-clockwise: across each road's end (a joint),
+/// then along the connecting road that follows the kerb to the next road: the one from this
+/// road into the next (its right edge), or else one from the next road into this (its left edge).
+fn boundary(
+    net: &Network,
+    i: &Intersection,
+    roads: &[OdrRoad],
+    connecting: &[Connecting],
+    conn: &[usize],
+) -> Vec<Segment> {
+    // Legs counter-clockwise: the Links are listed clockwise, a road's two Links side by side.
+    let mut legs: Vec<usize> = Vec::new();
+    for (link, _) in i.links.iter().rev() {
+        let road = net.links[link.0 as usize].road.0 as usize;
+        if legs.last() != Some(&road) {
+            legs.push(road);
+        }
+    }
+    if legs.len() > 1 && legs.first() == legs.last() {
+        legs.pop();
+    }
+    let mut at_end = Vec::with_capacity(legs.len());
+    for &r in &legs {
+        let road = &net.roads[r];
+        match (road.start == Some(i.id), road.end == Some(i.id)) {
+            (true, true) => return Vec::new(),
+            (_, e) => at_end.push(e),
+        }
+    }
+    let mut out = Vec::new();
+    for (k, (&a, &a_end)) in legs.iter().zip(&at_end).enumerate() {
+        let (right, left) = roads[a].lane_count();
+        // Counter-clockwise across a road's end: from its left to its right lanes where it ends
+        // here, the other way where it starts here.
+        let (l, r) = (left, -right);
+        let (from_lane, to_lane) = if a_end { (l, r) } else { (r, l) };
+        out.push(Segment::Joint {
+            road: a,
+            at_end: a_end,
+            from_lane,
+            to_lane,
+        });
+        let b = legs[(k + 1) % legs.len()];
+        if b == a {
+            continue;
+        }
+        let between = |from: usize, to: usize| {
+            let mut found: Vec<&Connecting> = conn
+                .iter()
+                .map(|&c| &connecting[c])
+                .filter(|c| c.from.road == from && c.to.road == to)
+                .collect();
+            // The outermost lanes follow the kerb most closely.
+            found.sort_by_key(|c| (-c.from.lane.abs(), -c.to.lane.abs(), c.id));
+            found.first().map(|c| c.id)
+        };
+        if let Some(id) = between(a, b) {
+            out.push(Segment::Lane {
+                road: id,
+                lane: -1,
+                reversed: false,
+            });
+        } else if let Some(id) = between(b, a) {
+            // Its left edge (the centre lane's border), walked backwards.
+            out.push(Segment::Lane {
+                road: id,
+                lane: 0,
+                reversed: true,
+            });
+        }
+    }
+    out
+}
+
+/// Intersections of each roundabout: the ones joined by roundabout ring roads.
+pub(crate) fn roundabouts(net: &Network) -> Vec<Vec<usize>> {
+    let n = net.intersections.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for r in net.roads.iter().filter(|r| r.attrs.roundabout) {
+        if let (Some(a), Some(b)) = (r.start, r.end) {
+            let (a, b) = (a.0 as usize, b.0 as usize);
+            if net.intersections[a].roundabout && net.intersections[b].roundabout {
+                let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let mut groups: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for i in (0..n).filter(|&i| net.intersections[i].roundabout) {
+        let root = find(&mut parent, i);
+        groups.entry(root).or_default().push(i);
+    }
+    groups.into_values().filter(|g| g.len() > 1).collect()
+}
