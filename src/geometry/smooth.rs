@@ -121,9 +121,8 @@ pub fn widen_bends(points: &mut Vec<Point2>, min_radius: f64, max_move: f64) -> 
             .filter(|&i| bend_radius(p, i) < min_radius)
             .collect()
     };
-    let tightest = tightest_bend;
     if points.len() < 3 || tight(points).is_empty() {
-        return (tightest(points), 0.0);
+        return (tightest_bend(points), 0.0);
     }
     // Pieces within reach of a tight vertex are cut short; the rest of the axis stays as it is.
     let mut near = vec![false; points.len() - 1];
@@ -189,7 +188,7 @@ pub fn widen_bends(points: &mut Vec<Point2>, min_radius: f64, max_move: f64) -> 
         .map(|(a, b)| a.distance(*b))
         .fold(0.0, f64::max);
     *points = dense;
-    (tightest(points), moved)
+    (tightest_bend(points), moved)
 }
 
 /// Hermite tangents at p1 and p2 of the centripetal (alpha = 1/2) Catmull-Rom piece, for the

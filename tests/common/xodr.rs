@@ -57,11 +57,9 @@ fn hausdorff(a: &[Point2], b: &[Point2]) -> f64 {
 pub fn measure(net: &Network, xml: &str) -> Fidelity {
     let read = roads(xml).expect("our xodr reads back");
     let mut f = Fidelity::default();
-    let by_id = |id: usize| -> &ReadRoad {
-        read.iter()
-            .find(|r| r.id == id.to_string())
-            .expect("road in file")
-    };
+    let index: std::collections::HashMap<&str, &ReadRoad> =
+        read.iter().map(|r| (r.id.as_str(), r)).collect();
+    let by_id = |id: usize| -> &ReadRoad { index[id.to_string().as_str()] };
     let mut worst = 0.0;
     for x in read.iter().filter(|r| r.junction == "-1") {
         f.roads += 1;

@@ -22,8 +22,12 @@ pub const NOMINAL_SLACK: f64 = 0.05;
 /// Lanes never get narrower than this (metres): a zero width would make OpenDRIVE lanes vanish.
 pub const MIN_WIDTH: f64 = 0.05;
 
-/// Evaluates a chain of records at `s` (the last one starting at or before it).
+/// Evaluates a chain of records at `s` (the last one starting at or before it); no records is 0,
+/// as OpenDRIVE reads an absent `laneOffset` or `elevation`.
 pub fn at(records: &[Poly3], s: f64) -> f64 {
+    if records.is_empty() {
+        return 0.0;
+    }
     let k = records.partition_point(|p| p.s <= s).saturating_sub(1);
     records[k].at(s)
 }

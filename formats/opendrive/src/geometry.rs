@@ -341,7 +341,7 @@ fn straight_ends(points: &mut Vec<Point2>) -> (usize, usize) {
 /// [`fit`] with the headings at the two ends given (unit vectors), where the line must leave and
 /// arrive square to a cut line rather than along its first and last pieces.
 pub fn fit_with_ends(points: &[Point2], tolerance: f64, ends: Option<(Point2, Point2)>) -> Fitted {
-    let mut points = densify_with_ends(points, tolerance, ends);
+    let mut points = densify(points, tolerance, ends);
     let (a, b) = straight_ends(&mut points);
     let points = &points[..];
     let t = tangents_with_ends(points, ends);
@@ -376,15 +376,7 @@ pub fn fit_with_ends(points: &[Point2], tolerance: f64, ends: Option<(Point2, Po
 /// corner would stray from the piece: a Hermite piece whose end tangent is φ off its chord bulges
 /// up to (4/27)·L·sin φ, so pieces next to a corner are cut to half the tolerance's worth of that.
 /// The added points lie on the polyline; its shape and arc lengths do not change.
-pub fn densify(points: &[Point2], tolerance: f64) -> Vec<Point2> {
-    densify_with_ends(points, tolerance, None)
-}
-
-fn densify_with_ends(
-    points: &[Point2],
-    tolerance: f64,
-    ends: Option<(Point2, Point2)>,
-) -> Vec<Point2> {
+pub fn densify(points: &[Point2], tolerance: f64, ends: Option<(Point2, Point2)>) -> Vec<Point2> {
     const BULGE: f64 = 4.0 / 27.0;
     let t = tangents_with_ends(points, ends);
     let mut out = Vec::with_capacity(points.len());

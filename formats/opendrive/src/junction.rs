@@ -34,33 +34,35 @@ pub struct OdrJunction<'a> {
     pub boundary: Vec<Segment>,
 }
 
-pub(crate) fn junction<'a>(
+pub(crate) fn junctions<'a>(
     net: &'a Network,
-    i: &'a Intersection,
     roads: &[OdrRoad],
     connecting: &[Connecting],
-) -> OdrJunction<'a> {
+) -> Vec<OdrJunction<'a>> {
+    // (high, low) connecting road ids per junction, from one pass over the conflicts: both
+    // I_Lanes of a conflict are in the same Intersection.
     let first = net.roads.len();
-    let conn: Vec<usize> = i.ilanes.iter().map(|il| il.0 as usize).collect();
-    let mine: BTreeSet<usize> = conn.iter().map(|&k| first + k).collect();
-    let mut priorities = BTreeSet::new();
+    let mut priorities = vec![BTreeSet::new(); net.intersections.len()];
     for c in &net.conflicts {
-        let (a, b) = (first + c.a.0 as usize, first + c.b.0 as usize);
-        if !mine.contains(&a) {
-            continue;
-        }
         if let Some(y) = c.yields {
-            let low = first + y.0 as usize;
-            let high = if low == a { b } else { a };
-            priorities.insert((high, low));
+            let other = if y == c.a { c.b } else { c.a };
+            let junction = net.ilanes[y.0 as usize].intersection.0 as usize;
+            priorities[junction].insert((first + other.0 as usize, first + y.0 as usize));
         }
     }
-    OdrJunction {
-        intersection: i,
-        boundary: boundary(net, i, roads, connecting, &conn),
-        connecting: conn,
-        priorities: priorities.into_iter().collect(),
-    }
+    net.intersections
+        .iter()
+        .zip(priorities)
+        .map(|(i, priorities)| {
+            let conn: Vec<usize> = i.ilanes.iter().map(|il| il.0 as usize).collect();
+            OdrJunction {
+                intersection: i,
+                boundary: boundary(net, i, roads, connecting, &conn),
+                connecting: conn,
+                priorities: priorities.into_iter().collect(),
+            }
+        })
+        .collect()
 }
 
 /// The junction's outline in 1.8 terms, counter-clockwise: across each road's end (a joint),

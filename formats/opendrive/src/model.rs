@@ -89,11 +89,7 @@ impl<'a> OdrNet<'a> {
             .enumerate()
             .map(|(k, il)| connecting_road(net, &roads, &lane_place, roads.len() + k, il))
             .collect();
-        let junctions = net
-            .intersections
-            .iter()
-            .map(|i| junction::junction(net, i, &roads, &connecting))
-            .collect();
+        let junctions = junction::junctions(net, &roads, &connecting);
         Self {
             net,
             roundabouts: junction::roundabouts(net),
@@ -254,12 +250,22 @@ impl OdrRoad<'_> {
 
     /// A lane's width at `s`.
     pub fn lane_width_at(&self, lane: i32, s: f64) -> f64 {
-        borders::at(&self.lane_width(lane), s)
+        let side = if lane < 0 {
+            &self.right_width
+        } else {
+            &self.left_width
+        };
+        self.shares(lane).0 * borders::at(side, s)
+    }
+
+    /// The road's s at its start or end.
+    pub fn end_s(&self, at_end: bool) -> f64 {
+        if at_end { self.line.length } else { 0.0 }
     }
 
     /// A lane's centre and its direction of travel where it meets a junction.
     fn lane_end(&self, lane: i32, at_end: bool) -> (Point2, f64) {
-        let s = if at_end { self.line.length } else { 0.0 };
+        let s = self.end_s(at_end);
         let (_, hdg) = self.line.pose(s);
         let travel = if lane < 0 {
             hdg
@@ -317,22 +323,8 @@ fn connecting_road<'a>(
         junction: intersection.id.0 as usize,
         line: ReferenceLine::single(record),
         width: (
-            roads[rf].lane_width_at(
-                nf,
-                if from.at_end {
-                    roads[rf].line.length
-                } else {
-                    0.0
-                },
-            ),
-            roads[rt].lane_width_at(
-                nt,
-                if to.at_end {
-                    roads[rt].line.length
-                } else {
-                    0.0
-                },
-            ),
+            roads[rf].lane_width_at(nf, roads[rf].end_s(from.at_end)),
+            roads[rt].lane_width_at(nt, roads[rt].end_s(to.at_end)),
         ),
         height: intersection.height.unwrap_or(0.0),
         from,
@@ -343,7 +335,7 @@ fn connecting_road<'a>(
 
 impl Connecting<'_> {
     pub fn lane_offset(&self) -> Poly3 {
-        let mut p = Poly3::ease(0.0, self.width.0, self.width.1, self.line.length);
+        let mut p = self.lane_width();
         p.a /= 2.0;
         p.c /= 2.0;
         p.d /= 2.0;

@@ -76,12 +76,8 @@ impl ReferenceLine {
         r.s + geometry::nearest(r, q).1 * r.length
     }
 
-    /// Arc length along our polyline of its point nearest to `q`.
-    pub fn project(&self, q: Point2) -> f64 {
-        self.project_range(q, 0, self.points.len() - 1).1
-    }
-
-    /// [`Self::project`] for points that follow each other along the line: the pieces around
+    /// Arc length along our polyline of the point nearest to `q`, for points that follow each
+    /// other along the line: the pieces around
     /// `hint` (the piece the last point fell on) are searched first, the whole line only if
     /// nothing there is within `near` metres. Returns the arc length and the piece.
     pub fn project_near(&self, q: Point2, hint: usize, near: f64) -> (f64, usize) {

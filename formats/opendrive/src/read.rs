@@ -3,6 +3,7 @@
 //! holds against the network it came from. Not a general OpenDRIVE reader: other geometry kinds and
 //! several lane sections are reported as unsupported.
 
+use crate::borders::at;
 use crate::geometry::ParamPoly3;
 use crate::plan;
 use crate::profile::Poly3;
@@ -21,14 +22,6 @@ pub struct ReadRoad {
     pub lane_offset: Vec<Poly3>,
     /// Lane id → width records, for the one lane section.
     pub widths: BTreeMap<i32, Vec<Poly3>>,
-}
-
-fn at(records: &[Poly3], s: f64) -> f64 {
-    if records.is_empty() {
-        return 0.0;
-    }
-    let k = records.partition_point(|p| p.s <= s).saturating_sub(1);
-    records[k].at(s)
 }
 
 impl ReadRoad {
