@@ -32,14 +32,16 @@ fn assert_faithful(f: &Fidelity) {
     assert!(f.lane_borders_regular <= 0.10, "{f:?}");
     assert!(f.elevation <= 0.01, "{f:?}");
     assert!(f.link_gap <= 0.01 && f.link_step <= 0.01, "{f:?}");
+    assert_eq!(f.signals_in_place, f.signalised_entries, "{f:?}");
+    assert_eq!(f.stray_signals, 0, "{f:?}");
 }
 
 /// check-xodr passes: the 1.8 schema, every qc-opendrive rule without an error (its smoothness
 /// rule holds linked lanes to 1 cm, evaluated exactly), netconvert imports it, and pyxodr's largest
 /// gap between linked lanes' centre lines is at most `max_gap`. pyxodr resamples every road at
-/// half a metre and takes a lane's end direction from the last half metre, so where a road ends in
-/// a bend its figure is that sampling error, not a gap in the file (it shrinks with pyxodr's
-/// resolution; our exact figure is `Fidelity::link_gap`).
+/// half a metre and takes a lane's end direction from the last sample step, which is why every
+/// Seg_Axis ends in a straight metre (`passes::intersections::STRAIGHT_END`); our exact figure is
+/// `Fidelity::link_gap`.
 fn assert_checks(xodr: &str, dir: &Path, max_gap: &str) {
     let Some(checker) = shared_tool("check-xodr") else {
         return;
@@ -113,7 +115,12 @@ fn demo_reads_back_and_passes_the_checker() {
     roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
     let o = with_dem(&input, dem);
     let xodr = xodr_text(&o);
-    assert_faithful(&measure(o.network(), &xodr));
+    let f = measure(o.network(), &xodr);
+    assert!(
+        f.signalised_entries > 0,
+        "the demo has a signalised junction: {f:?}"
+    );
+    assert_faithful(&f);
     // The same network gives the same bytes.
     assert_eq!(xodr, xodr_text(&o));
     assert_checks(&xodr, dir.path(), "0.01");
@@ -131,8 +138,7 @@ fn andorra_clip_reads_back_and_passes_the_checker() {
     let xodr = xodr_text(&o);
     assert_faithful(&measure(o.network(), &xodr));
     let dir = tempfile::tempdir().unwrap();
-    // Measured: pyxodr 0.17 m where roads end in bends (see assert_checks).
-    assert_checks(&xodr, dir.path(), "0.25");
+    assert_checks(&xodr, dir.path(), "0.01");
 }
 
 /// The whole extract on its SRTM GeoTIFF, read back. (check-xodr on this 30 MB file takes many
@@ -156,4 +162,7 @@ fn andorra_whole_reads_back() {
     // cut back nor in a bend tighter than half its width, 36 of 6,990 Links beyond 10 cm.
     assert!(f.lane_borders_regular <= 0.2, "{f:?}");
     assert!(f.far_links <= 40, "{f:?}");
+    assert!(f.signalised_entries > 0, "{f:?}");
+    assert_eq!(f.signals_in_place, f.signalised_entries, "{f:?}");
+    assert_eq!(f.stray_signals, 0, "{f:?}");
 }

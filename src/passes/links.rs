@@ -7,7 +7,7 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{offset, polygon, polyline, simplify};
-use crate::passes::intersections::seg_end_point;
+use crate::passes::intersections::{seg_end_point, straight_end};
 use roadgen_ir::{Link, LinkId, Point2, Road, Side, Sign};
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
@@ -95,14 +95,17 @@ fn crossed_cut_lines(r: &Road, boundary: &[Point2]) -> Option<Point2> {
     Some(crate::geometry::lerp(a0, b0, t))
 }
 
-/// The outer boundary on `side` between the cuts, in the axis direction, with exact cut points.
+/// The outer boundary on `side` between the cuts, in the axis direction, with exact cut points;
+/// along the Seg_Axis's straight end pieces it is straight too (from the cut point to the offset
+/// of the axis where the piece ends).
 fn boundary(r: &Road, side: Side) -> Vec<Point2> {
     let d = if side == Side::Left {
         r.attrs.width / 2.0
     } else {
         -r.attrs.width / 2.0
     };
-    let (s0, s1) = (r.cut_start, r.cut_end);
+    let end = straight_end(r.cut_end - r.cut_start);
+    let (s0, s1) = (r.cut_start + end, r.cut_end - end);
     let mut out = vec![seg_end_point(r, false, d)];
     out.extend(
         offset::offset(&r.axis, d)

@@ -37,6 +37,11 @@ pub struct Fidelity {
     pub far_links: usize,
     pub far_examples: Vec<String>,
     pub elevation_worst: String,
+    /// Road ends where lanes enter a signalised Intersection, and the dynamic signals on the
+    /// stop line beside them valid for exactly those lanes; signals found anywhere else.
+    pub signalised_entries: usize,
+    pub signals_in_place: usize,
+    pub stray_signals: usize,
 }
 
 fn samples(length: f64) -> Vec<f64> {
@@ -107,6 +112,7 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
                 ));
             }
         }
+        check_signals(net, road, x, &mut f);
         if let Some(p) = &road.profile {
             for (&s, q) in s.iter().zip(&line) {
                 let u = polyline::project(&road.seg_axis, *q).0;
@@ -142,6 +148,37 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
         }
     }
     f
+}
+
+/// Each end of `road` where its lanes enter a signalised Intersection wants one dynamic signal at
+/// that end, beside the outermost entering lane, valid for all of them.
+fn check_signals(net: &Network, road: &roadgen_ir::Road, x: &ReadRoad, f: &mut Fidelity) {
+    let signalised = |i: Option<roadgen_ir::IntersectionId>| {
+        i.is_some_and(|i| net.intersections[i.0 as usize].traffic_signals)
+    };
+    let lanes = |right: bool| x.widths.keys().filter(|id| (**id < 0) == right).count() as i32;
+    let mut placed = 0;
+    for (at_end, right) in [(true, true), (false, false)] {
+        let n = lanes(right);
+        if n == 0 || !signalised(if at_end { road.end } else { road.start }) {
+            continue;
+        }
+        f.signalised_entries += 1;
+        let s = if at_end { x.length } else { 0.0 };
+        let want = if right { (-n, -1) } else { (1, n) };
+        let found = x.signals.iter().filter(|g| {
+            g.dynamic
+                && g.orientation == if right { "+" } else { "-" }
+                && (g.s - s).abs() < 1e-6
+                && (g.t - x.border_t(s, right)).abs() < 1e-6
+                && g.lanes == Some(want)
+        });
+        if found.count() == 1 {
+            f.signals_in_place += 1;
+            placed += 1;
+        }
+    }
+    f.stray_signals += x.signals.len() - placed;
 }
 
 /// The xodr lane whose centre is at `offset` (our lane's offset from the axis).

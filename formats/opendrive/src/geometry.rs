@@ -300,21 +300,19 @@ fn gallop(
     }
 }
 
-/// How much of each end of a reference line is straight (metres), where its end piece is long
-/// enough: readers that sample a road every half metre (pyxodr) take a lane's end direction from
-/// the last half metre, so a curve there would put the lane's end beside the connecting road's.
-pub const STRAIGHT_END: f64 = 0.6;
+/// How much of each end of a reference line is straight at most (metres), where its end run is
+/// long enough: readers that sample a road every half metre (pyxodr: up to 0.875 m apart on short
+/// roads) take a lane's end direction from the last sample step, so a curve there would put the
+/// lane's end beside the connecting road's. The generation makes each Seg_Axis's last metre one
+/// straight piece for this.
+pub const STRAIGHT_END: f64 = 0.9;
 
-/// Adds a point on the first and the last piece, [`STRAIGHT_END`] from the ends (or 90 % of a
-/// shorter piece), and returns their indices: the pieces to them become straight records.
+/// Adds a point on the straight run at each end (the end piece and the pieces going on in line with
+/// it), [`STRAIGHT_END`] from the end or 90 % of a shorter run, and returns the indices of the two
+/// points: the pieces between them and the ends become straight records.
 fn straight_ends(points: &mut Vec<Point2>) -> (usize, usize) {
-    let at = |a: Point2, b: Point2| {
-        let len = a.distance(b);
-        let d = STRAIGHT_END.min(0.9 * len);
-        (len > 1e-6).then(|| Point2::new(a.x + (b.x - a.x) * d / len, a.y + (b.y - a.y) * d / len))
-    };
     let n = points.len();
-    // One piece is straight already; so is an end whose next piece goes on straight.
+    // One piece is straight already.
     if n < 3 {
         return (0, n.saturating_sub(1));
     }
@@ -322,20 +320,50 @@ fn straight_ends(points: &mut Vec<Point2>) -> (usize, usize) {
         ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x)).abs()
             > 1e-9 * a.distance(b) * b.distance(c)
     };
-    let start = at(points[0], points[1]).filter(|_| bends(points[0], points[1], points[2]));
-    let end = at(points[n - 1], points[n - 2])
-        .filter(|_| bends(points[n - 3], points[n - 2], points[n - 1]));
-    if let Some(p) = end {
-        points.insert(n - 1, p);
+    // The farthest vertex in line with the end piece, walking from `end` by `step`; `None` when
+    // the whole polyline is one line.
+    let run_to = |pts: &[Point2], end: usize, step: isize| {
+        let mut k = end as isize + step;
+        while k + step >= 0 && ((k + step) as usize) < pts.len() {
+            let (a, b, c) = (
+                pts[(k + step) as usize],
+                pts[k as usize],
+                pts[(k - step) as usize],
+            );
+            if bends(a, b, c) {
+                return Some(k as usize);
+            }
+            k += step;
+        }
+        None
+    };
+    let at = |from: Point2, to: Point2| {
+        let len = from.distance(to);
+        let d = STRAIGHT_END.min(0.9 * len);
+        Point2::new(
+            from.x + (to.x - from.x) * d / len,
+            from.y + (to.y - from.y) * d / len,
+        )
+    };
+    let (Some(a), Some(b)) = (run_to(points, 0, 1), run_to(points, n - 1, -1)) else {
+        return (0, n - 1);
+    };
+    // The new point goes into the run, after the last vertex nearer the end than it.
+    let end_point = at(points[n - 1], points[b]);
+    let d_end = points[n - 1].distance(end_point);
+    let mut k_end = n - 1;
+    while k_end > b + 1 && points[n - 1].distance(points[k_end - 1]) < d_end {
+        k_end -= 1;
     }
-    if let Some(p) = start {
-        points.insert(1, p);
+    points.insert(k_end, end_point);
+    let start_point = at(points[0], points[a]);
+    let d_start = points[0].distance(start_point);
+    let mut k_start = 1;
+    while k_start < a && points[0].distance(points[k_start]) < d_start {
+        k_start += 1;
     }
-    let last = points.len() - 1;
-    (
-        usize::from(start.is_some()),
-        if end.is_some() { last - 1 } else { last },
-    )
+    points.insert(k_start, start_point);
+    (k_start, k_end + 1)
 }
 
 /// [`fit`] with the headings at the two ends given (unit vectors), where the line must leave and
@@ -445,6 +473,31 @@ mod tests {
             (total - 50.0 * std::f64::consts::FRAC_PI_2).abs() < 0.05,
             "{total}"
         );
+    }
+
+    #[test]
+    fn ends_in_line_become_straight_records() {
+        // A road coming out of a bend into a straight end run of 1 m, split by a vertex (as the
+        // densifier splits pieces), at both ends.
+        let mut pts: Vec<Point2> = vec![p(0.0, 0.0), p(0.4, 0.0), p(1.0, 0.0)];
+        pts.extend((1..=30).map(|i| {
+            let a = (3.0 * i as f64).to_radians();
+            p(1.0 + 20.0 * a.sin(), 20.0 * (1.0 - a.cos()))
+        }));
+        let (q, o) = (pts[pts.len() - 1], pts[pts.len() - 2]);
+        let l = q.distance(o);
+        let (dx, dy) = ((q.x - o.x) / l, (q.y - o.y) / l);
+        pts.push(p(q.x + 0.3 * dx, q.y + 0.3 * dy));
+        pts.push(p(q.x + dx, q.y + dy));
+        let r = fit(&pts, 0.02).records;
+        assert!(deviation(&pts, &r) <= 0.02);
+        for end in [&r[0], &r[r.len() - 1]] {
+            assert!((end.length - STRAIGHT_END).abs() < 1e-9, "{end:?}");
+            assert!(
+                (end.heading(0.0) - end.heading(1.0)).abs() < 1e-12,
+                "{end:?}"
+            );
+        }
     }
 
     #[test]

@@ -16,6 +16,7 @@ use crate::geometry::{self, ParamPoly3};
 use crate::junction::{self, OdrJunction};
 use crate::plan::ReferenceLine;
 use crate::profile::{self, Poly3};
+use crate::signals::{self, Controller, Signal};
 use roadgen_ir::{ILane, Lane, Network, Point2, Road};
 
 /// Largest distance between a Seg_Axis and its records (metres). The limit is 5 cm; lane
@@ -69,6 +70,8 @@ pub struct OdrNet<'a> {
     pub junctions: Vec<OdrJunction<'a>>,
     /// Junction ids of each roundabout, for `junctionGroup type="roundabout"`.
     pub roundabouts: Vec<Vec<usize>>,
+    pub signals: Vec<Signal>,
+    pub controllers: Vec<Controller>,
 }
 
 impl<'a> OdrNet<'a> {
@@ -90,8 +93,11 @@ impl<'a> OdrNet<'a> {
             .map(|(k, il)| connecting_road(net, &roads, &lane_place, roads.len() + k, il))
             .collect();
         let junctions = junction::junctions(net, &roads, &connecting);
+        let (signals, controllers) = signals::signals(net, &roads);
         Self {
             net,
+            signals,
+            controllers,
             roundabouts: junction::roundabouts(net),
             roads,
             connecting,

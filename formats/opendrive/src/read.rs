@@ -22,6 +22,18 @@ pub struct ReadRoad {
     pub lane_offset: Vec<Poly3>,
     /// Lane id → width records, for the one lane section.
     pub widths: BTreeMap<i32, Vec<Poly3>>,
+    pub signals: Vec<ReadSignal>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ReadSignal {
+    pub id: String,
+    pub s: f64,
+    pub t: f64,
+    pub orientation: String,
+    pub dynamic: bool,
+    /// `validity` fromLane, toLane.
+    pub lanes: Option<(i32, i32)>,
 }
 
 impl ReadRoad {
@@ -165,6 +177,29 @@ pub fn roads(xml: &str) -> Result<Vec<ReadRoad>, String> {
                             .parse()
                             .map_err(|_| "lane id is not an integer")?;
                         lane = (id != 0 && !empty).then_some(id);
+                    }
+                    "signal" => {
+                        let r = road.as_mut().ok_or("signal outside road")?;
+                        r.signals.push(ReadSignal {
+                            id: attr(e, "id")?,
+                            s: number(e, "s")?,
+                            t: number(e, "t")?,
+                            orientation: attr(e, "orientation")?,
+                            dynamic: attr(e, "dynamic")? == "yes",
+                            lanes: None,
+                        });
+                    }
+                    "validity" => {
+                        let lane = |n: &str| -> Result<i32, String> {
+                            attr(e, n)?
+                                .parse()
+                                .map_err(|_| format!("{n} is not an integer"))
+                        };
+                        let sig = road
+                            .as_mut()
+                            .and_then(|r| r.signals.last_mut())
+                            .ok_or("validity outside signal")?;
+                        sig.lanes = Some((lane("fromLane")?, lane("toLane")?));
                     }
                     "width" => {
                         if let (Some(r), Some(id)) = (road.as_mut(), lane) {

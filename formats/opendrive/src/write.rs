@@ -4,6 +4,7 @@
 use crate::junction::{OdrJunction, Segment};
 use crate::model::{Connecting, OdrNet, OdrRoad};
 use crate::profile::Poly3;
+use crate::signals::Signal;
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
 use roadgen_ir::Network;
@@ -15,11 +16,24 @@ pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     open(&mut w, "OpenDRIVE", &[])?;
     header(&mut w, net)?;
-    for r in &m.roads {
-        road(&mut w, r)?;
+    let mut lights: Vec<Vec<&Signal>> = vec![Vec::new(); m.roads.len()];
+    for s in &m.signals {
+        lights[s.road].push(s);
+    }
+    for (r, lights) in m.roads.iter().zip(&lights) {
+        road(&mut w, r, lights)?;
     }
     for c in &m.connecting {
         connecting(&mut w, &m, c)?;
+    }
+    for c in &m.controllers {
+        let id = controller_id(c.junction);
+        let name = format!("traffic lights of junction {}", c.junction);
+        open(&mut w, "controller", &[("id", &id), ("name", &name)])?;
+        for &s in &c.signals {
+            empty(&mut w, "control", &[("signalId", &m.signals[s].id)])?;
+        }
+        close(&mut w, "controller")?;
     }
     for (id, j) in m.junctions.iter().enumerate() {
         junction(&mut w, &m, id, j)?;
@@ -92,7 +106,11 @@ fn road_type(class: &str) -> &'static str {
     }
 }
 
-fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
+fn controller_id(junction: usize) -> String {
+    format!("lights_{junction}")
+}
+
+fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Result<()> {
     let a = &r.road.attrs;
     let id = r.road.id.0.to_string();
     let len = num(r.line.length);
@@ -143,7 +161,42 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
     close(w, "laneSection")?;
     close(w, "lanes")?;
     structures(w, r)?;
+    signals(w, lights)?;
     close(w, "road")
+}
+
+fn signals<W: Write>(w: &mut Writer<W>, lights: &[&Signal]) -> io::Result<()> {
+    if lights.is_empty() {
+        return Ok(());
+    }
+    open(w, "signals", &[])?;
+    for l in lights {
+        open(
+            w,
+            "signal",
+            &[
+                ("id", &l.id),
+                ("name", "traffic light"),
+                ("s", &num(l.s)),
+                ("t", &num(l.t)),
+                ("zOffset", &num(crate::signals::Z_OFFSET)),
+                ("orientation", if l.forward { "+" } else { "-" }),
+                ("dynamic", "yes"),
+                ("type", crate::signals::TRAFFIC_LIGHT_TYPE),
+                ("subtype", "-1"),
+                ("height", &num(crate::signals::HEIGHT)),
+                ("width", &num(crate::signals::WIDTH)),
+            ],
+        )?;
+        let (from, to) = l.lanes;
+        empty(
+            w,
+            "validity",
+            &[("fromLane", &from.to_string()), ("toLane", &to.to_string())],
+        )?;
+        close(w, "signal")?;
+    }
+    close(w, "signals")
 }
 
 fn road_type_element<W: Write>(w: &mut Writer<W>, class: &str, speed: f64) -> io::Result<()> {
@@ -381,6 +434,13 @@ fn junction<W: Write>(w: &mut Writer<W>, m: &OdrNet, id: usize, j: &OdrJunction)
             "priority",
             &[("high", &high.to_string()), ("low", &low.to_string())],
         )?;
+    }
+    // Controllers are in junction order.
+    if m.controllers
+        .binary_search_by_key(&id, |c| c.junction)
+        .is_ok()
+    {
+        empty(w, "controller", &[("id", &controller_id(id))])?;
     }
     if !j.boundary.is_empty() {
         open(w, "boundary", &[])?;

@@ -1,0 +1,88 @@
+//! Traffic lights: a dynamic signal where a road's lanes enter a signalised Intersection (OSM's
+//! `highway=traffic_signals` on one of its nodes), beside the road's outer edge on the stop line,
+//! valid for the lanes that enter there; and one `controller` per such junction grouping them,
+//! which the junction references (what netconvert, CARLA and esmini group a junction's lights by).
+//!
+//! OSM does not say which lights show what when, so every light of a junction is in its one
+//! controller; phases are left to the simulator (netconvert builds its own programme).
+
+use crate::borders;
+use crate::model::OdrRoad;
+use roadgen_ir::Network;
+
+/// The catalogue code readers know for a vehicle traffic light (three lights, no arrows): the
+/// German catalogue's 1000001 with subtype −1, which OpenDRIVE tools read whatever the country.
+pub const TRAFFIC_LIGHT_TYPE: &str = "1000001";
+/// Mounting of the light (metres): its lower edge above the road, its size.
+pub const Z_OFFSET: f64 = 2.5;
+pub const HEIGHT: f64 = 0.9;
+pub const WIDTH: f64 = 0.3;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Signal {
+    pub id: String,
+    /// Index into [`crate::model::OdrNet::roads`] (= the xodr road id).
+    pub road: usize,
+    pub s: f64,
+    pub t: f64,
+    /// `+` for traffic along the reference line (right lanes, at the road's end), `-` against it.
+    pub forward: bool,
+    /// The lanes it is valid for, from the centre out (`fromLane` ≤ `toLane` as ids go).
+    pub lanes: (i32, i32),
+}
+
+pub struct Controller {
+    /// The junction (= Intersection) id.
+    pub junction: usize,
+    /// Indices into the signals.
+    pub signals: Vec<usize>,
+}
+
+/// The signals of all roads, in road order, and a controller per signalised junction in
+/// junction order.
+pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller>) {
+    let signalised = |i: Option<roadgen_ir::IntersectionId>| {
+        i.filter(|i| net.intersections[i.0 as usize].traffic_signals)
+    };
+    let mut out = Vec::new();
+    let mut per_junction: Vec<Vec<usize>> = vec![Vec::new(); net.intersections.len()];
+    for (k, r) in roads.iter().enumerate() {
+        // Right lanes travel along s and enter the junction at the end; left lanes at the start.
+        let ends = [
+            (signalised(r.road.end), true, r.right.len()),
+            (signalised(r.road.start), false, r.left.len()),
+        ];
+        for (junction, at_end, lanes) in ends {
+            let Some(j) = junction else { continue };
+            if lanes == 0 {
+                continue;
+            }
+            let s = r.end_s(at_end);
+            let offset = borders::at(&r.lane_offset, s);
+            let (t, ids) = if at_end {
+                (
+                    offset - borders::at(&r.right_width, s),
+                    (-(lanes as i32), -1),
+                )
+            } else {
+                (offset + borders::at(&r.left_width, s), (1, lanes as i32))
+            };
+            per_junction[j.0 as usize].push(out.len());
+            out.push(Signal {
+                id: format!("light_{k}_{}", if at_end { "end" } else { "start" }),
+                road: k,
+                s,
+                t,
+                forward: at_end,
+                lanes: ids,
+            });
+        }
+    }
+    let controllers = per_junction
+        .into_iter()
+        .enumerate()
+        .filter(|(_, s)| !s.is_empty())
+        .map(|(junction, signals)| Controller { junction, signals })
+        .collect();
+    (out, controllers)
+}
