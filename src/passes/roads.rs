@@ -1,7 +1,8 @@
 //! Pass `roads`: one Road per segment that leads between junctions (segments inside a joined
 //! junction belong to its Intersection), with its axis smoothed (centripetal Catmull-Rom through
-//! the OSM vertices), then its bends eased where they turn tighter than half the road's width (a
-//! corner drawn with one vertex). Records the largest distance between a smoothed axis and its
+//! the OSM vertices), then its bends eased where they turn tighter than half the road's width plus
+//! a kerb radius (a corner drawn with one vertex), and further where a hairpin would still fold
+//! the road's lanes. Records the largest distance between a smoothed axis and its
 //! input.
 
 use super::Build;
@@ -14,6 +15,10 @@ use roadgen_ir::{Diagnostics, LinkId, Network, Point2, Road, RoadGraph, RoadId};
 const MIN_INNER_RADIUS: f64 = 2.0;
 /// How far (metres) easing a tight bend may move the axis off the spline through the input.
 pub const MAX_BEND_MOVE: f64 = 3.0;
+/// A bend still tighter than half the road's width plus this (metres) after easing within
+/// `MAX_BEND_MOVE` is eased again, up to `HAIRPIN_MOVE` more, until it just clears folding.
+const FOLD_MARGIN: f64 = 0.25;
+pub const HAIRPIN_MOVE: f64 = 5.0;
 /// The warning for a bend that could not be eased enough.
 pub const TIGHT_BEND: &str =
     "bend tighter than half the road's width even after easing (lane borders fold on its inside)";
@@ -35,7 +40,15 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             max_dev = max_dev.max(dev);
             let mut axis = spline.clone();
             let min_radius = s.attrs.width / 2.0 + MIN_INNER_RADIUS;
-            let (tightest, moved) = smooth::widen_bends(&mut axis, min_radius, MAX_BEND_MOVE);
+            let (mut tightest, mut moved) =
+                smooth::widen_bends(&mut axis, min_radius, MAX_BEND_MOVE);
+            let fold = s.attrs.width / 2.0 + FOLD_MARGIN;
+            if tightest < fold {
+                // A hairpin drawn tighter than the road: its lanes would fold whatever the kerb
+                // radius; further, to just clear folding.
+                let (t, m) = smooth::widen_bends(&mut axis, fold, HAIRPIN_MOVE);
+                (tightest, moved) = (t, moved + m);
+            }
             if tightest < s.attrs.width / 2.0 {
                 tight.push(s.way_id);
             }
