@@ -3,6 +3,7 @@
 //! arc-length queries); Douglas–Peucker and polygon overlap come from `geo`.
 
 pub mod bezier;
+pub mod fillet;
 pub mod intersect;
 pub mod offset;
 pub mod overlay;

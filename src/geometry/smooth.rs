@@ -92,7 +92,7 @@ const BEND_REACH: usize = 3;
 /// straight). On an evenly sampled circle that is its radius; a turn next to a short piece counts
 /// as tight, as it is for the offsets (an offset by `t` on the inside reverses a piece shorter than
 /// about t·turn/2).
-fn bend_radius(p: &[Point2], i: usize) -> f64 {
+pub fn bend_radius(p: &[Point2], i: usize) -> f64 {
     let (a, b) = (sub(p[i], p[i - 1]), sub(p[i + 1], p[i]));
     let turn = super::signed_angle(a, b).abs();
     if turn < 1e-9 {

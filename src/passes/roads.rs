@@ -7,7 +7,7 @@
 
 use super::Build;
 use crate::BuildError;
-use crate::geometry::{polyline, smooth};
+use crate::geometry::{fillet, polyline, smooth};
 use roadgen_ir::{Diagnostics, LinkId, Network, Point2, Road, RoadGraph, RoadId};
 
 /// The kerb on the inside of a bend keeps at least this radius (metres): the axis bends no
@@ -16,7 +16,8 @@ const MIN_INNER_RADIUS: f64 = 2.0;
 /// How far (metres) easing a tight bend may move the axis off the spline through the input.
 pub const MAX_BEND_MOVE: f64 = 3.0;
 /// A bend still tighter than half the road's width plus this (metres) after easing within
-/// `MAX_BEND_MOVE` is eased again, up to `HAIRPIN_MOVE` more, until it just clears folding.
+/// `MAX_BEND_MOVE` is eased again up to `HAIRPIN_MOVE` further, then filleted
+/// (`geometry::fillet`) up to `HAIRPIN_MOVE` off that.
 const FOLD_MARGIN: f64 = 0.25;
 pub const HAIRPIN_MOVE: f64 = 5.0;
 /// The warning for a bend that could not be eased enough.
@@ -45,9 +46,24 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             let fold = s.attrs.width / 2.0 + FOLD_MARGIN;
             if tightest < fold {
                 // A hairpin drawn tighter than the road: its lanes would fold whatever the kerb
-                // radius; further, to just clear folding.
+                // radius; eased further, just to clear folding.
                 let (t, m) = smooth::widen_bends(&mut axis, fold, HAIRPIN_MOVE);
                 (tightest, moved) = (t, moved + m);
+            }
+            if tightest < fold {
+                // Easing pulls a hairpin's apex together rather than round; a fillet as wide as
+                // its legs allow.
+                let before = axis.clone();
+                if fillet::fillet_tight_bends(&mut axis, fold, HAIRPIN_MOVE, smooth::bend_radius)
+                    > 0
+                {
+                    tightest = smooth::tightest_bend(&axis);
+                    let m = axis
+                        .iter()
+                        .map(|p| polyline::distance_to(&before, *p))
+                        .fold(0.0, f64::max);
+                    moved += m;
+                }
             }
             if tightest < s.attrs.width / 2.0 {
                 tight.push(s.way_id);

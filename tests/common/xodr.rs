@@ -49,6 +49,17 @@ fn samples(length: f64) -> Vec<f64> {
     (0..=n).map(|k| length * k as f64 / n as f64).collect()
 }
 
+/// The samples and the starts of the lane offset and width records between them: a notch a
+/// cut-back Link has is a record a few millimetres long, which the samples alone would step over.
+fn with_record_starts(samples: &[f64], x: &ReadRoad) -> Vec<f64> {
+    let starts = x.lane_offset.iter().chain(x.widths.values().flatten());
+    let mut s: Vec<f64> = samples.to_vec();
+    s.extend(starts.map(|p| p.s).filter(|v| (0.0..x.length).contains(v)));
+    s.sort_by(f64::total_cmp);
+    s.dedup();
+    s
+}
+
 /// Largest distance from `a`'s points to polyline `b` and from `b`'s points to polyline `a`.
 fn hausdorff(a: &[Point2], b: &[Point2]) -> f64 {
     let one = |p: &[Point2], q: &[Point2]| {
@@ -88,7 +99,7 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
             if cut {
                 f.cut_links += 1;
             }
-            let border: Vec<Point2> = s
+            let border: Vec<Point2> = with_record_starts(&s, x)
                 .iter()
                 .map(|&s| x.point(s, x.border_t(s, right)))
                 .collect();
