@@ -267,3 +267,49 @@ fn a_network_is_never_swallowed_by_one_junction() {
     assert_eq!(o.summary().network.roads, 3);
     assert!(!o.summary().graph.junctions_by_legs.contains_key(&0));
 }
+
+/// A cross of two residential ways through node 2 with `highway=traffic_signals` on the nodes
+/// listed (10: 15 m west of the centre, 11: 15 m east, 12: 40 m north).
+fn cross_with_lights(lit: &[i64]) -> String {
+    let nodes = [
+        (1, -100.0, 0.0),
+        (10, -15.0, 0.0),
+        (2, 0.0, 0.0),
+        (11, 15.0, 0.0),
+        (3, 100.0, 0.0),
+        (4, 0.0, -100.0),
+        (12, 0.0, 40.0),
+        (5, 0.0, 100.0),
+    ];
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in nodes {
+        let n = common::osm_node(id, x, y);
+        s += &if lit.contains(&id) {
+            n.replace(
+                "/>\n",
+                "><tag k=\"highway\" v=\"traffic_signals\"/></node>\n",
+            )
+        } else {
+            n
+        };
+    }
+    s += &common::osm_way(1, &[1, 10, 2, 11, 3], RES);
+    s += &common::osm_way(2, &[4, 2, 12, 5], RES);
+    s + "</osm>\n"
+}
+
+#[test]
+fn lights_on_the_approaches_signal_the_junction() {
+    let signalised = |lit: &[i64]| {
+        let o = run(&cross_with_lights(lit), &BuildOptions::default());
+        let g = o.graph();
+        let centre = g.junctions.iter().find(|j| j.legs.len() == 4).unwrap();
+        centre.traffic_signals
+    };
+    // Stop-line lights on two approaches, within 25 m: the junction's lights.
+    assert!(signalised(&[10, 11]));
+    // One light alone is a pedestrian crossing's; one 40 m out belongs to no junction.
+    assert!(!signalised(&[10]));
+    assert!(!signalised(&[10, 12]));
+    assert!(!signalised(&[]));
+}

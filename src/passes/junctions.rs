@@ -14,6 +14,12 @@ const EXTENT_FACTOR: f64 = 2.5;
 
 /// How far along a leg its direction is taken (metres), so a kink at the node does not count.
 const LEG_DIRECTION_DISTANCE: f64 = 10.0;
+/// OSM maps traffic lights either on the junction node or, as often, on each approach way at
+/// its stop line. A junction is signalised when a node of it carries the tag, or when at least
+/// `SIGNALLED_LEGS` of its legs have one within `SIGNAL_REACH` metres of it (netconvert's
+/// `--tls.guess-signals` looks 25 m out); one leg alone is a pedestrian crossing's light.
+const SIGNAL_REACH: f64 = 25.0;
+const SIGNALLED_LEGS: usize = 2;
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let distance = b.options.junction_join;
@@ -167,9 +173,14 @@ pub fn rebuild(graph: &mut RoadGraph, group: Option<Vec<u32>>) {
                 2 => JunctionKind::Continuation,
                 _ => JunctionKind::Junction,
             };
+            let signalled_legs = legs
+                .iter()
+                .filter(|l| signal_near(&graph.segments[l.segment.0 as usize], l.end))
+                .count();
             let traffic_signals = nodes
                 .iter()
-                .any(|n| graph.nodes[n.0 as usize].traffic_signals);
+                .any(|n| graph.nodes[n.0 as usize].traffic_signals)
+                || (kind == JunctionKind::Junction && signalled_legs >= SIGNALLED_LEGS);
             Junction {
                 id: JunctionId(j as u32),
                 nodes,
@@ -194,6 +205,21 @@ fn mean(points: impl Iterator<Item = Point2>) -> Point2 {
 
 /// Direction in [0, 2π) counter-clockwise from east, from the junction centre to the point
 /// `LEG_DIRECTION_DISTANCE` along the leg (or its middle, if shorter).
+/// Whether a `highway=traffic_signals` node lies on the segment within `SIGNAL_REACH` of `end`.
+fn signal_near(s: &Segment, end: End) -> bool {
+    let st = crate::geometry::polyline::stations(&s.points);
+    let total = st[st.len() - 1];
+    s.signals.iter().any(|&i| {
+        let along = st[i as usize];
+        let from_end = if end == End::Start {
+            along
+        } else {
+            total - along
+        };
+        from_end <= SIGNAL_REACH
+    })
+}
+
 fn leg_angle(s: &Segment, end: End, centre: Point2) -> f64 {
     let pts: Vec<Point2> = match end {
         End::Start => s.points.clone(),
