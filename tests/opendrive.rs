@@ -29,7 +29,7 @@ fn with_dem(input: &Path, dem: PathBuf) -> Outcome {
 fn assert_faithful(f: &Fidelity) {
     eprintln!("{f:?}");
     assert!(f.reference_line <= 0.05, "{f:?}");
-    assert!(f.lane_borders_regular <= 0.10, "{f:?}");
+    assert!(f.lane_borders <= 0.10, "{f:?}");
     assert!(f.elevation <= 0.01, "{f:?}");
     assert!(f.link_gap <= 0.01 && f.link_step <= 0.01, "{f:?}");
     assert_eq!(f.signals_in_place, f.signalised_entries, "{f:?}");
@@ -158,11 +158,7 @@ fn andorra_whole_reads_back() {
     assert!(f.reference_line <= 0.05, "{f:?}");
     assert!(f.elevation <= 0.01, "{f:?}");
     assert!(f.link_gap <= 0.01 && f.link_step <= 0.01, "{f:?}");
-    // Not yet the 10 cm everywhere: as measured, 0.17 m on the worst Link that is neither
-    // cut back nor in a bend tighter than half its width, 10 of 6,990 Links beyond 10 cm (two
-    // hairpins whose legs are mapped about one road width apart, Links cut back into notches).
-    assert!(f.lane_borders_regular <= 0.2, "{f:?}");
-    assert!(f.far_links <= 10, "{f:?}");
+    assert!(f.lane_borders <= 0.10, "{f:?}");
     assert!(f.signalised_entries > 0, "{f:?}");
     assert_eq!(f.signals_in_place, f.signalised_entries, "{f:?}");
     assert_eq!(f.stray_signals, 0, "{f:?}");

@@ -247,7 +247,18 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
     match a {
         Surface::Link(l) => {
             let (road, side) = (road_of(net, l), net.links[l].side);
-            net.links[l].boundary = boundary_of(&cut, road, side);
+            let mut boundary = boundary_of(&cut, road, side);
+            // A notch a boolean cut leaves can run back along the road or under its axis,
+            // which a lane (an offset of the axis by a width that varies along it) cannot follow:
+            // the Link keeps, at each station, the part of the normal up to where it first
+            // leaves the cut, if that overlaps no more.
+            if let Some((b, ring)) = along_normals(&cut, &boundary, road, side)
+                && to_geo(&ring).intersection(&theirs).unsigned_area() <= left + OVERLAP_TOLERANCE
+            {
+                boundary = b;
+                cut = ring;
+            }
+            net.links[l].boundary = boundary;
             net.links[l].polygon = cut;
         }
         Surface::Intersection(i) => net.intersections[i].polygon = cut,
@@ -315,6 +326,75 @@ fn describe(net: &Network, graph: &RoadGraph, link: usize, by: Surface, area: f6
             format!("way {way}: {area:.2} m² under the junction at node {node}")
         }
     }
+}
+
+/// Spacing (metres) of the normals a cut Link's boundary is rebuilt on.
+const NORMAL_STEP: f64 = 0.25;
+
+/// A cut Link's boundary rebuilt on the Seg_Axis's normals: at each station the point where the
+/// normal first leaves the cut polygon, each the lower of it and its neighbours' (so the straight
+/// pieces between them stay inside a step of the notch), the two cut points kept. With the ring it
+/// makes; None if that is not a simple polygon.
+fn along_normals(
+    cut: &[Point2],
+    boundary: &[Point2],
+    road: &Road,
+    side: Side,
+) -> Option<(Vec<Point2>, Vec<Point2>)> {
+    use crate::geometry::{add, intersect, left, scale, sub, unit};
+    let axis = &road.seg_axis;
+    let sign = if side == Side::Left { 1.0 } else { -1.0 };
+    let reach = road.attrs.width / 2.0 + 1.0;
+    // The ring's edges other than the Seg_Axis's own.
+    let on_axis = |p: Point2| polyline::distance_to(axis, p) < 1e-9;
+    let edges: Vec<(Point2, Point2)> = (0..cut.len())
+        .map(|k| (cut[k], cut[(k + 1) % cut.len()]))
+        .filter(|&(a, b)| !(on_axis(a) && on_axis(b)))
+        .collect();
+    let mut stations = Vec::new();
+    for w in axis.windows(2) {
+        let n = (w[0].distance(w[1]) / NORMAL_STEP).ceil().max(1.0) as usize;
+        let normal = scale(left(unit(sub(w[1], w[0]))), sign);
+        for k in 0..n {
+            stations.push((
+                crate::geometry::lerp(w[0], w[1], (k as f64 + 0.5) / n as f64),
+                normal,
+            ));
+        }
+    }
+    let t: Vec<f64> = stations
+        .iter()
+        .map(|&(p, n)| {
+            let far = add(p, scale(n, reach));
+            edges
+                .iter()
+                .filter_map(|&(a, b)| intersect::segments(p, far, a, b))
+                .map(|(t, _)| t * reach)
+                .filter(|&t| t > 1e-6)
+                .fold(reach, f64::min)
+        })
+        .collect();
+    let eroded = (0..t.len()).map(|k| {
+        t[k.saturating_sub(1)]
+            .min(t[k])
+            .min(t[(k + 1).min(t.len() - 1)])
+    });
+    let mut out = vec![boundary[0]];
+    out.extend(
+        stations
+            .iter()
+            .zip(eroded)
+            .map(|(&(p, n), t)| add(p, scale(n, t))),
+    );
+    out.push(*boundary.last()?);
+    polyline::dedup(&mut out);
+    let mut ring: Vec<Point2> = match side {
+        Side::Left => axis.iter().chain(out.iter().rev()).copied().collect(),
+        Side::Right => out.iter().chain(axis.iter().rev()).copied().collect(),
+    };
+    polyline::dedup(&mut ring);
+    polygon::make_ccw(&mut ring);
+    polygon::is_simple(&ring).then_some((out, ring))
 }
 
 /// The outer boundary of a cut Link: its ring without the Seg_Axis, in the axis direction, from

@@ -17,9 +17,14 @@ const MIN_INNER_RADIUS: f64 = 2.0;
 pub const MAX_BEND_MOVE: f64 = 3.0;
 /// A bend still tighter than half the road's width plus this (metres) after easing within
 /// `MAX_BEND_MOVE` is eased again up to `HAIRPIN_MOVE` further, then filleted
-/// (`geometry::fillet`) up to `HAIRPIN_MOVE` off that.
+/// (`geometry::fillet`) up to `FILLET_MOVE` off that.
 const FOLD_MARGIN: f64 = 0.25;
 pub const HAIRPIN_MOVE: f64 = 5.0;
+/// How far (metres) a hairpin's fillet may lie from the eased axis. OSM draws some switchbacks as
+/// spikes whose legs run about one road width apart for ten metres or more; no curve the road can
+/// take (its inner edge's radius at least zero) fits in them, so the fillet cuts the spike back to
+/// where the legs are far enough apart, which can be several metres from its drawn tip.
+pub const FILLET_MOVE: f64 = 12.0;
 /// The warning for a bend that could not be eased enough.
 pub const TIGHT_BEND: &str =
     "bend tighter than half the road's width even after easing (lane borders fold on its inside)";
@@ -54,8 +59,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                 // Easing pulls a hairpin's apex together rather than round; a fillet as wide as
                 // its legs allow.
                 let before = axis.clone();
-                if fillet::fillet_tight_bends(&mut axis, fold, HAIRPIN_MOVE, smooth::bend_radius)
-                    > 0
+                if fillet::fillet_tight_bends(&mut axis, fold, FILLET_MOVE, smooth::bend_radius) > 0
                 {
                     tightest = smooth::tightest_bend(&axis);
                     let m = axis

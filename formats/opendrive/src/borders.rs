@@ -114,3 +114,39 @@ pub fn fit(samples: impl IntoIterator<Item = (f64, f64)>, min: f64, nominal: f64
     }
     cubic_pieces(&st, BORDER_TOLERANCE)
 }
+
+/// The width between an offset line (`offset` records) and a boundary given as (s, t) samples, on
+/// its `outward` side (−1 right, +1 left): sampled at the boundary's samples and at the s of
+/// `also` (the offset line's own samples: where it steps, the width must step with it), the
+/// boundary's t taken linearly between its samples there.
+pub fn width_from(
+    offset: &[Poly3],
+    boundary: &[(f64, f64)],
+    also: &[(f64, f64)],
+    outward: f64,
+    min: f64,
+    nominal: f64,
+) -> Vec<Poly3> {
+    let mut sorted = boundary.to_vec();
+    sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let t_at = |s: f64| {
+        let k = sorted.partition_point(|p| p.0 < s);
+        match (k.checked_sub(1).map(|j| sorted[j]), sorted.get(k)) {
+            (Some(a), Some(b)) if b.0 > a.0 => a.1 + (b.1 - a.1) * (s - a.0) / (b.0 - a.0),
+            (_, Some(b)) => b.1,
+            (Some(a), None) => a.1,
+            (None, None) => 0.0,
+        }
+    };
+    let mut samples: Vec<(f64, f64)> = boundary.to_vec();
+    samples.extend(also.iter().map(|&(s, _)| (s, t_at(s))));
+    samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+    samples.dedup_by(|b, a| (b.0 - a.0).abs() < 1e-9);
+    fit(
+        samples
+            .into_iter()
+            .map(|(s, t)| (s, outward * (t - at(offset, s)))),
+        min,
+        nominal,
+    )
+}

@@ -129,31 +129,26 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     let min = borders::MIN_WIDTH;
     let total = |lanes: &[&Lane]| lanes.iter().map(|l| l.width).sum::<f64>();
     let (rt, lt) = (total(&right), total(&left));
+    // The lane offset: the divider of a two-way road (constant), or the far edge of a one-way
+    // one (following that Link's boundary); each side's lanes are as wide as from it to their
+    // boundary.
     let (lane_offset, right_width, left_width) = match (right.first(), left.first()) {
         (Some(l), Some(_)) => {
-            let d = l.offset + l.width / 2.0;
-            let rw = borders::fit(right_b.iter().map(|&(s, t)| (s, d - t)), min, rt);
-            let lw = borders::fit(left_b.iter().map(|&(s, t)| (s, t - d)), min, lt);
-            (vec![Poly3::constant(0.0, d)], rw, lw)
+            let d = vec![Poly3::constant(0.0, l.offset + l.width / 2.0)];
+            let rw = borders::width_from(&d, &right_b, &[], -1.0, min, rt);
+            let lw = borders::width_from(&d, &left_b, &[], 1.0, min, lt);
+            (d, rw, lw)
         }
         (Some(l), None) => {
             let d = l.offset + l.width / 2.0;
             let lo = borders::fit(left_b.iter().copied(), f64::NEG_INFINITY, d);
-            let rw = borders::fit(
-                right_b.iter().map(|&(s, t)| (s, borders::at(&lo, s) - t)),
-                min,
-                rt,
-            );
+            let rw = borders::width_from(&lo, &right_b, &left_b, -1.0, min, rt);
             (lo, rw, Vec::new())
         }
         (None, Some(l)) => {
             let d = l.offset - l.width / 2.0;
             let lo = borders::fit(right_b.iter().copied(), f64::NEG_INFINITY, d);
-            let lw = borders::fit(
-                left_b.iter().map(|&(s, t)| (s, t - borders::at(&lo, s))),
-                min,
-                lt,
-            );
+            let lw = borders::width_from(&lo, &left_b, &right_b, 1.0, min, lt);
             (lo, Vec::new(), lw)
         }
         (None, None) => (vec![Poly3::constant(0.0, 0.0)], Vec::new(), Vec::new()),
