@@ -61,6 +61,40 @@ fn assert_checks(xodr: &str, dir: &Path, max_gap: &str) {
     }
 }
 
+/// check-xodr's steps for a file too large for its schema step (`scripts/check-xodr-large.py`,
+/// with check-xodr's own venv, which running check-xodr once installs).
+fn large_check(file: &Path, max_gap: &str) -> Option<std::collections::BTreeMap<String, String>> {
+    let checker = shared_tool("check-xodr")?;
+    let sample = shared_tool("samples/valid-curve-1.8.xodr")?;
+    run_checker(&checker, &[sample.to_str().unwrap()]);
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/check-xodr-large.py");
+    Some(run_checker(
+        &common::sumo_binary("python"),
+        &[
+            script.to_str().unwrap(),
+            file.to_str().unwrap(),
+            "--max-gap",
+            max_gap,
+        ],
+    ))
+}
+
+#[test]
+fn the_large_file_check_agrees_with_check_xodr_on_its_samples() {
+    let samples = [
+        ("valid-curve-1.8.xodr", "PASS"),
+        ("broken-schema-1.8.xodr", "FAIL (xsd netconvert pyxodr)"),
+        ("broken-gap-1.8.xodr", "FAIL (asam-qc pyxodr)"),
+    ];
+    for (name, want) in samples {
+        let Some(file) = shared_tool(&format!("samples/{name}")) else {
+            return;
+        };
+        let r = large_check(&file, "0.1").unwrap();
+        assert_eq!(r["result"], want, "{name}: {}", r["output"]);
+    }
+}
+
 /// The fixture's `.xodr` is pinned, reads back within the tolerances and passes the checker.
 fn fixture(name: &str, osm: &str) {
     let dir = tempfile::tempdir().unwrap();
@@ -141,8 +175,9 @@ fn andorra_clip_reads_back_and_passes_the_checker() {
     assert_checks(&xodr, dir.path(), "0.01");
 }
 
-/// The whole extract on its SRTM GeoTIFF, read back. (check-xodr on this 30 MB file takes many
-/// minutes in the ASAM checker's XSD 1.1 validator: measured by hand, figures in the note.)
+/// The whole extract on its SRTM GeoTIFF, read back, and checked by check-xodr's steps with the
+/// schema step split (check-xodr itself takes hours on this 47 MB file, in the XSD's identity
+/// constraints).
 #[test]
 fn andorra_whole_reads_back() {
     let (Some(pbf), Some(tif)) = (
@@ -162,4 +197,19 @@ fn andorra_whole_reads_back() {
     assert!(f.signalised_entries > 0, "{f:?}");
     assert_eq!(f.signals_in_place, f.signalised_entries, "{f:?}");
     assert_eq!(f.stray_signals, 0, "{f:?}");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("andorra.xodr");
+    std::fs::write(&file, &xodr).unwrap();
+    if let Some(r) = large_check(&file, "0.01") {
+        assert_eq!(r["result"], "PASS", "{}", r["output"]);
+        for key in [
+            "qc_errors",
+            "xsd_errors",
+            "xsd_identity_errors",
+            "netconvert_errors",
+        ] {
+            let v = r[key].split_whitespace().next().unwrap();
+            assert_eq!(v, "0", "{key}: {}", r["output"]);
+        }
+    }
 }
