@@ -43,7 +43,6 @@ pub fn fillet_tight_bends(
         match fillet_at(points, i, min_radius, max_move, &tight) {
             Some((curve, end)) => {
                 *points = curve;
-
                 from = end;
                 done += 1;
             }
