@@ -96,6 +96,16 @@ pub const OUTPUTS: &[OutputFormat] = &[
         }],
     },
     OutputFormat {
+        name: "gltf",
+        description: "glTF 2.0 binary: road and Intersection surfaces in 3D (work in progress: no terrain yet)",
+        // Not in `all` until it holds what issue 7 asks (terrain, markings, materials).
+        in_all: false,
+        files: &[OutputFile {
+            extension: "glb",
+            write: |o, _, out| roadgen_gltf::write_glb(o.network(), out),
+        }],
+    },
+    OutputFormat {
         name: "sumo-plain",
         description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
         in_all: true,

@@ -22,6 +22,28 @@ pub fn polyline_length(points: &[Point2]) -> f64 {
     points.windows(2).map(|w| w[0].distance(w[1])).sum()
 }
 
+/// Arc length along the polyline of its point nearest to `q`, and the distance to it.
+pub fn polyline_project(points: &[Point2], q: Point2) -> (f64, f64) {
+    let mut best = (0.0, f64::INFINITY);
+    let mut along = 0.0;
+    for w in points.windows(2) {
+        let (dx, dy) = (w[1].x - w[0].x, w[1].y - w[0].y);
+        let len2 = dx * dx + dy * dy;
+        let t = if len2 > 0.0 {
+            (((q.x - w[0].x) * dx + (q.y - w[0].y) * dy) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let p = Point2::new(w[0].x + t * dx, w[0].y + t * dy);
+        let d = p.distance(q);
+        if d < best.1 {
+            best = (along + t * len2.sqrt(), d);
+        }
+        along += len2.sqrt();
+    }
+    best
+}
+
 /// An axis-aligned box. `BBox::EMPTY` grows with [`BBox::include`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BBox {

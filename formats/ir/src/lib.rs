@@ -22,7 +22,7 @@ mod source;
 pub use builder::LineSetBuilder;
 pub use diag::{Diagnostics, WarningKind};
 pub use error::{Location, ReadError};
-pub use geom::{BBox, Point2, polyline_length};
+pub use geom::{BBox, Point2, polyline_length, polyline_project};
 pub use georef::Georef;
 pub use graph::{
     End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph, Segment,
