@@ -12,11 +12,7 @@ fn elevation(
     input: &std::path::Path,
     dem: std::path::PathBuf,
 ) -> roadgen::passes::elevation::quality::ElevationStats {
-    let options = BuildOptions {
-        dems: vec![dem],
-        ..BuildOptions::default()
-    };
-    let o = build(input, &options, &Silent).unwrap();
+    let o = common::build_with_dem(input, dem);
     // Every lane point has a height.
     assert!(o.network().lanes.iter().all(|l| {
         l.heights

@@ -3,28 +3,10 @@
 
 mod common;
 
-use common::{run_checker, shared_data, shared_tool};
-use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
+use common::{build_with_dem, demo_3d, run_checker, shared_data, shared_tool};
+use roadgen::Outcome;
 use roadgen_gltf::mesh::{intersection_mesh, road_mesh};
-use std::path::{Path, PathBuf};
-
-fn with_dem(input: &Path, dem: PathBuf) -> Outcome {
-    let options = BuildOptions {
-        dems: vec![dem],
-        ..BuildOptions::default()
-    };
-    build(input, &options, &Silent).unwrap()
-}
-
-fn demo() -> (tempfile::TempDir, Outcome) {
-    let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("hilltown.osm");
-    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
-    let dem = dir.path().join("hilltown.dem.tif");
-    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
-    let o = with_dem(&input, dem);
-    (dir, o)
-}
+use std::path::Path;
 
 /// check-gltf: 0 errors and 0 warnings from the Khronos validator.
 fn assert_valid(o: &Outcome, dir: &Path) {
@@ -74,7 +56,8 @@ fn largest_seam_step(o: &Outcome) -> (f64, usize) {
 
 #[test]
 fn demo_glb_is_valid_and_its_seams_are_level() {
-    let (dir, o) = demo();
+    let dir = tempfile::tempdir().unwrap();
+    let o = demo_3d(dir.path());
     assert_valid(&o, dir.path());
     let (step, seams) = largest_seam_step(&o);
     assert!(seams > 0 && step <= 0.01, "{step} over {seams} seam points");
@@ -89,7 +72,7 @@ fn andorra_glb_is_valid() {
     ) else {
         return;
     };
-    let o = with_dem(&pbf, tif);
+    let o = build_with_dem(&pbf, tif);
     let dir = tempfile::tempdir().unwrap();
     assert_valid(&o, dir.path());
 }

@@ -8,22 +8,14 @@ mod common;
 
 use common::fixtures::{bridge, roundabout, star};
 use common::xodr::{Fidelity, measure};
-use common::{run_checker, shared_data, shared_tool};
+use common::{build_with_dem, demo_3d, run_checker, shared_data, shared_tool};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 fn xodr_text(o: &Outcome) -> String {
     let mut out = Vec::new();
     roadgen_opendrive::write_xodr(o.network(), &mut out).unwrap();
     String::from_utf8(out).unwrap()
-}
-
-fn with_dem(input: &Path, dem: PathBuf) -> Outcome {
-    let options = BuildOptions {
-        dems: vec![dem],
-        ..BuildOptions::default()
-    };
-    build(input, &options, &Silent).unwrap()
 }
 
 fn assert_faithful(f: &Fidelity) {
@@ -143,11 +135,7 @@ fn bridge_over_a_road() {
 #[test]
 fn demo_reads_back_and_passes_the_checker() {
     let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("hilltown.osm");
-    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
-    let dem = dir.path().join("hilltown.dem.tif");
-    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
-    let o = with_dem(&input, dem);
+    let o = demo_3d(dir.path());
     let xodr = xodr_text(&o);
     let f = measure(o.network(), &xodr);
     assert!(
@@ -168,7 +156,7 @@ fn andorra_clip_reads_back_and_passes_the_checker() {
     ) else {
         return;
     };
-    let o = with_dem(&clip, hgt);
+    let o = build_with_dem(&clip, hgt);
     let xodr = xodr_text(&o);
     assert_faithful(&measure(o.network(), &xodr));
     let dir = tempfile::tempdir().unwrap();
@@ -186,7 +174,7 @@ fn andorra_whole_reads_back() {
     ) else {
         return;
     };
-    let o = with_dem(&pbf, tif);
+    let o = build_with_dem(&pbf, tif);
     let xodr = xodr_text(&o);
     let f = measure(o.network(), &xodr);
     eprintln!("{f:?}");

@@ -122,26 +122,10 @@ pub fn dedup(points: &mut Vec<Point2>) {
     points.dedup_by(|b, a| a.distance(*b) < 1e-6);
 }
 
-/// Arc length of the point of the polyline nearest to `p`, and the distance to it.
+/// Arc length of the point of the polyline nearest to `p`, and the distance to it (the IR's, which
+/// the format crates use too).
 pub fn project(points: &[Point2], p: Point2) -> (f64, f64) {
-    let mut best = (0.0, f64::INFINITY);
-    let mut acc = 0.0;
-    for w in points.windows(2) {
-        let d = sub(w[1], w[0]);
-        let len2 = d.x * d.x + d.y * d.y;
-        let t = if len2 > 0.0 {
-            (super::dot(sub(p, w[0]), d) / len2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let q = lerp(w[0], w[1], t);
-        let dist = q.distance(p);
-        if dist < best.1 {
-            best = (acc + t * len2.sqrt(), dist);
-        }
-        acc += len2.sqrt();
-    }
-    best
+    roadgen_ir::polyline_project(points, p)
 }
 
 /// Distance from `p` to the polyline.

@@ -207,6 +207,9 @@ fn mean(points: impl Iterator<Item = Point2>) -> Point2 {
 /// `LEG_DIRECTION_DISTANCE` along the leg (or its middle, if shorter).
 /// Whether a `highway=traffic_signals` node lies on the segment within `SIGNAL_REACH` of `end`.
 fn signal_near(s: &Segment, end: End) -> bool {
+    if s.signals.is_empty() {
+        return false;
+    }
     let st = crate::geometry::polyline::stations(&s.points);
     let total = st[st.len() - 1];
     s.signals.iter().any(|&i| {

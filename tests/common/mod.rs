@@ -7,6 +7,24 @@ pub mod xodr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// `input` built with one DEM and the default options.
+pub fn build_with_dem(input: &Path, dem: PathBuf) -> roadgen::Outcome {
+    let options = roadgen::BuildOptions {
+        dems: vec![dem],
+        ..roadgen::BuildOptions::default()
+    };
+    roadgen::build(input, &options, &roadgen::pipeline::Silent).unwrap()
+}
+
+/// The embedded demo on its own DEM (as the README's first command builds it), its files in `dir`.
+pub fn demo_3d(dir: &Path) -> roadgen::Outcome {
+    let input = dir.join("hilltown.osm");
+    std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
+    let dem = dir.join("hilltown.dem.tif");
+    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
+    build_with_dem(&input, dem)
+}
+
 /// A file under `../shared/data`. Outside CI, a missing `../shared` skips the test with a printed
 /// reason (a user's clone); in CI (`CI=true`) it fails, so the real-data tests always run there.
 pub fn shared_data(relative: &str) -> Option<PathBuf> {

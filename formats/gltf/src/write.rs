@@ -139,38 +139,22 @@ fn node(
         m.indices.iter().flat_map(|v| v.to_le_bytes()),
         json::buffer::Target::ElementArrayBuffer,
     );
-    let position_accessor = root.push(json::Accessor {
-        buffer_view: Some(positions),
-        byte_offset: None,
-        count: USize64(m.positions.len() as u64),
-        component_type: Valid(json::accessor::GenericComponentType(
-            json::accessor::ComponentType::F32,
-        )),
-        extensions: None,
-        extras: None,
-        type_: Valid(json::accessor::Type::Vec3),
-        min: Some(serde_json::json!(min)),
-        max: Some(serde_json::json!(max)),
-        name: None,
-        normalized: false,
-        sparse: None,
-    });
-    let index_accessor = root.push(json::Accessor {
-        buffer_view: Some(indices),
-        byte_offset: None,
-        count: USize64(m.indices.len() as u64),
-        component_type: Valid(json::accessor::GenericComponentType(
-            json::accessor::ComponentType::U32,
-        )),
-        extensions: None,
-        extras: None,
-        type_: Valid(json::accessor::Type::Scalar),
-        min: None,
-        max: None,
-        name: None,
-        normalized: false,
-        sparse: None,
-    });
+    use json::accessor::{ComponentType, Type};
+    let bounds = Some((serde_json::json!(min), serde_json::json!(max)));
+    let position_accessor = accessor(
+        root,
+        positions,
+        m.positions.len(),
+        (ComponentType::F32, Type::Vec3),
+        bounds,
+    );
+    let index_accessor = accessor(
+        root,
+        indices,
+        m.indices.len(),
+        (ComponentType::U32, Type::Scalar),
+        None,
+    );
     let mesh = root.push(json::Mesh {
         extensions: None,
         extras: None,
@@ -192,6 +176,32 @@ fn node(
         extras: raw(&extras),
         ..Default::default()
     }))
+}
+
+/// An accessor of `count` elements of `kind` over a whole buffer view, with its (min, max) where
+/// glTF requires them (positions).
+fn accessor(
+    root: &mut json::Root,
+    view: json::Index<json::buffer::View>,
+    count: usize,
+    kind: (json::accessor::ComponentType, json::accessor::Type),
+    bounds: Option<(serde_json::Value, serde_json::Value)>,
+) -> json::Index<json::Accessor> {
+    let (min, max) = bounds.unzip();
+    root.push(json::Accessor {
+        buffer_view: Some(view),
+        byte_offset: None,
+        count: USize64(count as u64),
+        component_type: Valid(json::accessor::GenericComponentType(kind.0)),
+        extensions: None,
+        extras: None,
+        type_: Valid(kind.1),
+        min,
+        max,
+        name: None,
+        normalized: false,
+        sparse: None,
+    })
 }
 
 /// A buffer view over `bytes`, appended to `bin` at a 4-byte boundary; its buffer is set once
