@@ -71,6 +71,31 @@ enum Command {
         #[command(flatten)]
         out: OutArgs,
     },
+    /// The terrain alone, from DEMs and optional imagery, as a glTF (no roads): to check a drape
+    /// or to make a textured ground tile. Covers the imagery (or the DEM without one).
+    #[command(after_help = "Examples:
+  roadgen terrain --dem dem_1arcsec.tif --imagery satellite.tif -o out
+  roadgen terrain --dem N42E001.hgt.zip --texture-size 4096 --name andorra -o out")]
+    Terrain {
+        /// DEM files (GeoTIFF, SRTM .hgt or .hgt.zip); the first that covers a point gives its
+        /// height.
+        #[arg(long = "dem", value_name = "FILE", required = true)]
+        dems: Vec<PathBuf>,
+        #[arg(long, value_name = "FILE")]
+        imagery: Option<PathBuf>,
+        #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+        imagery_crs: Option<u32>,
+        /// Local metric CRS (default: the UTM zone of the area's centre).
+        #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+        crs: Option<u32>,
+        #[arg(long, default_value_t = 2048, value_name = "PIXELS", value_parser = clap::value_parser!(u32).range(16..=16384))]
+        texture_size: u32,
+        #[arg(short, long, default_value = ".")]
+        output: PathBuf,
+        /// Output file name stem (default: the imagery's or the first DEM's name).
+        #[arg(long)]
+        name: Option<String>,
+    },
     /// List the input and output formats.
     Formats,
 }
@@ -139,6 +164,17 @@ struct GraphArgs {
     /// Height (m) for road points no DEM covers, instead of failing.
     #[arg(long, value_name = "METRES")]
     flat_outside: Option<f64>,
+    /// Larger side, in pixels, of the picture draped over the terrain in the glTF.
+    #[arg(long, default_value_t = 2048, value_name = "PIXELS", value_parser = clap::value_parser!(u32).range(16..=16384))]
+    texture_size: u32,
+    /// Imagery to drape over the terrain in the glTF: a GeoTIFF, or a PNG / JPEG with a world
+    /// file (.pgw / .jgw / .wld) beside it. Reprojected to the network's CRS; where it has no
+    /// data, and without it, the terrain shows a hillshade of the DEM.
+    #[arg(long, value_name = "FILE")]
+    imagery: Option<PathBuf>,
+    /// CRS of imagery placed by a world file (world files do not say).
+    #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+    imagery_crs: Option<u32>,
 }
 
 fn parse_epsg(s: &str) -> Result<u32, String> {
@@ -184,6 +220,9 @@ impl GraphArgs {
             simplify_tolerance: self.simplify,
             dems: self.dems.clone(),
             flat_outside: self.flat_outside,
+            texture_size: self.texture_size,
+            imagery: self.imagery.clone(),
+            imagery_crs: self.imagery_crs,
         })
     }
 }
@@ -334,6 +373,39 @@ fn run(cli: Cli) -> Result<()> {
                 &out,
                 &progress,
             )?;
+        }
+        Command::Terrain {
+            dems,
+            imagery,
+            imagery_crs,
+            crs,
+            texture_size,
+            output,
+            name,
+        } => {
+            let options = BuildOptions {
+                dems: dems.clone(),
+                imagery: imagery.clone(),
+                imagery_crs,
+                crs,
+                texture_size,
+                ..BuildOptions::default()
+            };
+            let name = name.unwrap_or_else(|| {
+                let file = imagery.as_ref().unwrap_or(&dems[0]);
+                file.file_stem()
+                    .map_or("terrain".into(), |s| s.to_string_lossy().into_owned())
+            });
+            progress.start("terrain");
+            let net = roadgen::passes::terrain::terrain_only(&options)?;
+            progress.finish("terrain");
+            let path = output::write_one(&output, &format!("{name}.glb"), &|out| {
+                roadgen_gltf::write_glb(&net, out)
+            })?;
+            println!("wrote {}", path.display());
+            for (what, w) in &net.diagnostics.warnings {
+                eprintln!("  {} × {what}", w.count);
+            }
         }
         Command::Formats => {
             println!("Inputs (recognised by content, then by extension):");

@@ -22,6 +22,13 @@ pub struct BuildOptions {
     pub dems: Vec<std::path::PathBuf>,
     /// Height for road points no DEM covers; `None`: such points are an error.
     pub flat_outside: Option<f64>,
+    /// Larger side of the terrain's texture in pixels (glTF).
+    pub texture_size: u32,
+    /// Imagery draped over the terrain (GeoTIFF, or PNG / JPEG with a world file); without it,
+    /// a hillshade of the DEM.
+    pub imagery: Option<std::path::PathBuf>,
+    /// The imagery's CRS when a world file gives its position (a GeoTIFF says its own).
+    pub imagery_crs: Option<u32>,
 }
 
 impl Default for BuildOptions {
@@ -36,6 +43,9 @@ impl Default for BuildOptions {
             simplify_tolerance: 0.05,
             dems: Vec::new(),
             flat_outside: None,
+            texture_size: 2048,
+            imagery: None,
+            imagery_crs: None,
         }
     }
 }

@@ -258,45 +258,78 @@ pub fn write_outputs(
     outcome: &Outcome,
     options: &OutputOptions,
 ) -> Result<Vec<PathBuf>, OutputError> {
-    let fail = |path: &Path, what: &str, e: io::Error| OutputError {
-        path: path.to_owned(),
-        message: format!("{what}: {e}"),
-    };
-    std::fs::create_dir_all(dir).map_err(|e| fail(dir, "cannot create the output directory", e))?;
+    create_dir(dir)?;
     let mut staged = Vec::with_capacity(formats.len());
     for file in formats.iter().flat_map(|f| f.files) {
-        let target = dir.join(format!("{name}.{}", file.extension));
-        let tmp = tempfile::Builder::new()
-            .prefix(&format!(".{name}.{}.", file.extension))
-            .suffix(".tmp")
-            .tempfile_in(dir)
-            .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
-        let mut w = BufWriter::new(tmp);
-        (file.write)(outcome, options, &mut w).map_err(|e| fail(&target, "cannot write", e))?;
-        let tmp = w
-            .into_inner()
-            .map_err(|e| fail(&target, "cannot write", e.into_error()))?;
-        tmp.as_file()
-            .sync_all()
-            .map_err(|e| fail(&target, "cannot write", e))?;
-        // Temporary files are private (0600); outputs are ordinary files.
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            let perms = std::fs::Permissions::from_mode(0o644);
-            tmp.as_file()
-                .set_permissions(perms)
-                .map_err(|e| fail(&target, "cannot write", e))?;
-        }
-        staged.push((tmp, target));
+        let file_name = format!("{name}.{}", file.extension);
+        staged.push(stage(dir, &file_name, &|w| {
+            (file.write)(outcome, options, w)
+        })?);
     }
     // Every output is complete: move them into place. If dropped before this, the temporary files
     // delete themselves.
-    let mut written = Vec::with_capacity(staged.len());
-    for (tmp, target) in staged {
-        tmp.persist(&target)
-            .map_err(|e| fail(&target, "cannot rename into place", e.error))?;
-        written.push(target);
+    staged
+        .into_iter()
+        .map(|(tmp, target)| persist(tmp, target))
+        .collect()
+}
+
+/// One file written the same way (temporary file, then renamed into place).
+pub fn write_one(
+    dir: &Path,
+    file_name: &str,
+    write: &dyn Fn(&mut dyn Write) -> io::Result<()>,
+) -> Result<PathBuf, OutputError> {
+    create_dir(dir)?;
+    let (tmp, target) = stage(dir, file_name, write)?;
+    persist(tmp, target)
+}
+
+fn fail(path: &Path, what: &str, e: io::Error) -> OutputError {
+    OutputError {
+        path: path.to_owned(),
+        message: format!("{what}: {e}"),
     }
-    Ok(written)
+}
+
+fn create_dir(dir: &Path) -> Result<(), OutputError> {
+    std::fs::create_dir_all(dir).map_err(|e| fail(dir, "cannot create the output directory", e))
+}
+
+/// Writes `file_name`'s content to a temporary file beside it, synced.
+fn stage(
+    dir: &Path,
+    file_name: &str,
+    write: &dyn Fn(&mut dyn Write) -> io::Result<()>,
+) -> Result<(tempfile::NamedTempFile, PathBuf), OutputError> {
+    let target = dir.join(file_name);
+    let tmp = tempfile::Builder::new()
+        .prefix(&format!(".{file_name}."))
+        .suffix(".tmp")
+        .tempfile_in(dir)
+        .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
+    let mut w = BufWriter::new(tmp);
+    write(&mut w).map_err(|e| fail(&target, "cannot write", e))?;
+    let tmp = w
+        .into_inner()
+        .map_err(|e| fail(&target, "cannot write", e.into_error()))?;
+    tmp.as_file()
+        .sync_all()
+        .map_err(|e| fail(&target, "cannot write", e))?;
+    // Temporary files are private (0600); outputs are ordinary files.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let perms = std::fs::Permissions::from_mode(0o644);
+        tmp.as_file()
+            .set_permissions(perms)
+            .map_err(|e| fail(&target, "cannot write", e))?;
+    }
+    Ok((tmp, target))
+}
+
+fn persist(tmp: tempfile::NamedTempFile, target: PathBuf) -> Result<PathBuf, OutputError> {
+    tmp.persist(&target)
+        .map_err(|e| fail(&target, "cannot rename into place", e.error))?;
+    Ok(target)
 }

@@ -97,6 +97,7 @@ fn read<'a>(
         graph: None,
         network: None,
         axes: Vec::new(),
+        ground: None,
         stats: Stats::default(),
     };
     Ok((b, source_summary))

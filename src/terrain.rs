@@ -62,6 +62,26 @@ impl Terrain {
         })
     }
 
+    /// The finest DEM's cell size in metres (the geometric mean of its two sides), at least 1 m:
+    /// the spacing the terrain mesh samples at near the roads.
+    pub fn spacing(&self) -> f64 {
+        let lat = (self.georef.lonlat_bbox.min_y + self.georef.lonlat_bbox.max_y) / 2.0;
+        let metres = |g: &Grid| {
+            let (dx, dy) = if g.dem.epsg == 4326 {
+                let m = 111_320.0;
+                (g.dem.dx * m * lat.to_radians().cos(), g.dem.dy * m)
+            } else {
+                (g.dem.dx, g.dem.dy)
+            };
+            (dx * dy).sqrt()
+        };
+        self.grids
+            .iter()
+            .map(metres)
+            .fold(f64::INFINITY, f64::min)
+            .max(1.0)
+    }
+
     /// Ground height at a local point: the first DEM that covers it, else the flat height if one
     /// was given.
     pub fn height(&self, p: Point2) -> Option<f64> {

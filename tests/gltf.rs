@@ -1,22 +1,27 @@
-//! The glTF writer (issue 7, in progress): the Khronos validator passes on the demo and the whole
-//! Andorra extract, and road surfaces meet their Intersections at the same heights.
+//! The glTF writer (issue 7): the Khronos validator passes on the demo and the whole Andorra
+//! extract, and read back from the file, the ground-level roads close against the terrain (every
+//! boundary edge of the road surface is an edge of the terrain, at the same heights) and no terrain
+//! lies above a road, on the ground or under a bridge.
 
 mod common;
 
-use common::{build_with_dem, demo_3d, run_checker, shared_data, shared_tool};
+use common::{build_with_dem, demo_3d, glb, run_checker, shared_data, shared_tool};
 use roadgen::Outcome;
-use roadgen_gltf::mesh::{intersection_mesh, road_mesh};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+fn write(o: &Outcome, dir: &Path) -> PathBuf {
+    let file = dir.join("out.glb");
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&file).unwrap());
+    roadgen_gltf::write_glb(o.network(), &mut f).unwrap();
+    drop(f);
+    file
+}
 
 /// check-gltf: 0 errors and 0 warnings from the Khronos validator.
-fn assert_valid(o: &Outcome, dir: &Path) {
+fn assert_valid(file: &Path) {
     let Some(checker) = shared_tool("check-gltf") else {
         return;
     };
-    let file = dir.join("out.glb");
-    let mut f = std::fs::File::create(&file).unwrap();
-    roadgen_gltf::write_glb(o.network(), &mut f).unwrap();
-    drop(f);
     let r = run_checker(&checker, &[file.to_str().unwrap()]);
     assert_eq!(
         r.get("result").map(String::as_str),
@@ -28,44 +33,38 @@ fn assert_valid(o: &Outcome, dir: &Path) {
     assert_eq!(r["numWarnings"], "0", "{}", r["output"]);
 }
 
-/// The largest height difference between a Link's cut points (where it meets an Intersection)
-/// in the road mesh and the Intersection's flat surface, and how many such points there are.
-fn largest_seam_step(o: &Outcome) -> (f64, usize) {
-    let net = o.network();
-    let (mut worst, mut seams): (f64, usize) = (0.0, 0);
-    for i in &net.intersections {
-        let flat = intersection_mesh(&i.polygon, i.height);
-        for (link, _) in &i.links {
-            let road = &net.roads[net.links[link.0 as usize].road.0 as usize];
-            let m = road_mesh(net, road);
-            for p in &m.positions {
-                // A road vertex on the Intersection's outline (a cut point).
-                let on_outline = flat
-                    .positions
-                    .iter()
-                    .any(|q| (q[0] - p[0]).abs() < 1e-3 && (q[2] - p[2]).abs() < 1e-3);
-                if on_outline {
-                    seams += 1;
-                    worst = worst.max((p[1] - flat.positions[0][1]).abs() as f64);
-                }
-            }
-        }
-    }
-    (worst, seams)
+fn assert_watertight(file: &Path) {
+    let parts = glb::read(file);
+    let r = glb::measure(&parts);
+    eprintln!("{r:#?}");
+    assert!(r.road_triangles > 0 && r.terrain_triangles > 0 && r.boundary_edges > 0);
+    assert_eq!(
+        r.boundary_edges_off_seam, 0,
+        "road edges with neither road nor terrain beside"
+    );
+    assert!(
+        r.max_seam_mismatch <= 0.01,
+        "seam heights {} m apart",
+        r.max_seam_mismatch
+    );
+    assert_eq!(
+        r.ground_points_in_terrain, 0,
+        "terrain inside the road area"
+    );
+    assert_eq!(r.terrain_above_road, 0, "terrain above a road");
 }
 
 #[test]
-fn demo_glb_is_valid_and_its_seams_are_level() {
+fn demo_glb_is_valid_and_watertight() {
     let dir = tempfile::tempdir().unwrap();
     let o = demo_3d(dir.path());
-    assert_valid(&o, dir.path());
-    let (step, seams) = largest_seam_step(&o);
-    assert!(seams > 0 && step <= 0.01, "{step} over {seams} seam points");
-    eprintln!("largest seam step {step} m over {seams} seam points");
+    let file = write(&o, dir.path());
+    assert_valid(&file);
+    assert_watertight(&file);
 }
 
 #[test]
-fn andorra_glb_is_valid() {
+fn andorra_glb_is_valid_and_watertight() {
     let (Some(pbf), Some(tif)) = (
         shared_data("andorra/andorra-2021-06-22.osm.pbf"),
         shared_data("andorra/andorra_srtm3_dem.tif"),
@@ -74,5 +73,83 @@ fn andorra_glb_is_valid() {
     };
     let o = build_with_dem(&pbf, tif);
     let dir = tempfile::tempdir().unwrap();
-    assert_valid(&o, dir.path());
+    let file = write(&o, dir.path());
+    eprintln!("{} bytes", std::fs::metadata(&file).unwrap().len());
+    assert_valid(&file);
+    assert_watertight(&file);
+}
+
+/// Khlong Toei's Sentinel-2 picture on its DEM (no roads): read back from the file, the colour the
+/// terrain's texture coordinates point at is the imagery's colour at the vertex's place. The same
+/// comparison with the picture flipped north–south or east–west is far off, so a mirrored or
+/// upside-down drape would fail.
+#[test]
+fn bangkok_imagery_drapes_north_up_unmirrored() {
+    let dir = "khlong_toei_bangkok";
+    let (Some(dem), Some(imagery)) = (
+        shared_data(&format!("{dir}/dem_1arcsec.tif")),
+        shared_data(&format!("{dir}/satellite_sentinel2_rgb_10m.tif")),
+    ) else {
+        return;
+    };
+    let options = roadgen::BuildOptions {
+        dems: vec![dem],
+        imagery: Some(imagery.clone()),
+        ..roadgen::BuildOptions::default()
+    };
+    let net = roadgen::passes::terrain::terrain_only(&options).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let file = tmp.path().join("bangkok.glb");
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&file).unwrap());
+    roadgen_gltf::write_glb(&net, &mut f).unwrap();
+    drop(f);
+    assert_valid(&file);
+    let source = roadgen_dem::read_imagery(&imagery, None).unwrap();
+    assert_eq!(net.georef.epsg, Some(source.epsg), "UTM 47N for both");
+    let (w, h, rgb) = glb::texture(&file).expect("a texture");
+    let parts = glb::read(&file);
+    let terrain = parts.iter().find(|p| p.node == "terrain").unwrap();
+    let at = |u: f32, v: f32| {
+        let (c, r) = (
+            ((u * w as f32) as usize).min(w - 1),
+            ((v * h as f32) as usize).min(h - 1),
+        );
+        let i = 3 * (r * w + c);
+        [rgb[i], rgb[i + 1], rgb[i + 2]]
+    };
+    let diff = |a: [u8; 3], b: [u8; 3]| {
+        (0..3)
+            .map(|k| (f64::from(a[k]) - f64::from(b[k])).abs())
+            .sum::<f64>()
+            / 3.0
+    };
+    let (mut n, mut straight, mut flipped_ns, mut flipped_ew) = (0, 0.0, 0.0, 0.0);
+    for (p, uv) in terrain.positions.iter().zip(&terrain.uvs) {
+        // glTF z is south: the projected position is (x, -z) plus the origin.
+        let (x, y) = (
+            f64::from(p[0]) + net.georef.origin.x,
+            -f64::from(p[2]) + net.georef.origin.y,
+        );
+        let Some(expected) = source.sample(x, y) else {
+            continue;
+        };
+        n += 1;
+        straight += diff(at(uv[0], uv[1]), expected);
+        flipped_ns += diff(at(uv[0], 1.0 - uv[1]), expected);
+        flipped_ew += diff(at(1.0 - uv[0], uv[1]), expected);
+    }
+    let (straight, flipped_ns, flipped_ew) = (
+        straight / n as f64,
+        flipped_ns / n as f64,
+        flipped_ew / n as f64,
+    );
+    eprintln!(
+        "{n} vertices on the imagery: mean colour difference {straight:.1}, flipped N-S {flipped_ns:.1}, flipped E-W {flipped_ew:.1}"
+    );
+    assert!(n > 1000, "{n} vertices on the imagery");
+    assert!(
+        straight < 12.0,
+        "draped colours {straight:.1} off the imagery's"
+    );
+    assert!(flipped_ns > 2.0 * straight && flipped_ew > 2.0 * straight);
 }

@@ -5,6 +5,7 @@
 pub mod bezier;
 pub mod fillet;
 pub mod intersect;
+pub mod nearest;
 pub mod offset;
 pub mod overlay;
 pub mod polygon;

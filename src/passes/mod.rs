@@ -11,6 +11,7 @@ pub mod junctions;
 pub mod lanes;
 pub mod links;
 pub mod roads;
+pub mod terrain;
 pub mod topology;
 pub mod widths;
 
@@ -54,6 +55,8 @@ pub struct Build<'a> {
     /// Set by the roads pass: the smoothed axis of every segment, and the network.
     pub axes: Vec<Vec<roadgen_ir::Point2>>,
     pub network: Option<Network>,
+    /// Set by the elevation pass: the DEMs, for the terrain pass.
+    pub ground: Option<crate::terrain::Terrain>,
     pub stats: Stats,
 }
 
@@ -113,5 +116,9 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "elevation",
         run: elevation::run,
+    },
+    Pass {
+        name: "terrain",
+        run: terrain::run,
     },
 ];

@@ -95,6 +95,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         connectors: Vec::new(),
         conflicts: Vec::new(),
         road_mask: None,
+        ground: None,
         diagnostics: Diagnostics::default(),
     });
     b.axes = axes;

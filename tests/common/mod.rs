@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 pub mod fixtures;
+pub mod glb;
 pub mod xodr;
 
 use std::path::{Path, PathBuf};

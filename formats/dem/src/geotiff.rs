@@ -29,20 +29,35 @@ fn geokeys(dir: &[u16]) -> Vec<(u16, u16)> {
         .collect()
 }
 
-pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
-    let fail = |what: String| ReadError::new(path, what);
+/// Where a GeoTIFF's pixels are: the EPSG code of its CRS, the centre of its north-western pixel
+/// and the pixel size.
+pub(crate) struct Placement {
+    pub epsg: u32,
+    pub x0: f64,
+    pub y0: f64,
+    pub dx: f64,
+    pub dy: f64,
+}
+
+/// Opens a GeoTIFF and reads its georeference; `what` names the kind of file in errors ("DEM").
+pub(crate) fn open(
+    path: &Path,
+    what: &str,
+) -> Result<(Decoder<std::io::BufReader<std::fs::File>>, Placement), ReadError> {
+    let fail = |m: String| ReadError::new(path, m);
     let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot read: {e}")))?;
     let mut d = Decoder::new(std::io::BufReader::new(file))
         .map_err(|e| fail(format!("not a readable TIFF: {e}")))?;
-    let (cols, rows) = d
-        .dimensions()
-        .map_err(|e| fail(format!("TIFF without dimensions: {e}")))?;
-    let scale = d
-        .get_tag_f64_vec(Tag::ModelPixelScaleTag)
-        .map_err(|_| fail("no ModelPixelScale tag: a GeoTIFF DEM needs its pixel size".into()))?;
-    let tie = d
-        .get_tag_f64_vec(Tag::ModelTiepointTag)
-        .map_err(|_| fail("no ModelTiepoint tag: a GeoTIFF DEM needs its position".into()))?;
+    let scale = d.get_tag_f64_vec(Tag::ModelPixelScaleTag).map_err(|_| {
+        fail(format!(
+            "no ModelPixelScale tag: a GeoTIFF {what} needs its pixel size"
+        ))
+    })?;
+    let tie = d.get_tag_f64_vec(Tag::ModelTiepointTag).map_err(|_| {
+        fail(format!(
+            "no ModelTiepoint tag: a GeoTIFF {what} needs its position"
+        ))
+    })?;
     if scale.len() < 2 || tie.len() < 6 || scale[0] <= 0.0 || scale[1] <= 0.0 {
         return Err(fail(format!(
             "unusable georeference: pixel scale {scale:?}, tiepoint {tie:?}"
@@ -50,7 +65,7 @@ pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
     }
     let dir = d
         .get_tag_u16_vec(Tag::GeoKeyDirectoryTag)
-        .map_err(|_| fail("no GeoKey directory: the DEM's CRS is unknown".into()))?;
+        .map_err(|_| fail(format!("no GeoKey directory: the {what}'s CRS is unknown")))?;
     let keys = geokeys(&dir);
     let key = |id: u16| keys.iter().find(|(k, _)| *k == id).map(|(_, v)| *v);
     let epsg = match key(GT_MODEL_TYPE) {
@@ -58,24 +73,48 @@ pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
         Some(MODEL_GEOGRAPHIC) => key(GEOGRAPHIC_TYPE),
         other => {
             return Err(fail(format!(
-                "GeoKey GTModelType {other:?}: only projected (1) and geographic (2) DEMs are supported"
+                "GeoKey GTModelType {other:?}: only projected (1) and geographic (2) {what}s are supported"
             )));
         }
     };
     let epsg = match epsg {
         Some(USER_DEFINED) | None => {
-            return Err(fail(
-                "the DEM's CRS is user-defined or missing in its GeoKeys; give an EPSG-coded GeoTIFF"
-                    .into(),
-            ));
+            return Err(fail(format!(
+                "the {what}'s CRS is user-defined or missing in its GeoKeys; give an EPSG-coded GeoTIFF"
+            )));
         }
         Some(code) => u32::from(code),
     };
     let pixel_is_point = key(GT_RASTER_TYPE) == Some(RASTER_PIXEL_IS_POINT);
-    let nodata: Option<f64> = d
-        .get_tag_ascii_string(Tag::GdalNodata)
+    let (dx, dy) = (scale[0], scale[1]);
+    // The tiepoint maps raster (i, j) to model (x, y): the pixel's corner (PixelIsArea) or its
+    // centre (PixelIsPoint).
+    let (i, j, x, y) = (tie[0], tie[1], tie[3], tie[4]);
+    let half = if pixel_is_point { 0.0 } else { 0.5 };
+    let placement = Placement {
+        epsg,
+        x0: x - i * dx + half * dx,
+        y0: y + j * dy - half * dy,
+        dx,
+        dy,
+    };
+    Ok((d, placement))
+}
+
+/// GDAL's nodata value, if the file has one.
+pub(crate) fn nodata(d: &mut Decoder<std::io::BufReader<std::fs::File>>) -> Option<f64> {
+    d.get_tag_ascii_string(Tag::GdalNodata)
         .ok()
-        .and_then(|s| s.trim().trim_end_matches('\0').parse().ok());
+        .and_then(|s| s.trim().trim_end_matches('\0').parse().ok())
+}
+
+pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
+    let fail = |what: String| ReadError::new(path, what);
+    let (mut d, at) = open(path, "DEM")?;
+    let (cols, rows) = d
+        .dimensions()
+        .map_err(|e| fail(format!("TIFF without dimensions: {e}")))?;
+    let nodata = nodata(&mut d);
     let samples = usize::from(d.get_tag_u32(Tag::SamplesPerPixel).map_or(1, |v| v as u16));
     let image = d
         .read_image()
@@ -111,19 +150,14 @@ pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
             }
         })
         .collect();
-    let (dx, dy) = (scale[0], scale[1]);
-    // The tiepoint maps raster (i, j) to model (x, y): the pixel's corner (PixelIsArea) or its
-    // centre (PixelIsPoint).
-    let (i, j, x, y) = (tie[0], tie[1], tie[3], tie[4]);
-    let half = if pixel_is_point { 0.0 } else { 0.5 };
     Ok(SourceDem {
-        epsg,
+        epsg: at.epsg,
         cols,
         rows,
-        x0: x - i * dx + half * dx,
-        y0: y + j * dy - half * dy,
-        dx,
-        dy,
+        x0: at.x0,
+        y0: at.y0,
+        dx: at.dx,
+        dy: at.dy,
         values,
     })
 }

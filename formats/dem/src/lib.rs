@@ -1,12 +1,15 @@
-//! DEM readers: GeoTIFF (georeference from its GeoKeys, parsed here) and SRTM `.hgt` tiles, plain
-//! or zipped. Each gives a [`SourceDem`] in the file's own CRS; resampling into a network's local
-//! CRS is the generation's business.
+//! Raster readers: DEMs as GeoTIFF (georeference from its GeoKeys, parsed here) and SRTM `.hgt`
+//! tiles, plain or zipped; imagery as GeoTIFF or PNG / JPEG with a world file. Each gives a
+//! [`SourceDem`] or [`roadgen_ir::SourceImage`] in the file's own CRS; resampling into a network's
+//! local CRS is the generation's business.
 
 mod geotiff;
 mod hgt;
+mod imagery;
 
 pub use geotiff::{read_geotiff, write_geotiff};
 pub use hgt::{read_hgt, read_hgt_zip};
+pub use imagery::read_imagery;
 
 use roadgen_ir::{ReadError, SourceDem};
 use std::io::Read;

@@ -1,16 +1,32 @@
-//! `.glb`: one buffer holding every mesh's positions then indices, a node per road and per
-//! Intersection named by its id with its ids and class in `extras`, the georeference in the
-//! asset's `extras` (positions are metres from our local origin, y up).
+//! `.glb`: one buffer holding every mesh's data and the terrain's picture; a node for the terrain,
+//! one per road and per Intersection named by its id with its ids and class in `extras`; the
+//! georeference in the asset's `extras` (positions are metres from our local origin, y up).
 
-use crate::mesh::{Mesh, intersection_mesh, road_mesh};
+use crate::markings::markings;
+use crate::mesh::Mesh;
+use crate::structures::{bridge, portals};
 use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
-use roadgen_ir::Network;
+use roadgen_ir::{GroundMesh, Intersection, Network, Road, Surface};
+use std::collections::BTreeMap;
 use std::io::{self, Write};
 
 /// Asphalt for Links, a little lighter for Intersections (so junctions read in a viewer).
 const ROAD_COLOUR: [f32; 4] = [0.22, 0.22, 0.23, 1.0];
 const JUNCTION_COLOUR: [f32; 4] = [0.30, 0.30, 0.31, 1.0];
+const MARKING_COLOUR: [f32; 4] = [0.95, 0.95, 0.92, 1.0];
+const CONCRETE_COLOUR: [f32; 4] = [0.62, 0.61, 0.58, 1.0];
+const MOUTH_COLOUR: [f32; 4] = [0.03, 0.03, 0.03, 1.0];
+/// Terrain without a picture.
+const GROUND_COLOUR: [f32; 4] = [0.45, 0.52, 0.35, 1.0];
+
+struct Materials {
+    road: json::Index<json::Material>,
+    junction: json::Index<json::Material>,
+    marking: json::Index<json::Material>,
+    concrete: json::Index<json::Material>,
+    mouth: json::Index<json::Material>,
+}
 
 pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     let mut root = json::Root {
@@ -26,35 +42,71 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         },
         ..Default::default()
     };
-    let road_material = root.push(material("asphalt", ROAD_COLOUR));
-    let junction_material = root.push(material("junction asphalt", JUNCTION_COLOUR));
+    let mats = Materials {
+        road: root.push(material("asphalt", ROAD_COLOUR, false)),
+        junction: root.push(material("junction asphalt", JUNCTION_COLOUR, false)),
+        marking: root.push(material("road marking", MARKING_COLOUR, false)),
+        concrete: root.push(material("concrete", CONCRETE_COLOUR, true)),
+        mouth: root.push(material("tunnel mouth", MOUTH_COLOUR, true)),
+    };
     let mut bin: Vec<u8> = Vec::new();
     let mut nodes = Vec::new();
+    let faces = net
+        .ground
+        .as_ref()
+        .map(faces_by_surface)
+        .unwrap_or_default();
+    if let Some(g) = &net.ground {
+        let material = terrain_material(&mut root, &mut bin, g)?;
+        let m = Mesh::from_ground(
+            g,
+            faces.get(&Surface::Terrain).map_or(&[], |v| v),
+            g.texture.as_ref(),
+        );
+        let extras = serde_json::json!({ "texture": g.texture.as_ref().map(|t| &t.source) });
+        nodes.extend(node(
+            &mut root,
+            &mut bin,
+            &[(&m, material)],
+            "terrain".into(),
+            extras,
+        ));
+    }
     for r in &net.roads {
-        let m = road_mesh(net, r);
+        let parts = road_parts(net, r, &faces);
+        let on_ground = !r.is_structure()
+            && [r.left_link, r.right_link]
+                .iter()
+                .any(|l| faces.contains_key(&Surface::Link(*l)));
+        let parts: Vec<(&Mesh, _)> = parts.iter().map(|(m, k)| (m, *k_of(&mats, *k))).collect();
         let extras = serde_json::json!({
             "road": r.id.0, "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
+            "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel,
+            // The surface is cut out of the terrain (shares its seam).
+            "ground": on_ground,
         });
         nodes.extend(node(
             &mut root,
             &mut bin,
-            &m,
+            &parts,
             format!("road {}", r.id.0),
             extras,
-            road_material,
         ));
     }
     for i in &net.intersections {
-        let m = intersection_mesh(&i.polygon, i.height);
-        let extras = serde_json::json!({ "intersection": i.id.0, "nodes": i.nodes });
+        let Some(m) = intersection_surface(net, i, &faces) else {
+            continue;
+        };
+        let on_ground = faces.contains_key(&Surface::Intersection(i.id));
+        let extras =
+            serde_json::json!({ "intersection": i.id.0, "nodes": i.nodes, "ground": on_ground });
         let name = format!("intersection {}", i.id.0);
         nodes.extend(node(
             &mut root,
             &mut bin,
-            &m,
+            &[(&m, mats.junction)],
             name,
             extras,
-            junction_material,
         ));
     }
     let buffer = root.push(json::Buffer {
@@ -95,9 +147,10 @@ fn raw(v: &serde_json::Value) -> json::Extras {
     Some(serde_json::value::to_raw_value(v).expect("JSON"))
 }
 
-fn material(name: &str, colour: [f32; 4]) -> json::Material {
+fn material(name: &str, colour: [f32; 4], double_sided: bool) -> json::Material {
     json::Material {
         name: Some(name.into()),
+        double_sided,
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {
             base_color_factor: json::material::PbrBaseColorFactor(colour),
             metallic_factor: json::material::StrengthFactor(0.0),
@@ -108,66 +161,164 @@ fn material(name: &str, colour: [f32; 4]) -> json::Material {
     }
 }
 
-/// A node with the mesh (None for an empty one), its data appended to `bin`.
+/// Which material a part of a road is drawn in.
+#[derive(Clone, Copy)]
+enum Kind {
+    Road,
+    Marking,
+    Concrete,
+    Mouth,
+}
+
+fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
+    match k {
+        Kind::Road => &m.road,
+        Kind::Marking => &m.marking,
+        Kind::Concrete => &m.concrete,
+        Kind::Mouth => &m.mouth,
+    }
+}
+
+/// The ground mesh's triangles by what they are part of.
+fn faces_by_surface(g: &GroundMesh) -> BTreeMap<Surface, Vec<usize>> {
+    let mut out: BTreeMap<Surface, Vec<usize>> = BTreeMap::new();
+    for (f, s) in g.surfaces.iter().enumerate() {
+        out.entry(*s).or_default().push(f);
+    }
+    out
+}
+
+/// A road's surface (from the ground mesh when it is on the ground and there is one, else its
+/// Links triangulated at the profile's heights), its markings, and a bridge's deck sides or a
+/// tunnel's portals.
+fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) -> Vec<(Mesh, Kind)> {
+    if r.attrs.tunnel {
+        let (wall, mouth) = portals(net, r);
+        return vec![(wall, Kind::Concrete), (mouth, Kind::Mouth)];
+    }
+    let mut parts = Vec::new();
+    let ground: Vec<usize> = [r.left_link, r.right_link]
+        .iter()
+        .flat_map(|l| faces.get(&Surface::Link(*l)).into_iter().flatten().copied())
+        .collect();
+    if r.attrs.bridge || ground.is_empty() {
+        let (deck, sides) = bridge(net, r);
+        parts.push((deck, Kind::Road));
+        if r.attrs.bridge {
+            parts.push((sides, Kind::Concrete));
+        }
+    } else {
+        let g = net
+            .ground
+            .as_ref()
+            .expect("faces come from the ground mesh");
+        parts.push((Mesh::from_ground(g, &ground, None), Kind::Road));
+    }
+    parts.push((markings(net, r), Kind::Marking));
+    parts
+}
+
+/// An Intersection's surface: from the ground mesh, else flat at its height; none for one under
+/// the mountain (every leg in a tunnel).
+fn intersection_surface(
+    net: &Network,
+    i: &Intersection,
+    faces: &BTreeMap<Surface, Vec<usize>>,
+) -> Option<Mesh> {
+    if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Intersection(i.id))) {
+        return Some(Mesh::from_ground(g, f, None));
+    }
+    let underground = i.links.iter().all(|(l, _)| {
+        net.roads[net.links[l.0 as usize].road.0 as usize]
+            .attrs
+            .tunnel
+    });
+    if underground && net.ground.is_some() {
+        return None;
+    }
+    let mut m = Mesh::default();
+    m.add_polygon(&i.polygon, |_| i.height.unwrap_or(0.0));
+    Some(m)
+}
+
+/// The terrain's material: its picture as a PNG in the buffer, or a plain colour.
+fn terrain_material(
+    root: &mut json::Root,
+    bin: &mut Vec<u8>,
+    g: &GroundMesh,
+) -> io::Result<json::Index<json::Material>> {
+    let mut m = material("terrain", [1.0, 1.0, 1.0, 1.0], false);
+    let Some(t) = &g.texture else {
+        m.pbr_metallic_roughness.base_color_factor =
+            json::material::PbrBaseColorFactor(GROUND_COLOUR);
+        return Ok(root.push(m));
+    };
+    let png = encode_png(t)?;
+    let bytes = view(root, bin, png.into_iter(), None);
+    let image = root.push(json::Image {
+        buffer_view: Some(bytes),
+        mime_type: Some(json::image::MimeType("image/png".into())),
+        name: Some(t.source.clone()),
+        uri: None,
+        extensions: None,
+        extras: None,
+    });
+    let sampler = root.push(json::texture::Sampler {
+        mag_filter: Some(Valid(json::texture::MagFilter::Linear)),
+        min_filter: Some(Valid(json::texture::MinFilter::LinearMipmapLinear)),
+        wrap_s: Valid(json::texture::WrappingMode::ClampToEdge),
+        wrap_t: Valid(json::texture::WrappingMode::ClampToEdge),
+        ..Default::default()
+    });
+    let texture = root.push(json::Texture {
+        sampler: Some(sampler),
+        source: image,
+        name: None,
+        extensions: None,
+        extras: None,
+    });
+    m.pbr_metallic_roughness.base_color_texture = Some(json::texture::Info {
+        index: texture,
+        tex_coord: 0,
+        extensions: None,
+        extras: None,
+    });
+    Ok(root.push(m))
+}
+
+fn encode_png(t: &roadgen_ir::Ortho) -> io::Result<Vec<u8>> {
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, t.cols as u32, t.rows as u32);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut w = enc.write_header().map_err(io::Error::other)?;
+    w.write_image_data(&t.rgb).map_err(io::Error::other)?;
+    w.finish().map_err(io::Error::other)?;
+    Ok(out)
+}
+
+/// A node with a mesh of the non-empty parts (none when all are empty), the data appended to
+/// `bin`.
 fn node(
     root: &mut json::Root,
     bin: &mut Vec<u8>,
-    m: &Mesh,
+    parts: &[(&Mesh, json::Index<json::Material>)],
     name: String,
     extras: serde_json::Value,
-    material: json::Index<json::Material>,
 ) -> Option<json::Index<json::Node>> {
-    if m.indices.is_empty() {
+    let primitives: Vec<json::mesh::Primitive> = parts
+        .iter()
+        .filter(|(m, _)| !m.is_empty())
+        .map(|(m, material)| primitive(root, bin, m, *material))
+        .collect();
+    if primitives.is_empty() {
         return None;
     }
-    let (mut min, mut max) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
-    for p in &m.positions {
-        for k in 0..3 {
-            min[k] = min[k].min(p[k]);
-            max[k] = max[k].max(p[k]);
-        }
-    }
-    let positions = view(
-        root,
-        bin,
-        m.positions.iter().flatten().flat_map(|v| v.to_le_bytes()),
-        json::buffer::Target::ArrayBuffer,
-    );
-    let indices = view(
-        root,
-        bin,
-        m.indices.iter().flat_map(|v| v.to_le_bytes()),
-        json::buffer::Target::ElementArrayBuffer,
-    );
-    use json::accessor::{ComponentType, Type};
-    let bounds = Some((serde_json::json!(min), serde_json::json!(max)));
-    let position_accessor = accessor(
-        root,
-        positions,
-        m.positions.len(),
-        (ComponentType::F32, Type::Vec3),
-        bounds,
-    );
-    let index_accessor = accessor(
-        root,
-        indices,
-        m.indices.len(),
-        (ComponentType::U32, Type::Scalar),
-        None,
-    );
     let mesh = root.push(json::Mesh {
         extensions: None,
         extras: None,
         name: Some(name.clone()),
-        primitives: vec![json::mesh::Primitive {
-            attributes: [(Valid(json::mesh::Semantic::Positions), position_accessor)].into(),
-            extensions: None,
-            extras: None,
-            indices: Some(index_accessor),
-            material: Some(material),
-            mode: Valid(json::mesh::Mode::Triangles),
-            targets: None,
-        }],
+        primitives,
         weights: None,
     });
     Some(root.push(json::Node {
@@ -176,6 +327,100 @@ fn node(
         extras: raw(&extras),
         ..Default::default()
     }))
+}
+
+fn primitive(
+    root: &mut json::Root,
+    bin: &mut Vec<u8>,
+    m: &Mesh,
+    material: json::Index<json::Material>,
+) -> json::mesh::Primitive {
+    let (mut min, mut max) = ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]);
+    for p in &m.positions {
+        for k in 0..3 {
+            min[k] = min[k].min(p[k]);
+            max[k] = max[k].max(p[k]);
+        }
+    }
+    use json::accessor::{ComponentType, Type};
+    use json::buffer::Target;
+    let positions = view(
+        root,
+        bin,
+        m.positions.iter().flatten().flat_map(|v| v.to_le_bytes()),
+        Some(Target::ArrayBuffer),
+    );
+    let bounds = Some((serde_json::json!(min), serde_json::json!(max)));
+    let mut attributes = BTreeMap::new();
+    attributes.insert(
+        Valid(json::mesh::Semantic::Positions),
+        accessor(
+            root,
+            positions,
+            m.positions.len(),
+            (ComponentType::F32, Type::Vec3),
+            bounds,
+        ),
+    );
+    let normals = m.normals();
+    let normal_view = view(
+        root,
+        bin,
+        normals.iter().flatten().flat_map(|v| v.to_le_bytes()),
+        Some(Target::ArrayBuffer),
+    );
+    attributes.insert(
+        Valid(json::mesh::Semantic::Normals),
+        accessor(
+            root,
+            normal_view,
+            normals.len(),
+            (ComponentType::F32, Type::Vec3),
+            None,
+        ),
+    );
+    if !m.uvs.is_empty() {
+        let uvs = view(
+            root,
+            bin,
+            m.uvs.iter().flatten().flat_map(|v| v.to_le_bytes()),
+            Some(Target::ArrayBuffer),
+        );
+        attributes.insert(
+            Valid(json::mesh::Semantic::TexCoords(0)),
+            accessor(
+                root,
+                uvs,
+                m.uvs.len(),
+                (ComponentType::F32, Type::Vec2),
+                None,
+            ),
+        );
+    }
+    // Two bytes an index where they fit (most roads), four elsewhere (the terrain).
+    let (indices, kind) = if m.positions.len() <= usize::from(u16::MAX) {
+        let bytes = m.indices.iter().flat_map(|v| (*v as u16).to_le_bytes());
+        (
+            view(root, bin, bytes, Some(Target::ElementArrayBuffer)),
+            ComponentType::U16,
+        )
+    } else {
+        let bytes = m.indices.iter().flat_map(|v| v.to_le_bytes());
+        (
+            view(root, bin, bytes, Some(Target::ElementArrayBuffer)),
+            ComponentType::U32,
+        )
+    };
+    let index_accessor = accessor(root, indices, m.indices.len(), (kind, Type::Scalar), None);
+    json::mesh::Primitive {
+        attributes,
+        extensions: None,
+        extras: None,
+        indices: Some(index_accessor),
+        material: Some(material),
+        mode: Valid(json::mesh::Mode::Triangles),
+        targets: None,
+    }
 }
 
 /// An accessor of `count` elements of `kind` over a whole buffer view, with its (min, max) where
@@ -210,7 +455,7 @@ fn view(
     root: &mut json::Root,
     bin: &mut Vec<u8>,
     bytes: impl Iterator<Item = u8>,
-    target: json::buffer::Target,
+    target: Option<json::buffer::Target>,
 ) -> json::Index<json::buffer::View> {
     while !bin.len().is_multiple_of(4) {
         bin.push(0);
@@ -223,7 +468,7 @@ fn view(
         byte_offset: Some(USize64(start as u64)),
         byte_stride: None,
         name: None,
-        target: Some(Valid(target)),
+        target: target.map(Valid),
         extensions: None,
         extras: None,
     })

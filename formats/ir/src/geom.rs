@@ -105,3 +105,51 @@ impl FromIterator<Point2> for BBox {
         b
     }
 }
+
+/// Which of the samples `(s, h)` (stations increasing) a polyline needs so that linear
+/// interpolation between the kept ones is within `tolerance` of every sample: the first and last
+/// and, greedily from the start, each one a longer chord could not skip. Used to sample road
+/// outlines and markings as densely as their profile bends, no denser.
+pub fn samples_to_keep(samples: &[(f64, f64)], tolerance: f64) -> Vec<usize> {
+    let n = samples.len();
+    if n <= 2 {
+        return (0..n).collect();
+    }
+    let mut keep = vec![0];
+    let mut from = 0;
+    let mut to = 2;
+    while to < n {
+        let (s0, h0) = samples[from];
+        let (s1, h1) = samples[to];
+        let fits = samples[from + 1..to].iter().all(|&(s, h)| {
+            let t = if s1 > s0 { (s - s0) / (s1 - s0) } else { 0.0 };
+            (h0 + t * (h1 - h0) - h).abs() <= tolerance
+        });
+        if fits {
+            to += 1;
+        } else {
+            from = to - 1;
+            keep.push(from);
+            to = from + 2;
+        }
+    }
+    keep.push(n - 1);
+    keep
+}
+
+#[cfg(test)]
+mod tests {
+    use super::samples_to_keep;
+
+    #[test]
+    fn a_constant_grade_needs_its_ends_and_a_bend_its_corner() {
+        let straight: Vec<(f64, f64)> = (0..10)
+            .map(|i| (f64::from(i), 0.1 * f64::from(i)))
+            .collect();
+        assert_eq!(samples_to_keep(&straight, 0.01), vec![0, 9]);
+        let kink: Vec<(f64, f64)> = (0..10)
+            .map(|i| (f64::from(i), if i < 5 { 0.0 } else { f64::from(i - 5) }))
+            .collect();
+        assert_eq!(samples_to_keep(&kink, 0.01), vec![0, 5, 9]);
+    }
+}

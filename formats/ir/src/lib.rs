@@ -15,6 +15,7 @@ mod error;
 mod geom;
 mod georef;
 mod graph;
+mod ground;
 mod raster;
 mod semantic;
 mod source;
@@ -22,13 +23,14 @@ mod source;
 pub use builder::LineSetBuilder;
 pub use diag::{Diagnostics, WarningKind};
 pub use error::{Location, ReadError};
-pub use geom::{BBox, Point2, polyline_length, polyline_project};
+pub use geom::{BBox, Point2, polyline_length, polyline_project, samples_to_keep};
 pub use georef::Georef;
 pub use graph::{
     End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph, Segment,
     SegmentId,
 };
-pub use raster::{RoadMask, SourceDem};
+pub use ground::{GroundMesh, Ortho, Surface};
+pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
     Link, LinkId, Network, Profile, Road, RoadId, Side, Sign, Turn,

@@ -82,3 +82,68 @@ impl RoadMask {
         self.on_road.iter().filter(|b| **b).count()
     }
 }
+
+/// A georeferenced picture as a reader found it (aerial or satellite imagery), in the file's own
+/// CRS: pixel (col, row) has its centre at `(x0 + col·dx, y0 − row·dy)`, row 0 the northern one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SourceImage {
+    /// EPSG code of the picture's CRS.
+    pub epsg: u32,
+    pub cols: usize,
+    pub rows: usize,
+    pub x0: f64,
+    pub y0: f64,
+    pub dx: f64,
+    pub dy: f64,
+    /// Row-major RGB, north row first.
+    pub rgb: Vec<u8>,
+    /// Per pixel: false where the file has no data (its nodata value, or transparent).
+    pub valid: Vec<bool>,
+}
+
+impl SourceImage {
+    /// The colour at `(x, y)` in the picture's CRS, bilinear over the valid pixels around it;
+    /// `None` outside or where none is valid.
+    pub fn sample(&self, x: f64, y: f64) -> Option<[u8; 3]> {
+        let fc = (x - self.x0) / self.dx;
+        let fr = (self.y0 - y) / self.dy;
+        if fc < -0.5 || fr < -0.5 || fc > self.cols as f64 - 0.5 || fr > self.rows as f64 - 0.5 {
+            return None;
+        }
+        let (c0, r0) = (fc.floor(), fr.floor());
+        let (tx, ty) = (fc - c0, fr - r0);
+        let (c0, r0) = (c0 as i64, r0 as i64);
+        let mut sum = [0.0f64; 3];
+        let mut weight = 0.0;
+        for (dc, dr, w) in [
+            (0, 0, (1.0 - tx) * (1.0 - ty)),
+            (1, 0, tx * (1.0 - ty)),
+            (0, 1, (1.0 - tx) * ty),
+            (1, 1, tx * ty),
+        ] {
+            let (c, r) = (c0 + dc, r0 + dr);
+            if c < 0 || r < 0 || c as usize >= self.cols || r as usize >= self.rows || w <= 0.0 {
+                continue;
+            }
+            let i = r as usize * self.cols + c as usize;
+            if !self.valid[i] {
+                continue;
+            }
+            for (k, total) in sum.iter_mut().enumerate() {
+                *total += w * f64::from(self.rgb[3 * i + k]);
+            }
+            weight += w;
+        }
+        (weight > 1e-9).then(|| sum.map(|v| (v / weight).round().clamp(0.0, 255.0) as u8))
+    }
+
+    /// The extent covered by the pixels' outer edges, in the picture's CRS.
+    pub fn bounds(&self) -> crate::BBox {
+        crate::BBox {
+            min_x: self.x0 - self.dx / 2.0,
+            max_x: self.x0 + (self.cols as f64 - 0.5) * self.dx,
+            max_y: self.y0 + self.dy / 2.0,
+            min_y: self.y0 - (self.rows as f64 - 0.5) * self.dy,
+        }
+    }
+}

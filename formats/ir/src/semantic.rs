@@ -60,6 +60,23 @@ pub struct Road {
     pub profile: Option<Profile>,
 }
 
+impl Road {
+    /// The height of a point of this road's surface: the profile where the point is across from
+    /// the Seg_Axis (the cross-section is level); `None` without a profile. Linear in the
+    /// Seg_Axis' length: callers with many points index the axis themselves.
+    pub fn surface_height(&self, p: crate::Point2) -> Option<f64> {
+        let profile = self.profile.as_ref()?;
+        // On the Seg_Axis (not the whole axis: a hairpin's other leg may be nearer).
+        let (u, _) = crate::polyline_project(&self.seg_axis, p);
+        Some(profile.height_at((self.cut_start + u).clamp(self.cut_start, self.cut_end)))
+    }
+
+    /// On a bridge or in a tunnel: not on the ground.
+    pub fn is_structure(&self) -> bool {
+        self.attrs.bridge || self.attrs.tunnel
+    }
+}
+
 /// Heights along a Seg_Axis at evenly spaced stations: `heights[k]` at arc length
 /// `s0 + k·step` of the road's axis; the first and last are the heights at the two cuts.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -215,5 +232,9 @@ pub struct Network {
     /// The road surface on a grid (elevation pass, with a DEM): where the terrain gives way to the
     /// roads.
     pub road_mask: Option<crate::RoadMask>,
+    /// The terrain with the ground-level roads cut into it (terrain pass, with a DEM). Not in the
+    /// serialised IR: it is a mesh of the whole area.
+    #[serde(skip)]
+    pub ground: Option<crate::GroundMesh>,
     pub diagnostics: Diagnostics,
 }

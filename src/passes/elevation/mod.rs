@@ -115,6 +115,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         &limits,
         forced.len() as u64,
     ));
+    b.ground = Some(terrain);
     Ok(())
 }
 

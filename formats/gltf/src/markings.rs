@@ -1,0 +1,223 @@
+//! Road markings as thin strips a little above the surface: edge lines and the centre line
+//! solid, lines between lanes of one direction broken. Along the Links only (not through
+//! Intersections), at the profile's heights.
+
+use crate::mesh::{Mesh, gl};
+use roadgen_ir::{Network, Point2, Road};
+
+/// Line width, the height above the surface, the inset of edge lines from the outer lane edge,
+/// and the broken line's dash and gap (metres).
+const WIDTH: f64 = 0.15;
+const LIFT: f64 = 0.03;
+const EDGE_INSET: f64 = 0.25;
+const DASH: f64 = 3.0;
+const GAP: f64 = 6.0;
+/// Marking lines are sampled at least this often, so they follow the profile (metres; the
+/// profile's own station spacing, as the road surface is).
+const STEP: f64 = 5.0;
+const TOLERANCE: f64 = 0.01;
+/// Classes with edge lines, and those with a centre line; residential and service streets
+/// get only the lines between lanes of one direction (as they are usually painted).
+const EDGE_LINED: &[&str] = &["motorway", "trunk", "primary", "secondary", "tertiary"];
+const CENTRE_LINED: &[&str] = &[
+    "motorway",
+    "trunk",
+    "primary",
+    "secondary",
+    "tertiary",
+    "unclassified",
+];
+
+pub fn markings(net: &Network, road: &Road) -> Mesh {
+    let mut m = Mesh::default();
+    let lanes: Vec<_> = net.lanes.iter().filter(|l| l.road == road.id).collect();
+    if lanes.is_empty() || road.seg_axis.len() < 2 {
+        return m;
+    }
+    let height = |s: f64| {
+        road.profile
+            .as_ref()
+            .map_or(0.0, |p| p.height_at(road.cut_start + s))
+            + LIFT
+    };
+    let mut edges: Vec<f64> = lanes
+        .iter()
+        .flat_map(|l| [l.offset - l.width / 2.0, l.offset + l.width / 2.0])
+        .collect();
+    edges.sort_by(f64::total_cmp);
+    edges.dedup_by(|a, b| (*a - *b).abs() < 0.05);
+    let (lo, hi) = (edges[0], edges[edges.len() - 1]);
+    let class = road.attrs.class.trim_end_matches("_link");
+    let mut lines: Vec<(f64, bool)> = Vec::new();
+    if EDGE_LINED.contains(&class) {
+        lines.extend([(lo + EDGE_INSET, true), (hi - EDGE_INSET, true)]);
+    }
+    for &e in &edges[1..edges.len() - 1] {
+        // Solid where the directions meet, broken between lanes of one direction.
+        let below = lanes
+            .iter()
+            .find(|l| (l.offset + l.width / 2.0 - e).abs() < 0.05);
+        let above = lanes
+            .iter()
+            .find(|l| (l.offset - l.width / 2.0 - e).abs() < 0.05);
+        let divider = match (below, above) {
+            (Some(a), Some(b)) => a.forward != b.forward,
+            _ => false,
+        };
+        if !divider || CENTRE_LINED.contains(&class) {
+            lines.push((e, divider));
+        }
+    }
+    let axis = sample_axis(&road.seg_axis, &height);
+    for (offset, solid) in lines {
+        let line = offset_line(&axis, offset);
+        let pts: Vec<(Point2, f64)> = line.iter().map(|&(p, s)| (p, height(s))).collect();
+        if solid {
+            ribbon(&mut m, &pts);
+        } else {
+            for dash in dashes(&pts) {
+                ribbon(&mut m, &dash);
+            }
+        }
+    }
+    m
+}
+
+/// The axis with points added on pieces longer than `STEP` where the profile bends (the line
+/// stays within `TOLERANCE` of it), each with its station.
+fn sample_axis(axis: &[Point2], height: &dyn Fn(f64) -> f64) -> Vec<(Point2, f64)> {
+    let mut out = vec![(axis[0], 0.0)];
+    let mut s = 0.0;
+    for w in axis.windows(2) {
+        let len = w[0].distance(w[1]);
+        let n = (len / STEP).ceil().max(1.0) as usize;
+        let samples: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let sk = s + len * k as f64 / n as f64;
+                (sk, height(sk))
+            })
+            .collect();
+        for k in roadgen_ir::samples_to_keep(&samples, TOLERANCE)
+            .into_iter()
+            .skip(1)
+        {
+            out.push((crate::lerp(w[0], w[1], k as f64 / n as f64), samples[k].0));
+        }
+        s += len;
+    }
+    out
+}
+
+/// Points `offset` to the left of the axis (right when negative), each with the axis station it
+/// is across from. Miter normals at the vertices.
+fn offset_line(axis: &[(Point2, f64)], offset: f64) -> Vec<(Point2, f64)> {
+    let mut out = Vec::with_capacity(axis.len());
+    for i in 0..axis.len() {
+        let (a, b) = (
+            axis[i.saturating_sub(1)].0,
+            axis[(i + 1).min(axis.len() - 1)].0,
+        );
+        let t = crate::unit(Point2::new(b.x - a.x, b.y - a.y));
+        let n = Point2::new(-t.y, t.x);
+        let (p, s) = axis[i];
+        out.push((Point2::new(p.x + n.x * offset, p.y + n.y * offset), s));
+    }
+    out
+}
+
+/// The broken line's dashes: `DASH` on, `GAP` off, from the start.
+fn dashes(pts: &[(Point2, f64)]) -> Vec<Vec<(Point2, f64)>> {
+    let period = DASH + GAP;
+    let mut out: Vec<Vec<(Point2, f64)>> = Vec::new();
+    let mut current: Vec<(Point2, f64)> = Vec::new();
+    let mut s = 0.0;
+    for w in pts.windows(2) {
+        let ((a, ha), (b, hb)) = (w[0], w[1]);
+        let len = a.distance(b);
+        if len <= 0.0 {
+            continue;
+        }
+        // Split this piece where the pattern switches.
+        let mut cuts = vec![0.0];
+        let mut next = (s / period).floor() * period;
+        while next < s + len {
+            for edge in [next, next + DASH] {
+                if edge > s && edge < s + len {
+                    cuts.push(edge - s);
+                }
+            }
+            next += period;
+        }
+        cuts.push(len);
+        for c in cuts.windows(2) {
+            let mid = s + (c[0] + c[1]) / 2.0;
+            let on = mid.rem_euclid(period) < DASH;
+            let at = |d: f64| (crate::lerp(a, b, d / len), ha + (hb - ha) * d / len);
+            if on {
+                if current.is_empty() {
+                    current.push(at(c[0]));
+                }
+                current.push(at(c[1]));
+            } else if !current.is_empty() {
+                out.push(std::mem::take(&mut current));
+            }
+        }
+        s += len;
+    }
+    if current.len() > 1 {
+        out.push(current);
+    }
+    out
+}
+
+/// A strip `WIDTH` wide along the points, facing up: two vertices per point (miter normals).
+fn ribbon(m: &mut Mesh, pts: &[(Point2, f64)]) {
+    let pts: Vec<(Point2, f64)> = pts
+        .iter()
+        .enumerate()
+        .filter(|(i, (p, _))| *i == 0 || pts[i - 1].0.distance(*p) > 1e-6)
+        .map(|(_, q)| *q)
+        .collect();
+    if pts.len() < 2 {
+        return;
+    }
+    let base = m.positions.len() as u32;
+    for i in 0..pts.len() {
+        let (a, b) = (
+            pts[i.saturating_sub(1)].0,
+            pts[(i + 1).min(pts.len() - 1)].0,
+        );
+        let t = crate::unit(Point2::new(b.x - a.x, b.y - a.y));
+        let n = Point2::new(-t.y * WIDTH / 2.0, t.x * WIDTH / 2.0);
+        let (p, h) = pts[i];
+        m.positions.push(gl(Point2::new(p.x - n.x, p.y - n.y), h));
+        m.positions.push(gl(Point2::new(p.x + n.x, p.y + n.y), h));
+    }
+    for i in 0..pts.len() as u32 - 1 {
+        let (r0, l0, r1, l1) = (
+            base + 2 * i,
+            base + 2 * i + 1,
+            base + 2 * i + 2,
+            base + 2 * i + 3,
+        );
+        m.indices.extend([r0, r1, l1, r0, l1, l0]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_broken_line_is_three_on_six_off() {
+        let pts: Vec<(Point2, f64)> = (0..=20)
+            .map(|i| (Point2::new(f64::from(i), 0.0), 0.0))
+            .collect();
+        let d = dashes(&pts);
+        let spans: Vec<(f64, f64)> = d
+            .iter()
+            .map(|s| (s[0].0.x, s.last().unwrap().0.x))
+            .collect();
+        assert_eq!(spans, vec![(0.0, 3.0), (9.0, 12.0), (18.0, 20.0)]);
+    }
+}

@@ -1,0 +1,57 @@
+//! The ground as a surface: one triangulation of the terrain with the road area cut into it, so
+//! the roads and the terrain share their seam (terrain pass), and the picture draped over it.
+
+use crate::{BBox, IntersectionId, LinkId};
+
+/// What a triangle of the [`GroundMesh`] is part of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Surface {
+    /// Terrain, including the cut and fill slopes beside the roads and the ground under bridges.
+    Terrain,
+    Link(LinkId),
+    Intersection(IntersectionId),
+}
+
+/// Terrain and ground-level road surfaces as one mesh: every edge between a road triangle and a
+/// terrain triangle joins the same two vertices on both sides, so the surface is watertight.
+/// Roads on bridges are not in it (they pass over it) and tunnels run under it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GroundMesh {
+    /// Local x, y and height (metres).
+    pub positions: Vec<[f64; 3]>,
+    /// Counter-clockwise seen from above.
+    pub triangles: Vec<[u32; 3]>,
+    /// One per triangle.
+    pub surfaces: Vec<Surface>,
+    /// The rectangle the terrain covers (local).
+    pub extent: BBox,
+    /// The picture draped over the terrain, when there is one.
+    pub texture: Option<Ortho>,
+}
+
+/// A north-up RGB picture on the local grid: pixel (col, row) covers
+/// `[west + col·pixel, west + (col+1)·pixel] × [north − (row+1)·pixel, north − row·pixel]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ortho {
+    pub west: f64,
+    pub north: f64,
+    pub pixel: f64,
+    pub cols: usize,
+    pub rows: usize,
+    /// Row-major RGB, north row first.
+    pub rgb: Vec<u8>,
+    /// Where the colours come from ("imagery FILE" or "hillshade").
+    pub source: String,
+    /// Pixels that came from the imagery (the rest are hillshade); 0 for a hillshade.
+    pub draped: usize,
+}
+
+impl Ortho {
+    /// Texture coordinates of a local point: u east, v south, 0..1 over the picture.
+    pub fn uv(&self, x: f64, y: f64) -> [f64; 2] {
+        [
+            (x - self.west) / (self.cols as f64 * self.pixel),
+            (self.north - y) / (self.rows as f64 * self.pixel),
+        ]
+    }
+}

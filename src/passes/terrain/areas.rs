@@ -1,0 +1,146 @@
+//! The road polygons the terrain is cut by: ground-level Links and Intersections (the road area the
+//! terrain gives way to), and the outlines of bridges (the terrain under them is kept below the
+//! deck). Tunnels are not here: the terrain runs over them.
+
+use crate::geometry::nearest::PolylineIndex;
+use roadgen_ir::{Network, Point2, Surface};
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{AABB, RTree};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    Ground,
+    Bridge,
+}
+
+pub struct Area {
+    pub ring: Vec<Point2>,
+    pub surface: Surface,
+    pub level: Level,
+    height: Height,
+}
+
+enum Height {
+    /// Index into the network's roads: its profile across its Seg_Axis.
+    Road(usize),
+    Flat(f64),
+}
+
+pub struct Areas {
+    pub list: Vec<Area>,
+    tree: RTree<GeomWithData<Rectangle<[f64; 2]>, usize>>,
+    axes: Vec<Option<PolylineIndex>>,
+    /// Per road: (cut_start, cut_end) and its profile, for heights.
+    roads: Vec<(f64, f64, Option<roadgen_ir::Profile>)>,
+}
+
+impl Areas {
+    pub fn of(net: &Network) -> Self {
+        let mut list = Vec::new();
+        let mut axes: Vec<Option<PolylineIndex>> = Vec::with_capacity(net.roads.len());
+        for r in &net.roads {
+            let level = if r.attrs.tunnel {
+                None
+            } else if r.attrs.bridge {
+                Some(Level::Bridge)
+            } else {
+                Some(Level::Ground)
+            };
+            axes.push(level.map(|_| PolylineIndex::new(&r.seg_axis)));
+            let Some(level) = level else { continue };
+            for link in [r.left_link, r.right_link] {
+                list.push(Area {
+                    ring: net.links[link.0 as usize].polygon.clone(),
+                    surface: Surface::Link(link),
+                    level,
+                    height: Height::Road(r.id.0 as usize),
+                });
+            }
+        }
+        for i in &net.intersections {
+            let roads = i
+                .links
+                .iter()
+                .map(|(l, _)| &net.roads[net.links[l.0 as usize].road.0 as usize]);
+            let (mut ground, mut bridge) = (false, false);
+            for r in roads {
+                ground |= !r.is_structure();
+                bridge |= r.attrs.bridge;
+            }
+            let level = match (ground, bridge) {
+                (true, _) => Level::Ground,
+                (false, true) => Level::Bridge,
+                // Every leg in a tunnel: an Intersection under the mountain.
+                (false, false) => continue,
+            };
+            list.push(Area {
+                ring: i.polygon.clone(),
+                surface: Surface::Intersection(i.id),
+                level,
+                height: Height::Flat(i.height.unwrap_or(0.0)),
+            });
+        }
+        let boxes = list
+            .iter()
+            .enumerate()
+            .map(|(k, a)| {
+                let e = crate::geometry::overlay::envelope(&a.ring);
+                GeomWithData::new(Rectangle::from_aabb(e), k)
+            })
+            .collect();
+        Self {
+            list,
+            tree: RTree::bulk_load(boxes),
+            axes,
+            roads: net
+                .roads
+                .iter()
+                .map(|r| (r.cut_start, r.cut_end, r.profile.clone()))
+                .collect(),
+        }
+    }
+
+    /// The surface height of area `k` at `p` (which lies in or on it).
+    pub fn height(&self, k: usize, p: Point2) -> f64 {
+        match self.list[k].height {
+            Height::Flat(h) => h,
+            Height::Road(r) => {
+                let (start, end, profile) = &self.roads[r];
+                let axis = self.axes[r].as_ref().expect("indexed with its area");
+                let (u, _) = axis.project(p);
+                profile
+                    .as_ref()
+                    .map_or(0.0, |pr| pr.height_at((start + u).clamp(*start, *end)))
+            }
+        }
+    }
+
+    /// The first area on `level` that holds `p` inside or within `tolerance` of its outline.
+    pub fn at(&self, p: Point2, level: Level, tolerance: f64) -> Option<usize> {
+        let query = AABB::from_corners(
+            [p.x - tolerance, p.y - tolerance],
+            [p.x + tolerance, p.y + tolerance],
+        );
+        let mut found: Option<usize> = None;
+        for c in self.tree.locate_in_envelope_intersecting(query) {
+            let k = c.data;
+            if self.list[k].level != level || found.is_some_and(|f| f <= k) {
+                continue;
+            }
+            let ring = &self.list[k].ring;
+            if crate::geometry::polygon::contains(ring, p) || distance_to_ring(ring, p) <= tolerance
+            {
+                found = Some(k);
+            }
+        }
+        found
+    }
+}
+
+fn distance_to_ring(ring: &[Point2], p: Point2) -> f64 {
+    let mut closed = ring.to_vec();
+    if let Some(first) = ring.first() {
+        closed.push(*first);
+    }
+    roadgen_ir::polyline_project(&closed, p).1
+}
