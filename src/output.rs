@@ -97,9 +97,8 @@ pub const OUTPUTS: &[OutputFormat] = &[
     },
     OutputFormat {
         name: "gltf",
-        description: "glTF 2.0 binary: road and Intersection surfaces in 3D (work in progress: no terrain yet)",
-        // Not in `all` until it holds what issue 7 asks (terrain, markings, materials).
-        in_all: false,
+        description: "glTF 2.0 binary: textured terrain with the roads cut in, markings, bridge decks, tunnel portals (terrain needs --dem)",
+        in_all: true,
         files: &[OutputFile {
             extension: "glb",
             write: |o, _, out| roadgen_gltf::write_glb(o.network(), out),

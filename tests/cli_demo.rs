@@ -29,6 +29,7 @@ fn demo_runs_and_is_deterministic() {
             "hilltown.dem.tif",
             "hilltown.edg.xml",
             "hilltown.geojson",
+            "hilltown.glb",
             "hilltown.net.xml",
             "hilltown.nod.xml",
             "hilltown.osm",
@@ -41,6 +42,8 @@ fn demo_runs_and_is_deterministic() {
     let (b, _) = run("b");
     for f in [
         "hilltown.geojson",
+        "hilltown.glb",
+        "hilltown.xodr",
         "hilltown.preview.png",
         "hilltown.net.xml",
         "hilltown.nod.xml",

@@ -309,6 +309,7 @@ fn a_good_build_writes_only_its_outputs() {
             "good.con.xml",
             "good.edg.xml",
             "good.geojson",
+            "good.glb",
             "good.net.xml",
             "good.nod.xml",
             "good.preview.png",

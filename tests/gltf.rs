@@ -63,6 +63,8 @@ fn demo_glb_is_valid_and_watertight() {
     assert_watertight(&file);
 }
 
+/// The whole extract with its DEM: the file passes the validator and is watertight, and the road
+/// triangles of the ground mesh sit on their own surfaces (all but where two overlap).
 #[test]
 fn andorra_glb_is_valid_and_watertight() {
     let (Some(pbf), Some(tif)) = (
@@ -77,6 +79,9 @@ fn andorra_glb_is_valid_and_watertight() {
     eprintln!("{} bytes", std::fs::metadata(&file).unwrap().len());
     assert_valid(&file);
     assert_watertight(&file);
+    let (worst, off, n) = surface_height_errors(o.network());
+    eprintln!("{off} of {n} road vertices more than 1 cm off their surface, worst {worst:.2} m");
+    assert!((off as f64) < 0.005 * n as f64, "{off} of {n}");
 }
 
 /// Khlong Toei's Sentinel-2 picture on its DEM (no roads): read back from the file, the colour the
@@ -152,4 +157,67 @@ fn bangkok_imagery_drapes_north_up_unmirrored() {
         "draped colours {straight:.1} off the imagery's"
     );
     assert!(flipped_ns > 2.0 * straight && flipped_ew > 2.0 * straight);
+}
+
+/// How far the road triangles of the ground mesh are from their own surface: at every vertex of
+/// a Link's triangles its road's profile across the Seg_Axis, of an Intersection's its one height.
+/// The worst vertex, and how many are more than 1 cm off (where two surfaces overlap at different
+/// heights, the shared vertex can only have one).
+fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
+    use roadgen_ir::Surface;
+    let g = net.ground.as_ref().expect("a ground mesh");
+    let (mut worst, mut off, mut n) = (0.0f64, 0, 0);
+    for (t, s) in g.triangles.iter().zip(&g.surfaces) {
+        for &v in t {
+            let [x, y, h] = g.positions[v as usize];
+            let p = roadgen_ir::Point2::new(x, y);
+            let want = match s {
+                Surface::Terrain => continue,
+                Surface::Link(l) => net.roads[net.links[l.0 as usize].road.0 as usize]
+                    .surface_height(p)
+                    .unwrap(),
+                Surface::Intersection(i) => net.intersections[i.0 as usize].height.unwrap(),
+            };
+            let d = (h - want).abs();
+            n += 1;
+            worst = worst.max(d);
+            if d > 0.01 {
+                off += 1;
+            }
+        }
+    }
+    (worst, off, n)
+}
+
+#[test]
+fn demo_road_surfaces_in_the_ground_mesh_are_at_their_heights() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = demo_3d(dir.path());
+    let (worst, off, n) = surface_height_errors(o.network());
+    eprintln!("{off} of {n} road vertices more than 1 cm off, worst {worst:.4} m");
+    assert!(n > 0 && worst <= 0.01, "{worst}");
+}
+
+/// The bridge fixture's `.glb` (flat: no terrain, earcut surfaces, the deck's sides) is pinned:
+/// its JSON chunk, pretty-printed, holds every node, material, accessor count and bound.
+#[test]
+fn bridge_fixture_glb_is_pinned() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("bridge.osm");
+    std::fs::write(&input, common::fixtures::bridge()).unwrap();
+    let o = roadgen::build(
+        &input,
+        &roadgen::BuildOptions::default(),
+        &roadgen::pipeline::Silent,
+    )
+    .unwrap();
+    let file = write(&o, dir.path());
+    assert_valid(&file);
+    let bytes = std::fs::read(&file).unwrap();
+    let json_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let json: serde_json::Value = serde_json::from_slice(&bytes[20..20 + json_len]).unwrap();
+    let text = serde_json::to_string_pretty(&json).unwrap();
+    insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false}, {
+        insta::assert_snapshot!("gltf_bridge", text);
+    });
 }

@@ -43,6 +43,9 @@ pub struct Stats {
     /// The profiles' quality against the draped DEM (only with a DEM).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub elevation: Option<elevation::quality::ElevationStats>,
+    /// The terrain mesh (only with a DEM).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub terrain: Option<terrain::TerrainStats>,
 }
 
 /// What the passes work on.

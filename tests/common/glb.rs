@@ -30,9 +30,9 @@ impl Part {
         self.flag("ground") && self.material.contains("asphalt")
     }
 
-    /// A bridge's deck surface.
+    /// The deck surface of a bridge or another elevated road.
     pub fn is_deck(&self) -> bool {
-        self.flag("bridge") && self.material == "asphalt"
+        self.flag("elevated") && self.material == "asphalt"
     }
 }
 

@@ -10,6 +10,9 @@ pub struct Mesh {
     pub positions: Vec<[f32; 3]>,
     pub uvs: Vec<[f32; 2]>,
     pub indices: Vec<u32>,
+    /// Written with smooth vertex normals (the terrain); without, viewers shade each triangle
+    /// flat, which is right for roads and markings and keeps the file smaller.
+    pub smooth: bool,
 }
 
 /// A local point at a height, in glTF's frame.

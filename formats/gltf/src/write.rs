@@ -58,11 +58,12 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         .unwrap_or_default();
     if let Some(g) = &net.ground {
         let material = terrain_material(&mut root, &mut bin, g)?;
-        let m = Mesh::from_ground(
+        let mut m = Mesh::from_ground(
             g,
             faces.get(&Surface::Terrain).map_or(&[], |v| v),
             g.texture.as_ref(),
         );
+        m.smooth = true;
         let extras = serde_json::json!({ "texture": g.texture.as_ref().map(|t| &t.source) });
         nodes.extend(node(
             &mut root,
@@ -74,14 +75,15 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     }
     for r in &net.roads {
         let parts = road_parts(net, r, &faces);
-        let on_ground = !r.is_structure()
+        let on_ground = !r.attrs.tunnel
+            && !r.attrs.is_elevated()
             && [r.left_link, r.right_link]
                 .iter()
                 .any(|l| faces.contains_key(&Surface::Link(*l)));
         let parts: Vec<(&Mesh, _)> = parts.iter().map(|(m, k)| (m, *k_of(&mats, *k))).collect();
         let extras = serde_json::json!({
             "road": r.id.0, "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
-            "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel,
+            "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel, "elevated": r.attrs.is_elevated(),
             // The surface is cut out of the terrain (shares its seam).
             "ground": on_ground,
         });
@@ -201,10 +203,10 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
         .iter()
         .flat_map(|l| faces.get(&Surface::Link(*l)).into_iter().flatten().copied())
         .collect();
-    if r.attrs.bridge || ground.is_empty() {
+    if r.attrs.is_elevated() || ground.is_empty() {
         let (deck, sides) = bridge(net, r);
         parts.push((deck, Kind::Road));
-        if r.attrs.bridge {
+        if r.attrs.is_elevated() {
             parts.push((sides, Kind::Concrete));
         }
     } else {
@@ -362,23 +364,26 @@ fn primitive(
             bounds,
         ),
     );
-    let normals = m.normals();
-    let normal_view = view(
-        root,
-        bin,
-        normals.iter().flatten().flat_map(|v| v.to_le_bytes()),
-        Some(Target::ArrayBuffer),
-    );
-    attributes.insert(
-        Valid(json::mesh::Semantic::Normals),
-        accessor(
+    if m.smooth {
+        let normals = m.normals();
+        let normal_view = view(
             root,
-            normal_view,
-            normals.len(),
-            (ComponentType::F32, Type::Vec3),
-            None,
-        ),
-    );
+            bin,
+            normals.iter().flatten().flat_map(|v| v.to_le_bytes()),
+            Some(Target::ArrayBuffer),
+        );
+        attributes.insert(
+            Valid(json::mesh::Semantic::Normals),
+            accessor(
+                root,
+                normal_view,
+                normals.len(),
+                (ComponentType::F32, Type::Vec3),
+                None,
+            ),
+        );
+    }
+
     if !m.uvs.is_empty() {
         let uvs = view(
             root,

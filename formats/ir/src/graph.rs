@@ -69,6 +69,13 @@ impl RoadAttrs {
     pub fn level(&self) -> (i8, bool, bool) {
         (self.layer, self.bridge, self.tunnel)
     }
+
+    /// Off the ground, over whatever is below: a bridge, or a road mapped on a higher layer (a
+    /// ramp or viaduct over another road that OSM did not tag `bridge`). Such roads are drawn as
+    /// decks over the terrain, not cut into it.
+    pub fn is_elevated(&self) -> bool {
+        !self.tunnel && (self.bridge || self.layer > 0)
+    }
 }
 
 /// A piece of road centre axis between two graph nodes, with no graph node inside.

@@ -1,6 +1,6 @@
 //! The road polygons the terrain is cut by: ground-level Links and Intersections (the road area the
-//! terrain gives way to), and the outlines of bridges (the terrain under them is kept below the
-//! deck). Tunnels are not here: the terrain runs over them.
+//! terrain gives way to), and the outlines of bridges and other elevated roads (the terrain under
+//! them is kept below the deck). Tunnels are not here: the terrain runs over them.
 
 use crate::geometry::nearest::PolylineIndex;
 use roadgen_ir::{Network, Point2, Surface};
@@ -41,7 +41,7 @@ impl Areas {
         for r in &net.roads {
             let level = if r.attrs.tunnel {
                 None
-            } else if r.attrs.bridge {
+            } else if r.attrs.is_elevated() {
                 Some(Level::Bridge)
             } else {
                 Some(Level::Ground)
@@ -64,8 +64,8 @@ impl Areas {
                 .map(|(l, _)| &net.roads[net.links[l.0 as usize].road.0 as usize]);
             let (mut ground, mut bridge) = (false, false);
             for r in roads {
-                ground |= !r.is_structure();
-                bridge |= r.attrs.bridge;
+                ground |= !r.attrs.tunnel && !r.attrs.is_elevated();
+                bridge |= r.attrs.is_elevated();
             }
             let level = match (ground, bridge) {
                 (true, _) => Level::Ground,

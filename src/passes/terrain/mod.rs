@@ -15,6 +15,7 @@
 //! The texture draped over the result (imagery or a hillshade) is [`texture`].
 
 mod areas;
+mod constrain;
 mod extent;
 mod flood;
 mod samples;
@@ -83,21 +84,48 @@ impl Vertex {
 
 type Cdt = ConstrainedDelaunayTriangulation<Vertex>;
 
+/// What the terrain pass built, for the report.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct TerrainStats {
+    pub vertices: u64,
+    pub triangles: u64,
+    /// Triangles that are road surface (ground-level Links and Intersections).
+    pub road_triangles: u64,
+    /// Edges between road and terrain, DEM samples and slope toes put in.
+    pub seam_pieces: u64,
+    pub dem_samples: u64,
+    pub toes: u64,
+    /// Toes that reached `MAX_TOE` before the ground (the slope is steeper there).
+    pub slopes_steepened: u64,
+    /// The largest height between a road edge and the ground at its toe (metres), and where.
+    pub largest_cut_fill: f64,
+    pub largest_cut_fill_at: [f64; 2],
+    /// Outline pieces that could not be made constraints, or outlines the fill ran out of.
+    pub outlines_not_closed: u64,
+    /// The picture: "hillshade" or "imagery FILE", its size, and its pixels from the imagery.
+    pub texture: String,
+    pub texture_size: [usize; 2],
+    pub draped_pixels: usize,
+}
+
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let Some(ground) = b.ground.as_ref() else {
         return Ok(());
     };
     let net = b.network.as_mut().expect("network");
-    let (mut mesh, leaks) = build_mesh(net, ground)?;
+    let mut stats = TerrainStats::default();
+    let (mut mesh, leaks) = build_mesh(net, ground, &mut stats)?;
     if leaks > 0 {
         let graph = b.graph.as_mut().expect("graph");
         graph.diagnostics.warn_many(
-            "road outlines that did not close in the terrain (cut out by their polygon instead)",
+            "road outline pieces that did not close in the terrain (cut out by their polygon instead)",
             leaks as u64,
             || format!("{leaks} outlines"),
         );
     }
     mesh.texture = Some(picture(ground, mesh.extent, &net.georef, b.options)?);
+    stats.finish(&mesh, leaks);
+    b.stats.terrain = Some(stats);
     net.ground = Some(mesh);
     if let Some(path) = &b.options.imagery
         && mesh_draped(net) == 0
@@ -173,7 +201,12 @@ pub fn terrain_only(options: &crate::BuildOptions) -> Result<Network, BuildError
         ground: None,
         diagnostics: Default::default(),
     };
-    let (mut mesh, _) = build_mesh_over(&net, &ground, georef.local_bbox)?;
+    let (mut mesh, _) = build_mesh_over(
+        &net,
+        &ground,
+        georef.local_bbox,
+        &mut TerrainStats::default(),
+    )?;
     mesh.texture = Some(picture(&ground, mesh.extent, &georef, options)?);
     net.ground = Some(mesh);
     if ground.voids_filled > 0 {
@@ -192,23 +225,48 @@ pub fn terrain_only(options: &crate::BuildOptions) -> Result<Network, BuildError
     Ok(net)
 }
 
-fn build_mesh(net: &Network, ground: &Terrain) -> Result<(GroundMesh, usize), BuildError> {
-    build_mesh_over(net, ground, terrain_extent(net))
+impl TerrainStats {
+    fn finish(&mut self, mesh: &GroundMesh, not_closed: usize) {
+        self.vertices = mesh.positions.len() as u64;
+        self.triangles = mesh.triangles.len() as u64;
+        self.road_triangles = mesh
+            .surfaces
+            .iter()
+            .filter(|s| **s != Surface::Terrain)
+            .count() as u64;
+        self.outlines_not_closed = not_closed as u64;
+        if let Some(t) = &mesh.texture {
+            self.texture = t.source.clone();
+            self.texture_size = [t.cols, t.rows];
+            self.draped_pixels = t.draped;
+        }
+    }
+}
+
+fn build_mesh(
+    net: &Network,
+    ground: &Terrain,
+    stats: &mut TerrainStats,
+) -> Result<(GroundMesh, usize), BuildError> {
+    build_mesh_over(net, ground, terrain_extent(net), stats)
 }
 
 fn build_mesh_over(
     net: &Network,
     ground: &Terrain,
     extent: BBox,
+    stats: &mut TerrainStats,
 ) -> Result<(GroundMesh, usize), BuildError> {
     let areas = Areas::of(net);
     let mut cdt = Cdt::new();
-    let outlines = insert_outlines(&mut cdt, &areas)?;
+    let (outlines, skipped) = insert_outlines(&mut cdt, &areas)?;
     settle_split_heights(&mut cdt, &areas);
     let (labels, _) = flood::label(&cdt, &outlines, &areas);
     let mut seam = slopes::Seam::of(&cdt, &labels);
-    let toes = seam.toes(&cdt, &labels, ground);
+    let toes = seam.toes(&cdt, &labels, ground, stats);
     let grid = samples::grid(extent, ground, &seam, &cdt, &labels);
+    stats.toes = toes.len() as u64;
+    stats.dem_samples = grid.len() as u64;
     for (p, h) in toes {
         insert(&mut cdt, Vertex::new(p, h, Kind::Toe))?;
     }
@@ -217,7 +275,7 @@ fn build_mesh_over(
     }
     keep_below_bridges(&mut cdt, &areas, ground);
     let (labels, leaks) = flood::label(&cdt, &outlines, &areas);
-    Ok((to_mesh(&cdt, &labels, &areas, extent), leaks))
+    Ok((to_mesh(&cdt, &labels, &areas, extent), leaks + skipped))
 }
 
 fn insert(cdt: &mut Cdt, v: Vertex) -> Result<spade::handles::FixedVertexHandle, BuildError> {
@@ -227,8 +285,9 @@ fn insert(cdt: &mut Cdt, v: Vertex) -> Result<spade::handles::FixedVertexHandle,
 
 /// Every area's outline as constraints; bridges first, so a ground outline's vertex wins where
 /// they share one (a bridge meeting its Intersection). Returns each area's constraint pieces as
-/// (from, to) with the area on their left (ground areas only).
-fn insert_outlines(cdt: &mut Cdt, areas: &Areas) -> Result<flood::Outlines, BuildError> {
+/// (from, to) with the area on their left (ground areas only), and how many outline pieces could
+/// not be made constraints ([`constrain`]).
+fn insert_outlines(cdt: &mut Cdt, areas: &Areas) -> Result<(flood::Outlines, usize), BuildError> {
     let mut order: Vec<usize> = (0..areas.list.len()).collect();
     order.sort_by_key(|&k| (areas.list[k].level == Level::Ground, k));
     let mut rings = Vec::with_capacity(order.len());
@@ -257,28 +316,24 @@ fn insert_outlines(cdt: &mut Cdt, areas: &Areas) -> Result<flood::Outlines, Buil
         rings.push((k, handles));
     }
     let mut outlines = flood::Outlines::new(areas.list.len());
+    let mut skipped = 0;
     for (k, handles) in rings {
         for i in 0..handles.len() {
             let (from, to) = (handles[i], handles[(i + 1) % handles.len()]);
             if from == to {
                 continue;
             }
-            let pieces = cdt.add_constraint_and_split(from, to, |p| Vertex {
-                pos: p,
-                h: f64::NAN,
-                kind: Kind::Split,
-            });
+            let pieces = constrain::add(cdt, from, to, &mut skipped)?;
             // Bridges keep the ground under them: only ground outlines bound road faces.
             if areas.list[k].level != Level::Ground {
                 continue;
             }
-            for e in pieces {
-                let e = cdt.directed_edge(e);
-                outlines.push(k, e.from().fix(), e.to().fix());
+            for (a, b) in pieces {
+                outlines.push(k, a, b);
             }
         }
     }
-    Ok(outlines)
+    Ok((outlines, skipped))
 }
 
 /// Outline points this close to one seen before are that point (metres): where a Link's corner
@@ -308,12 +363,13 @@ impl Snap {
     }
 }
 
-/// Where outlines cross, the new vertex takes the height of the ground road it is on, else it is
-/// a point of a bridge outline.
+/// A vertex where outlines cross, or of a bridge outline on or in a ground road (its end along an
+/// Intersection), takes the height of the ground road it is on; else it is a point of a bridge
+/// outline.
 fn settle_split_heights(cdt: &mut Cdt, areas: &Areas) {
     let splits: Vec<_> = cdt
         .fixed_vertices()
-        .filter(|&v| cdt.vertex(v).data().kind == Kind::Split)
+        .filter(|&v| matches!(cdt.vertex(v).data().kind, Kind::Split | Kind::Bridge))
         .collect();
     for v in splits {
         let p = cdt.vertex(v).data().point();
@@ -321,6 +377,8 @@ fn settle_split_heights(cdt: &mut Cdt, areas: &Areas) {
         if let Some(k) = areas.at(p, Level::Ground, 1e-6) {
             data.h = areas.height(k, p);
             data.kind = Kind::Road;
+        } else if data.kind == Kind::Bridge {
+            // Its deck height, from when it was inserted.
         } else if let Some(k) = areas.at(p, Level::Bridge, 1e-6) {
             data.h = areas.height(k, p);
             data.kind = Kind::Bridge;

@@ -57,12 +57,13 @@ impl Seam {
     }
 
     /// Toe points (with the DEM height there) beside the seam, and the seam indexed with its toe
-    /// distances for [`Seam::band`].
+    /// distances for [`Seam::band`]. `stats` gets the slopes' figures.
     pub fn toes(
         &mut self,
         cdt: &Cdt,
         labels: &[Option<usize>],
         ground: &Terrain,
+        stats: &mut super::TerrainStats,
     ) -> Vec<(Point2, f64)> {
         let plain: RTree<GeomWithData<Line<[f64; 2]>, ()>> = RTree::bulk_load(
             self.pieces
@@ -71,6 +72,7 @@ impl Seam {
                 .collect(),
         );
         let mut toes = Vec::new();
+        stats.seam_pieces = self.pieces.len() as u64;
         let mut indexed = Vec::with_capacity(self.pieces.len());
         for &(a, b, ha, hb) in &self.pieces {
             let outward = scale(left(unit(sub(b, a))), -1.0);
@@ -94,6 +96,14 @@ impl Seam {
                 }
                 reach = reach.max(d);
                 toes.push((toe, g));
+                let height = (g - h).abs();
+                if d >= MAX_TOE && height * CUT_RUN.min(FILL_RUN) > MAX_TOE {
+                    stats.slopes_steepened += 1;
+                }
+                if height > stats.largest_cut_fill {
+                    stats.largest_cut_fill = height;
+                    stats.largest_cut_fill_at = [s.x, s.y];
+                }
             }
             indexed.push(GeomWithData::new(Line::new([a.x, a.y], [b.x, b.y]), reach));
         }
