@@ -8,7 +8,7 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{fillet, polyline, smooth};
-use roadgen_ir::{Diagnostics, LinkId, Network, Point2, Road, RoadGraph, RoadId};
+use roadgen_ir::{LinkId, Network, Point2, Road, RoadGraph, RoadId};
 
 /// The kerb on the inside of a bend keeps at least this radius (metres): the axis bends no
 /// tighter than half the road's width plus this.
@@ -86,17 +86,8 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     b.stats.max_bend_move = max_move;
 
     b.network = Some(Network {
-        georef: graph.georef.clone(),
         roads: roads_of(graph, &axes),
-        links: Vec::new(),
-        intersections: Vec::new(),
-        lanes: Vec::new(),
-        ilanes: Vec::new(),
-        connectors: Vec::new(),
-        conflicts: Vec::new(),
-        road_mask: None,
-        ground: None,
-        diagnostics: Diagnostics::default(),
+        ..Network::empty(graph.georef.clone())
     });
     b.axes = axes;
     let d = &mut b.graph_mut().diagnostics;

@@ -31,24 +31,19 @@ impl SourceDem {
     /// renormalised over those that are not voids; `None` outside the grid or when all four are
     /// voids.
     pub fn sample(&self, x: f64, y: f64) -> Option<f64> {
-        let fc = (x - self.x0) / self.dx;
-        let fr = (self.y0 - y) / self.dy;
-        if fc < -0.5 || fr < -0.5 || fc > self.cols as f64 - 0.5 || fr > self.rows as f64 - 0.5 {
-            return None;
-        }
-        let (c0, r0) = (fc.floor(), fr.floor());
-        let (tx, ty) = (fc - c0, fr - r0);
-        let (c0, r0) = (c0 as i64, r0 as i64);
+        let grid = Grid {
+            x0: self.x0,
+            y0: self.y0,
+            dx: self.dx,
+            dy: self.dy,
+            cols: self.cols,
+            rows: self.rows,
+        };
         let mut sum = 0.0;
         let mut weight = 0.0;
-        for (dc, dr, w) in [
-            (0, 0, (1.0 - tx) * (1.0 - ty)),
-            (1, 0, tx * (1.0 - ty)),
-            (0, 1, (1.0 - tx) * ty),
-            (1, 1, tx * ty),
-        ] {
-            let v = self.cell(c0 + dc, r0 + dr);
-            if !v.is_nan() && w > 0.0 {
+        for (i, w) in grid.around(x, y)? {
+            let v = self.values[i];
+            if !v.is_nan() {
                 sum += w * f64::from(v);
                 weight += w;
             }
@@ -105,27 +100,17 @@ impl SourceImage {
     /// The colour at `(x, y)` in the picture's CRS, bilinear over the valid pixels around it;
     /// `None` outside or where none is valid.
     pub fn sample(&self, x: f64, y: f64) -> Option<[u8; 3]> {
-        let fc = (x - self.x0) / self.dx;
-        let fr = (self.y0 - y) / self.dy;
-        if fc < -0.5 || fr < -0.5 || fc > self.cols as f64 - 0.5 || fr > self.rows as f64 - 0.5 {
-            return None;
-        }
-        let (c0, r0) = (fc.floor(), fr.floor());
-        let (tx, ty) = (fc - c0, fr - r0);
-        let (c0, r0) = (c0 as i64, r0 as i64);
+        let grid = Grid {
+            x0: self.x0,
+            y0: self.y0,
+            dx: self.dx,
+            dy: self.dy,
+            cols: self.cols,
+            rows: self.rows,
+        };
         let mut sum = [0.0f64; 3];
         let mut weight = 0.0;
-        for (dc, dr, w) in [
-            (0, 0, (1.0 - tx) * (1.0 - ty)),
-            (1, 0, tx * (1.0 - ty)),
-            (0, 1, (1.0 - tx) * ty),
-            (1, 1, tx * ty),
-        ] {
-            let (c, r) = (c0 + dc, r0 + dr);
-            if c < 0 || r < 0 || c as usize >= self.cols || r as usize >= self.rows || w <= 0.0 {
-                continue;
-            }
-            let i = r as usize * self.cols + c as usize;
+        for (i, w) in grid.around(x, y)? {
             if !self.valid[i] {
                 continue;
             }
@@ -145,5 +130,45 @@ impl SourceImage {
             max_y: self.y0 + self.dy / 2.0,
             min_y: self.y0 - (self.rows as f64 - 0.5) * self.dy,
         }
+    }
+}
+
+/// A north-up grid of cell centres, row 0 the northern one.
+struct Grid {
+    x0: f64,
+    y0: f64,
+    dx: f64,
+    dy: f64,
+    cols: usize,
+    rows: usize,
+}
+
+impl Grid {
+    /// The (up to) four cells around `(x, y)` with their bilinear weights (index row-major, only
+    /// cells inside the grid with a weight), or `None` outside the grid's outer cell edges.
+    fn around(&self, x: f64, y: f64) -> Option<impl Iterator<Item = (usize, f64)>> {
+        let fc = (x - self.x0) / self.dx;
+        let fr = (self.y0 - y) / self.dy;
+        if fc < -0.5 || fr < -0.5 || fc > self.cols as f64 - 0.5 || fr > self.rows as f64 - 0.5 {
+            return None;
+        }
+        let (c0, r0) = (fc.floor(), fr.floor());
+        let (tx, ty) = (fc - c0, fr - r0);
+        let (c0, r0) = (c0 as i64, r0 as i64);
+        let (cols, rows) = (self.cols as i64, self.rows as i64);
+        Some(
+            [
+                (0, 0, (1.0 - tx) * (1.0 - ty)),
+                (1, 0, tx * (1.0 - ty)),
+                (0, 1, (1.0 - tx) * ty),
+                (1, 1, tx * ty),
+            ]
+            .into_iter()
+            .filter_map(move |(dc, dr, w)| {
+                let (c, r) = (c0 + dc, r0 + dr);
+                (c >= 0 && r >= 0 && c < cols && r < rows && w > 0.0)
+                    .then(|| ((r * cols + c) as usize, w))
+            }),
+        )
     }
 }

@@ -238,3 +238,22 @@ pub struct Network {
     pub ground: Option<crate::GroundMesh>,
     pub diagnostics: Diagnostics,
 }
+
+impl Network {
+    /// A network with nothing in it yet but its georeference.
+    pub fn empty(georef: Georef) -> Self {
+        Self {
+            georef,
+            roads: Vec::new(),
+            links: Vec::new(),
+            intersections: Vec::new(),
+            lanes: Vec::new(),
+            ilanes: Vec::new(),
+            connectors: Vec::new(),
+            conflicts: Vec::new(),
+            road_mask: None,
+            ground: None,
+            diagnostics: Diagnostics::default(),
+        }
+    }
+}

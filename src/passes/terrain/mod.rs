@@ -188,19 +188,7 @@ pub fn terrain_only(options: &crate::BuildOptions) -> Result<Network, BuildError
     let georef = projection.georef(projected, lonlat);
     let ground = Terrain::new(dems, &georef, None)
         .map_err(|e| BuildError::Elevation(format!("DEM: {e}")))?;
-    let mut net = Network {
-        georef: georef.clone(),
-        roads: Vec::new(),
-        links: Vec::new(),
-        intersections: Vec::new(),
-        lanes: Vec::new(),
-        ilanes: Vec::new(),
-        connectors: Vec::new(),
-        conflicts: Vec::new(),
-        road_mask: None,
-        ground: None,
-        diagnostics: Default::default(),
-    };
+    let mut net = Network::empty(georef.clone());
     let (mut mesh, _) = build_mesh_over(
         &net,
         &ground,
