@@ -100,8 +100,11 @@ pub struct TerrainStats {
     /// The largest height between a road edge and the ground at its toe (metres), and where.
     pub largest_cut_fill: f64,
     pub largest_cut_fill_at: [f64; 2],
-    /// Outline pieces that could not be made constraints, or outlines the fill ran out of.
+    /// Outline pieces that could not be made constraints, or outlines the fill ran out of: the
+    /// sum, and each.
     pub outlines_not_closed: u64,
+    pub outline_pieces_skipped: u64,
+    pub fills_cut_by_polygon: u64,
     /// The picture: "hillshade" or "imagery FILE", its size, and its pixels from the imagery.
     pub texture: String,
     pub texture_size: [usize; 2],
@@ -263,6 +266,8 @@ fn build_mesh_over(
     }
     keep_below_bridges(&mut cdt, &areas, ground);
     let (labels, leaks) = flood::label(&cdt, &outlines, &areas);
+    stats.outline_pieces_skipped = skipped as u64;
+    stats.fills_cut_by_polygon = leaks as u64;
     Ok((to_mesh(&cdt, &labels, &areas, extent), leaks + skipped))
 }
 
