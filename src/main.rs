@@ -220,6 +220,7 @@ impl GraphArgs {
             simplify_tolerance: self.simplify,
             dems: self.dems.clone(),
             flat_outside: self.flat_outside,
+            terrain_mesh: true,
             texture_size: self.texture_size,
             imagery: self.imagery.clone(),
             imagery_crs: self.imagery_crs,
@@ -280,6 +281,10 @@ fn build_and_write(
     progress: &Spinners,
 ) -> Result<Outcome> {
     let formats = output::parse_formats(formats).map_err(anyhow::Error::msg)?;
+    let options = &BuildOptions {
+        terrain_mesh: formats.iter().any(|f| f.needs_terrain),
+        ..options.clone()
+    };
     let outcome = roadgen::build(input, options, progress)?;
     progress.start("writing");
     let written = output::write_outputs(dir, name, &formats, &outcome, out)?;

@@ -22,6 +22,9 @@ pub struct BuildOptions {
     pub dems: Vec<std::path::PathBuf>,
     /// Height for road points no DEM covers; `None`: such points are an error.
     pub flat_outside: Option<f64>,
+    /// Build the terrain mesh (terrain pass, with a DEM). Only the glTF needs it; the command
+    /// line turns it off for runs without that output, as it is the longest pass.
+    pub terrain_mesh: bool,
     /// Larger side of the terrain's texture in pixels (glTF).
     pub texture_size: u32,
     /// Imagery draped over the terrain (GeoTIFF, or PNG / JPEG with a world file); without it,
@@ -43,6 +46,7 @@ impl Default for BuildOptions {
             simplify_tolerance: 0.05,
             dems: Vec::new(),
             flat_outside: None,
+            terrain_mesh: true,
             texture_size: 2048,
             imagery: None,
             imagery_crs: None,

@@ -352,3 +352,58 @@ fn profiles_without_a_dem_is_a_clear_error_and_writes_nothing() {
     );
     assert!(listing(&out).is_empty(), "{:?}", listing(&out));
 }
+
+/// Imagery that cannot be placed (a PNG without its world file) fails the build naming the file,
+/// before anything is written; the same picture with a world file and its CRS drapes.
+#[test]
+fn imagery_without_a_world_file_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "good.osm", GOOD.as_bytes());
+    let dem = dir.path().join("hill.tif");
+    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
+    let mut png_bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut png_bytes, 2, 2);
+        enc.set_color(png::ColorType::Rgb);
+        enc.write_header()
+            .unwrap()
+            .write_image_data(&[200; 12])
+            .unwrap();
+    }
+    let picture = write(dir.path(), "ortho.png", &png_bytes);
+    let dem_arg = dem.to_str().unwrap();
+    let f = build_fails(
+        &input,
+        &dir.path().join("out"),
+        &[
+            "--dem",
+            dem_arg,
+            "--flat-outside",
+            "100",
+            "--imagery",
+            picture.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        f.stderr.contains("ortho.png") && f.stderr.contains("world file"),
+        "{}",
+        f.stderr
+    );
+    assert_eq!(f.code, Some(1));
+}
+
+/// `roadgen terrain` writes the terrain alone from a DEM.
+#[test]
+fn terrain_alone_from_a_dem() {
+    let dir = tempfile::tempdir().unwrap();
+    let dem = dir.path().join("hill.tif");
+    roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
+    let out = dir.path().join("out");
+    Command::cargo_bin("roadgen")
+        .unwrap()
+        .args(["terrain", "--dem", dem.to_str().unwrap(), "-q", "-o"])
+        .arg(&out)
+        .assert()
+        .success();
+    assert_eq!(listing(&out), vec!["hill.glb"]);
+}

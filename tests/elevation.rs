@@ -79,6 +79,7 @@ fn andorra_clip_on_the_hgt_zip_tile() {
     if let Some(bangkok) = shared_data("khlong_toei_bangkok/dem_1arcsec.tif") {
         let options = BuildOptions {
             dems: vec![bangkok, hgt],
+            terrain_mesh: false,
             ..BuildOptions::default()
         };
         let both = build(&clip, &options, &Silent).unwrap();
@@ -100,6 +101,7 @@ fn a_dem_that_does_not_cover_the_roads_is_an_error_naming_a_way() {
     std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
     let options = BuildOptions {
         dems: vec![bangkok.clone()],
+        terrain_mesh: false,
         ..BuildOptions::default()
     };
     let Err(e) = build(&input, &options, &Silent) else {
@@ -111,6 +113,7 @@ fn a_dem_that_does_not_cover_the_roads_is_an_error_naming_a_way() {
     let options = BuildOptions {
         dems: vec![bangkok],
         flat_outside: Some(600.0),
+        terrain_mesh: false,
         ..BuildOptions::default()
     };
     let o = build(&input, &options, &Silent).unwrap();
@@ -132,6 +135,7 @@ fn grade_limits_come_from_the_typemap_where_it_gives_them() {
     roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
     let options = BuildOptions {
         dems: vec![dem],
+        terrain_mesh: false,
         ..BuildOptions::default()
     };
     let built_in = elevation_of(&input, &options);

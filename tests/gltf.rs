@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{build_with_dem, demo_3d, glb, run_checker, shared_data, shared_tool};
+use common::{build_with_terrain, demo_3d, glb, run_checker, shared_data, shared_tool};
 use roadgen::Outcome;
 use std::path::{Path, PathBuf};
 
@@ -73,7 +73,7 @@ fn andorra_glb_is_valid_and_watertight() {
     ) else {
         return;
     };
-    let o = build_with_dem(&pbf, tif);
+    let o = build_with_terrain(&pbf, tif);
     let dir = tempfile::tempdir().unwrap();
     let file = write(&o, dir.path());
     eprintln!("{} bytes", std::fs::metadata(&file).unwrap().len());

@@ -8,8 +8,19 @@ pub mod xodr;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// `input` built with one DEM and the default options.
+/// `input` built with one DEM and the default options, without the terrain mesh (only the glTF
+/// needs it, and it is the longest pass).
 pub fn build_with_dem(input: &Path, dem: PathBuf) -> roadgen::Outcome {
+    let options = roadgen::BuildOptions {
+        dems: vec![dem],
+        terrain_mesh: false,
+        ..roadgen::BuildOptions::default()
+    };
+    roadgen::build(input, &options, &roadgen::pipeline::Silent).unwrap()
+}
+
+/// As [`build_with_dem`], with the terrain mesh.
+pub fn build_with_terrain(input: &Path, dem: PathBuf) -> roadgen::Outcome {
     let options = roadgen::BuildOptions {
         dems: vec![dem],
         ..roadgen::BuildOptions::default()
@@ -23,7 +34,7 @@ pub fn demo_3d(dir: &Path) -> roadgen::Outcome {
     std::fs::write(&input, roadgen::demo::HILLTOWN_OSM).unwrap();
     let dem = dir.join("hilltown.dem.tif");
     roadgen_dem::write_geotiff(&roadgen::demo::dem(), &dem).unwrap();
-    build_with_dem(&input, dem)
+    build_with_terrain(&input, dem)
 }
 
 /// A file under `../shared/data`. Outside CI, a missing `../shared` skips the test with a printed

@@ -112,7 +112,7 @@ pub struct TerrainStats {
 }
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
-    let Some(ground) = b.ground.as_ref() else {
+    let Some(ground) = b.ground.as_ref().filter(|_| b.options.terrain_mesh) else {
         return Ok(());
     };
     let net = b.network.as_mut().expect("network");
