@@ -24,8 +24,8 @@ struct Materials {
     road: json::Index<json::Material>,
     junction: json::Index<json::Material>,
     marking: json::Index<json::Material>,
-    concrete: json::Index<json::Material>,
-    mouth: json::Index<json::Material>,
+    concrete: Option<json::Index<json::Material>>,
+    mouth: Option<json::Index<json::Material>>,
 }
 
 pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -46,8 +46,17 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         road: root.push(material("asphalt", ROAD_COLOUR, false)),
         junction: root.push(material("junction asphalt", JUNCTION_COLOUR, false)),
         marking: root.push(material("road marking", MARKING_COLOUR, false)),
-        concrete: root.push(material("concrete", CONCRETE_COLOUR, true)),
-        mouth: root.push(material("tunnel mouth", MOUTH_COLOUR, true)),
+        // Only what the file uses (an unused material is a validator remark).
+        concrete: net
+            .roads
+            .iter()
+            .any(|r| r.attrs.is_elevated() || r.attrs.tunnel)
+            .then(|| root.push(material("concrete", CONCRETE_COLOUR, true))),
+        mouth: net
+            .roads
+            .iter()
+            .any(|r| r.attrs.tunnel && r.profile.is_some())
+            .then(|| root.push(material("tunnel mouth", MOUTH_COLOUR, true))),
     };
     let mut bin: Vec<u8> = Vec::new();
     let mut nodes = Vec::new();
@@ -80,7 +89,11 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             && [r.left_link, r.right_link]
                 .iter()
                 .any(|l| faces.contains_key(&Surface::Link(*l)));
-        let parts: Vec<(&Mesh, _)> = parts.iter().map(|(m, k)| (m, *k_of(&mats, *k))).collect();
+        let parts: Vec<(&Mesh, _)> = parts
+            .iter()
+            .filter(|(m, _)| !m.is_empty())
+            .map(|(m, k)| (m, *k_of(&mats, *k)))
+            .collect();
         let extras = serde_json::json!({
             "road": r.id.0, "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
             "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel, "elevated": r.attrs.is_elevated(),
@@ -176,8 +189,8 @@ fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
     match k {
         Kind::Road => &m.road,
         Kind::Marking => &m.marking,
-        Kind::Concrete => &m.concrete,
-        Kind::Mouth => &m.mouth,
+        Kind::Concrete => m.concrete.as_ref().expect("pushed when a road needs it"),
+        Kind::Mouth => m.mouth.as_ref().expect("pushed when a road needs it"),
     }
 }
 

@@ -30,12 +30,14 @@ pub struct GroundMesh {
 }
 
 /// A north-up RGB picture on the local grid: pixel (col, row) covers
-/// `[west + col·pixel, west + (col+1)·pixel] × [north − (row+1)·pixel, north − row·pixel]`.
+/// `[west + col·dx, west + (col+1)·dx] × [north − (row+1)·dy, north − row·dy]`. Pixels need not
+/// be square: both sides are powers of two, as textures are best in every viewer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ortho {
     pub west: f64,
     pub north: f64,
-    pub pixel: f64,
+    pub dx: f64,
+    pub dy: f64,
     pub cols: usize,
     pub rows: usize,
     /// Row-major RGB, north row first.
@@ -50,8 +52,8 @@ impl Ortho {
     /// Texture coordinates of a local point: u east, v south, 0..1 over the picture.
     pub fn uv(&self, x: f64, y: f64) -> [f64; 2] {
         [
-            (x - self.west) / (self.cols as f64 * self.pixel),
-            (self.north - y) / (self.rows as f64 * self.pixel),
+            (x - self.west) / (self.cols as f64 * self.dx),
+            (self.north - y) / (self.rows as f64 * self.dy),
         ]
     }
 }

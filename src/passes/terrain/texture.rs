@@ -12,20 +12,23 @@ const ALTITUDE: f64 = 45.0;
 /// Colours from the lowest to the highest ground of the area: valley green, slope brown, rock.
 const TINTS: [[f64; 3]; 3] = [[0.42, 0.55, 0.30], [0.58, 0.50, 0.36], [0.80, 0.79, 0.76]];
 
-/// A hillshade of `extent` whose larger side is `size` pixels.
+/// A hillshade of `extent`: its larger side `size` pixels (rounded down to a power of two), the
+/// other the power of two nearest its share of that.
 pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
     let (w, h) = (extent.max_x - extent.min_x, extent.max_y - extent.min_y);
-    let pixel = w.max(h) / f64::from(size.max(1));
-    let cols = (w / pixel).ceil().max(1.0) as usize;
-    let rows = (h / pixel).ceil().max(1.0) as usize;
+    let long = power_of_two_at_most(size.max(1) as usize);
+    let short = |share: f64| power_of_two_nearest(long as f64 * share);
+    let (cols, rows) = if w >= h {
+        (long, short(h / w))
+    } else {
+        (short(w / h), long)
+    };
+    let (dx, dy) = (w / cols as f64, h / rows as f64);
     let (west, north) = (extent.min_x, extent.max_y);
     let mut heights = Vec::with_capacity(cols * rows);
     for r in 0..rows {
         for c in 0..cols {
-            let p = Point2::new(
-                west + (c as f64 + 0.5) * pixel,
-                north - (r as f64 + 0.5) * pixel,
-            );
+            let p = Point2::new(west + (c as f64 + 0.5) * dx, north - (r as f64 + 0.5) * dy);
             heights.push(ground.height(p).unwrap_or(f64::NAN));
         }
     }
@@ -51,8 +54,8 @@ pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
             // East and north gradients by central differences (rows run south).
             let (cw, ce) = (c.saturating_sub(1), c + 1);
             let (rn, rs) = (r.saturating_sub(1), r + 1);
-            let dzdx = (at(ce, r) - at(cw, r)) / ((ce.min(cols - 1) - cw).max(1) as f64 * pixel);
-            let dzdy = (at(c, rn) - at(c, rs)) / ((rs.min(rows - 1) - rn).max(1) as f64 * pixel);
+            let dzdx = (at(ce, r) - at(cw, r)) / ((ce.min(cols - 1) - cw).max(1) as f64 * dx);
+            let dzdy = (at(c, rn) - at(c, rs)) / ((rs.min(rows - 1) - rn).max(1) as f64 * dy);
             let slope = dzdx.hypot(dzdy).atan();
             // Direction the slope faces, clockwise from north.
             let aspect = (-dzdx).atan2(-dzdy);
@@ -73,7 +76,8 @@ pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
     Ortho {
         west,
         north,
-        pixel,
+        dx,
+        dy,
         cols,
         rows,
         rgb,
@@ -116,8 +120,8 @@ pub fn drape(
     let mut out = base;
     let centre = |c: f64, r: f64| {
         Point2::new(
-            out.west + (c + 0.5) * out.pixel,
-            out.north - (r + 0.5) * out.pixel,
+            out.west + (c + 0.5) * out.dx,
+            out.north - (r + 0.5) * out.dy,
         )
     };
     // Exact positions on a coarse grid of pixels, then bilinear in between.
@@ -159,6 +163,16 @@ pub fn drape(
     Ok((out, draped))
 }
 
+fn power_of_two_at_most(n: usize) -> usize {
+    1 << (usize::BITS - 1 - n.max(1).leading_zeros())
+}
+
+/// The power of two nearest `v` on a log scale, at least 16.
+fn power_of_two_nearest(v: f64) -> usize {
+    let e = v.max(1.0).log2().round() as u32;
+    (1usize << e).max(16)
+}
+
 fn mix_tint(t: f64) -> [f64; 3] {
     let (a, b, f) = if t < 0.5 {
         (TINTS[0], TINTS[1], t * 2.0)
@@ -171,6 +185,15 @@ fn mix_tint(t: f64) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn texture_sides_are_powers_of_two() {
+        assert_eq!(power_of_two_at_most(2048), 2048);
+        assert_eq!(power_of_two_at_most(3000), 2048);
+        assert_eq!(power_of_two_nearest(1749.0), 2048);
+        assert_eq!(power_of_two_nearest(1200.0), 1024);
+        assert_eq!(power_of_two_nearest(3.0), 16);
+    }
 
     #[test]
     fn tints_run_from_green_to_rock() {
