@@ -126,7 +126,14 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             || format!("{leaks} outlines"),
         );
     }
-    mesh.texture = Some(picture(ground, mesh.extent, &net.georef, b.options)?);
+    let image = read_imagery(b.options)?;
+    mesh.texture = Some(picture(
+        ground,
+        mesh.extent,
+        &net.georef,
+        b.options,
+        image.as_ref(),
+    )?);
     stats.finish(&mesh, leaks);
     b.stats.terrain = Some(stats);
     net.ground = Some(mesh);
@@ -148,24 +155,34 @@ fn mesh_draped(net: &Network) -> usize {
         .map_or(0, |t| t.draped)
 }
 
-/// The hillshade of `extent`, with the imagery over it when there is some.
+/// The hillshade of `extent`, with the imagery (already read, from `options.imagery`) over it
+/// when there is some.
 fn picture(
     ground: &Terrain,
     extent: BBox,
     georef: &roadgen_ir::Georef,
     options: &crate::BuildOptions,
+    image: Option<&roadgen_ir::SourceImage>,
 ) -> Result<roadgen_ir::Ortho, BuildError> {
     let shade = texture::hillshade(ground, extent, options.texture_size);
-    let Some(path) = &options.imagery else {
+    let (Some(path), Some(image)) = (&options.imagery, image) else {
         return Ok(shade);
     };
-    let image = roadgen_dem::read_imagery(path, options.imagery_crs)?;
     let name = path
         .file_name()
         .map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    let (ortho, _) = texture::drape(shade, &image, georef, &format!("imagery {name}"))
-        .map_err(|e| BuildError::Elevation(format!("{}: {e}", path.display())))?;
-    Ok(ortho)
+    texture::drape(shade, image, georef, &format!("imagery {name}"))
+        .map_err(|e| BuildError::Elevation(format!("{}: {e}", path.display())))
+}
+
+/// The imagery named in the options, read.
+fn read_imagery(
+    options: &crate::BuildOptions,
+) -> Result<Option<roadgen_ir::SourceImage>, BuildError> {
+    match &options.imagery {
+        Some(path) => Ok(Some(roadgen_dem::read_imagery(path, options.imagery_crs)?)),
+        None => Ok(None),
+    }
 }
 
 /// The terrain alone (no roads): the DEMs over the imagery's extent (or their own), textured, in a
@@ -175,10 +192,7 @@ pub fn terrain_only(options: &crate::BuildOptions) -> Result<Network, BuildError
     for path in &options.dems {
         dems.push(roadgen_dem::read(path)?);
     }
-    let image = match &options.imagery {
-        Some(path) => Some(roadgen_dem::read_imagery(path, options.imagery_crs)?),
-        None => None,
-    };
+    let image = read_imagery(options)?;
     let lonlat = extent::lonlat(&dems, image.as_ref())?;
     let centre = Point2::new(
         (lonlat.min_x + lonlat.max_x) / 2.0,
@@ -198,7 +212,13 @@ pub fn terrain_only(options: &crate::BuildOptions) -> Result<Network, BuildError
         georef.local_bbox,
         &mut TerrainStats::default(),
     )?;
-    mesh.texture = Some(picture(&ground, mesh.extent, &georef, options)?);
+    mesh.texture = Some(picture(
+        &ground,
+        mesh.extent,
+        &georef,
+        options,
+        image.as_ref(),
+    )?);
     net.ground = Some(mesh);
     if ground.voids_filled > 0 {
         let n = ground.voids_filled;

@@ -91,13 +91,13 @@ pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
 const PROJECTED_EVERY: usize = 8;
 
 /// `base` (a hillshade of the same grid) with the imagery laid over it wherever the imagery has
-/// data. Returns the picture and how many of its pixels came from the imagery.
+/// data; the picture counts the pixels that came from the imagery (`draped`).
 pub fn drape(
     base: Ortho,
     image: &SourceImage,
     georef: &Georef,
     source: &str,
-) -> Result<(Ortho, usize), ProjectionError> {
+) -> Result<Ortho, ProjectionError> {
     let local = LocalProjection::from_georef(georef)?;
     let to_image = if image.epsg == 4326 || georef.epsg == Some(image.epsg) {
         None
@@ -160,7 +160,7 @@ pub fn drape(
     }
     out.source = source.to_string();
     out.draped = draped;
-    Ok((out, draped))
+    Ok(out)
 }
 
 fn power_of_two_at_most(n: usize) -> usize {
