@@ -282,7 +282,7 @@ fn build_and_write(
 ) -> Result<Outcome> {
     let formats = output::parse_formats(formats).map_err(anyhow::Error::msg)?;
     let options = &BuildOptions {
-        terrain_mesh: formats.iter().any(|f| f.needs_terrain),
+        terrain_mesh: formats.iter().any(|f| f.needs_meshes),
         ..options.clone()
     };
     let outcome = roadgen::build(input, options, progress)?;

@@ -36,8 +36,8 @@ pub struct OutputFormat {
     pub description: &'static str,
     /// Written by `--formats all` (the default); others only when named.
     pub in_all: bool,
-    /// Needs the terrain mesh (the terrain pass runs only when some output does).
-    pub needs_terrain: bool,
+    /// Needs the 3D meshes (the terrain and surfaces passes run only when some output does).
+    pub needs_meshes: bool,
     /// Most formats are one file; SUMO's plain XML is four.
     pub files: &'static [OutputFile],
 }
@@ -47,7 +47,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "report",
         description: "what was read and built: counts, lengths, junctions, quality checks, warnings (JSON)",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "report.json",
             write: write_report,
@@ -57,7 +57,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "geojson",
         description: "Links, Intersections, Seg_Axes, lanes, I_Lanes, Connectors as GeoJSON layers (WGS84)",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "geojson",
             write: write_geojson,
@@ -67,7 +67,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "preview",
         description: "a picture of the network: Intersections, Links, lanes, I_Lanes (PNG)",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "preview.png",
             write: write_preview,
@@ -77,7 +77,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "profiles",
         description: "longitudinal profiles of the longest roads against the ground (PNG; needs --dem)",
         in_all: false,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "profiles.png",
             write: write_profiles,
@@ -87,7 +87,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "sumo",
         description: "SUMO network with our junction shapes, lanes and internal lanes (sumo -n)",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "net.xml",
             write: write_sumo,
@@ -97,7 +97,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "opendrive",
         description: "ASAM OpenDRIVE 1.8: roads, lanes, elevation, junctions with connecting roads",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[OutputFile {
             extension: "xodr",
             write: |o, _, out| roadgen_opendrive::write_xodr(o.network(), out),
@@ -107,17 +107,27 @@ pub const OUTPUTS: &[OutputFormat] = &[
         name: "gltf",
         description: "glTF 2.0 binary: textured terrain with the roads cut in, markings, bridge decks, tunnel portals (terrain needs --dem)",
         in_all: true,
-        needs_terrain: true,
+        needs_meshes: true,
         files: &[OutputFile {
             extension: "glb",
             write: |o, _, out| roadgen_gltf::write_glb(o.network(), out),
         }],
     },
     OutputFormat {
+        name: "cityjson",
+        description: "CityJSON 2.0: Roads (per OSM way, with their sections and Intersections), TIN terrain, bridges, tunnel portals (terrain needs --dem)",
+        in_all: true,
+        needs_meshes: true,
+        files: &[OutputFile {
+            extension: "city.json",
+            write: |o, _, out| roadgen_cityjson::write_city_json(o.network(), out),
+        }],
+    },
+    OutputFormat {
         name: "sumo-plain",
         description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
         in_all: true,
-        needs_terrain: false,
+        needs_meshes: false,
         files: &[
             OutputFile {
                 extension: "nod.xml",

@@ -25,6 +25,7 @@ fn demo_runs_and_is_deterministic() {
     assert_eq!(
         common::listing(&a),
         vec![
+            "hilltown.city.json",
             "hilltown.con.xml",
             "hilltown.dem.tif",
             "hilltown.edg.xml",
@@ -43,6 +44,7 @@ fn demo_runs_and_is_deterministic() {
     for f in [
         "hilltown.geojson",
         "hilltown.glb",
+        "hilltown.city.json",
         "hilltown.xodr",
         "hilltown.preview.png",
         "hilltown.net.xml",

@@ -5,54 +5,8 @@
 
 mod common;
 
-use common::{build_with_terrain, demo_3d, glb, run_checker, shared_data, shared_tool};
-use roadgen::Outcome;
-use std::path::{Path, PathBuf};
-
-fn write(o: &Outcome, dir: &Path) -> PathBuf {
-    let file = dir.join("out.glb");
-    let mut f = std::io::BufWriter::new(std::fs::File::create(&file).unwrap());
-    roadgen_gltf::write_glb(o.network(), &mut f).unwrap();
-    drop(f);
-    file
-}
-
-/// check-gltf: 0 errors and 0 warnings from the Khronos validator.
-fn assert_valid(file: &Path) {
-    let Some(checker) = shared_tool("check-gltf") else {
-        return;
-    };
-    let r = run_checker(&checker, &[file.to_str().unwrap()]);
-    assert_eq!(
-        r.get("result").map(String::as_str),
-        Some("PASS"),
-        "{}",
-        r["output"]
-    );
-    assert_eq!(r["numErrors"], "0", "{}", r["output"]);
-    assert_eq!(r["numWarnings"], "0", "{}", r["output"]);
-}
-
-fn assert_watertight(file: &Path) {
-    let parts = glb::read(file);
-    let r = glb::measure(&parts);
-    eprintln!("{r:#?}");
-    assert!(r.road_triangles > 0 && r.terrain_triangles > 0 && r.boundary_edges > 0);
-    assert_eq!(
-        r.boundary_edges_off_seam, 0,
-        "road edges with neither road nor terrain beside"
-    );
-    assert!(
-        r.max_seam_mismatch <= 0.01,
-        "seam heights {} m apart",
-        r.max_seam_mismatch
-    );
-    assert_eq!(
-        r.ground_points_in_terrain, 0,
-        "terrain inside the road area"
-    );
-    assert_eq!(r.terrain_above_road, 0, "terrain above a road");
-}
+use common::glb::{assert_valid, assert_watertight, write};
+use common::{demo_3d, glb, shared_data, surface_height_errors};
 
 #[test]
 fn demo_glb_is_valid_and_watertight() {
@@ -61,27 +15,6 @@ fn demo_glb_is_valid_and_watertight() {
     let file = write(&o, dir.path());
     assert_valid(&file);
     assert_watertight(&file);
-}
-
-/// The whole extract with its DEM: the file passes the validator and is watertight, and the road
-/// triangles of the ground mesh sit on their own surfaces (all but where two overlap).
-#[test]
-fn andorra_glb_is_valid_and_watertight() {
-    let (Some(pbf), Some(tif)) = (
-        shared_data("andorra/andorra-2021-06-22.osm.pbf"),
-        shared_data("andorra/andorra_srtm3_dem.tif"),
-    ) else {
-        return;
-    };
-    let o = build_with_terrain(&pbf, tif);
-    let dir = tempfile::tempdir().unwrap();
-    let file = write(&o, dir.path());
-    eprintln!("{} bytes", std::fs::metadata(&file).unwrap().len());
-    assert_valid(&file);
-    assert_watertight(&file);
-    let (worst, off, n) = surface_height_errors(o.network());
-    eprintln!("{off} of {n} road vertices more than 1 cm off their surface, worst {worst:.2} m");
-    assert!((off as f64) < 0.005 * n as f64, "{off} of {n}");
 }
 
 /// Khlong Toei's Sentinel-2 picture on its DEM (no roads): read back from the file, the colour the
@@ -157,36 +90,6 @@ fn bangkok_imagery_drapes_north_up_unmirrored() {
         "draped colours {straight:.1} off the imagery's"
     );
     assert!(flipped_ns > 2.0 * straight && flipped_ew > 2.0 * straight);
-}
-
-/// How far the road triangles of the ground mesh are from their own surface: at every vertex of
-/// a Link's triangles its road's profile across the Seg_Axis, of an Intersection's its one height.
-/// The worst vertex, and how many are more than 1 cm off (where two surfaces overlap at different
-/// heights, the shared vertex can only have one).
-fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
-    use roadgen_ir::Surface;
-    let g = net.ground.as_ref().expect("a ground mesh");
-    let (mut worst, mut off, mut n) = (0.0f64, 0, 0);
-    for (t, s) in g.triangles.iter().zip(&g.surfaces) {
-        for &v in t {
-            let [x, y, h] = g.positions[v as usize];
-            let p = roadgen_ir::Point2::new(x, y);
-            let want = match s {
-                Surface::Terrain => continue,
-                Surface::Link(l) => net.roads[net.links[l.0 as usize].road.0 as usize]
-                    .surface_height(p)
-                    .unwrap(),
-                Surface::Intersection(i) => net.intersections[i.0 as usize].height.unwrap(),
-            };
-            let d = (h - want).abs();
-            n += 1;
-            worst = worst.max(d);
-            if d > 0.01 {
-                off += 1;
-            }
-        }
-    }
-    (worst, off, n)
 }
 
 #[test]

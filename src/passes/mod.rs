@@ -11,6 +11,7 @@ pub mod junctions;
 pub mod lanes;
 pub mod links;
 pub mod roads;
+pub mod surfaces;
 pub mod terrain;
 pub mod topology;
 pub mod widths;
@@ -123,5 +124,9 @@ pub const PASSES: &[Pass] = &[
     Pass {
         name: "terrain",
         run: terrain::run,
+    },
+    Pass {
+        name: "surfaces",
+        run: surfaces::run,
     },
 ];

@@ -3,7 +3,7 @@
 //! roads.
 
 use std::collections::{HashMap, HashSet};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 pub struct Part {
     pub node: String,
@@ -294,4 +294,49 @@ fn height_in(t: &[[f32; 3]; 3], x: f32, z: f32) -> Option<f32> {
             l > 0.0 && l * d.abs() / len.max(1e-9) > 5e-3
         });
     inside.then(|| l1 * a[1] + l2 * b[1] + l3 * c[1])
+}
+
+pub fn write(o: &roadgen::Outcome, dir: &Path) -> PathBuf {
+    let file = dir.join("out.glb");
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&file).unwrap());
+    roadgen_gltf::write_glb(o.network(), &mut f).unwrap();
+    drop(f);
+    file
+}
+
+/// check-gltf: 0 errors and 0 warnings from the Khronos validator.
+pub fn assert_valid(file: &Path) {
+    let Some(checker) = super::shared_tool("check-gltf") else {
+        return;
+    };
+    let r = super::run_checker(&checker, &[file.to_str().unwrap()]);
+    assert_eq!(
+        r.get("result").map(String::as_str),
+        Some("PASS"),
+        "{}",
+        r["output"]
+    );
+    assert_eq!(r["numErrors"], "0", "{}", r["output"]);
+    assert_eq!(r["numWarnings"], "0", "{}", r["output"]);
+}
+
+pub fn assert_watertight(file: &Path) {
+    let parts = read(file);
+    let r = measure(&parts);
+    eprintln!("{r:#?}");
+    assert!(r.road_triangles > 0 && r.terrain_triangles > 0 && r.boundary_edges > 0);
+    assert_eq!(
+        r.boundary_edges_off_seam, 0,
+        "road edges with neither road nor terrain beside"
+    );
+    assert!(
+        r.max_seam_mismatch <= 0.01,
+        "seam heights {} m apart",
+        r.max_seam_mismatch
+    );
+    assert_eq!(
+        r.ground_points_in_terrain, 0,
+        "terrain inside the road area"
+    );
+    assert_eq!(r.terrain_above_road, 0, "terrain above a road");
 }

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod city;
 pub mod fixtures;
 pub mod glb;
 pub mod xodr;
@@ -150,4 +151,34 @@ pub fn sumo_binary(name: &str) -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(std::env::var_os("HOME").expect("HOME")).join(".cache"));
     cache.join("roadgen-validators/venv/bin").join(name)
+}
+
+/// How far the road triangles of the ground mesh are from their own surface: at every vertex of
+/// a Link's triangles its road's profile across the Seg_Axis, of an Intersection's its one height.
+/// The worst vertex, and how many are more than 1 cm off (where two surfaces overlap at different
+/// heights, the shared vertex can only have one).
+pub fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
+    use roadgen_ir::Surface;
+    let g = net.ground.as_ref().expect("a ground mesh");
+    let (mut worst, mut off, mut n) = (0.0f64, 0, 0);
+    for (t, s) in g.triangles.iter().zip(&g.surfaces) {
+        for &v in t {
+            let [x, y, h] = g.positions[v as usize];
+            let p = roadgen_ir::Point2::new(x, y);
+            let want = match s {
+                Surface::Terrain => continue,
+                Surface::Link(l) => net.roads[net.links[l.0 as usize].road.0 as usize]
+                    .surface_height(p)
+                    .unwrap(),
+                Surface::Intersection(i) => net.intersections[i.0 as usize].height.unwrap(),
+            };
+            let d = (h - want).abs();
+            n += 1;
+            worst = worst.max(d);
+            if d > 0.01 {
+                off += 1;
+            }
+        }
+    }
+    (worst, off, n)
 }

@@ -1,7 +1,7 @@
 //! Triangle meshes in glTF's frame: x east, y up, z south (−north), metres from our local origin
 //! (so the float32 positions stay precise).
 
-use roadgen_ir::{GroundMesh, Ortho, Point2};
+use roadgen_ir::{GroundMesh, Ortho, Point2, TriMesh};
 
 /// One surface: positions, texture coordinates (empty when untextured) and counter-clockwise
 /// (seen from above, or from outside) triangles.
@@ -21,52 +21,16 @@ pub fn gl(p: Point2, h: f64) -> [f32; 3] {
 }
 
 impl Mesh {
-    /// Adds a simple polygon (any orientation, no repeated closing point) with a height per
-    /// vertex, facing up. Written on earcut: the polygons are simple (the passes validate them).
-    pub fn add_polygon(&mut self, ring: &[Point2], height: impl Fn(Point2) -> f64) {
-        self.add_polygon_facing(ring, height, true);
-    }
-
-    /// As [`Mesh::add_polygon`], facing up or down.
-    pub fn add_polygon_facing(
-        &mut self,
-        ring: &[Point2],
-        height: impl Fn(Point2) -> f64,
-        up: bool,
-    ) {
-        let ring = open_ring(ring);
-        if ring.len() < 3 {
-            return;
-        }
+    /// Appends a mesh of the scene, in glTF's frame.
+    pub fn append(&mut self, m: &TriMesh) {
         let base = self.positions.len() as u32;
-        let flat: Vec<[f64; 2]> = ring.iter().map(|p| [p.x, p.y]).collect();
-        let mut tris: Vec<u32> = Vec::new();
-        earcut::Earcut::new().earcut(flat.iter().copied(), &[], &mut tris);
-        for p in ring {
-            self.positions.push(gl(*p, height(*p)));
-        }
-        for t in tris.chunks(3) {
-            let (a, b, c) = (
-                ring[t[0] as usize],
-                ring[t[1] as usize],
-                ring[t[2] as usize],
-            );
-            let ccw = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;
-            let (i, j) = if ccw == up {
-                (t[1], t[2])
-            } else {
-                (t[2], t[1])
-            };
-            self.indices.extend([base + t[0], base + i, base + j]);
-        }
-    }
-
-    /// Adds a quad `a b c d` (counter-clockwise seen from the side it faces).
-    pub fn add_quad(&mut self, corners: [[f32; 3]; 4]) {
-        let base = self.positions.len() as u32;
-        self.positions.extend(corners);
+        self.positions.extend(
+            m.positions
+                .iter()
+                .map(|&[x, y, h]| gl(Point2::new(x, y), h)),
+        );
         self.indices
-            .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+            .extend(m.triangles.iter().flatten().map(|i| base + i));
     }
 
     /// The triangles `faces` of the ground mesh, with their own copy of the vertices they use
@@ -126,13 +90,5 @@ impl Mesh {
 
     pub fn is_empty(&self) -> bool {
         self.indices.is_empty()
-    }
-}
-
-/// The ring without its closing point, if it repeats the first.
-pub fn open_ring(ring: &[Point2]) -> &[Point2] {
-    match ring {
-        [first, .., last] if first == last => &ring[..ring.len() - 1],
-        _ => ring,
     }
 }

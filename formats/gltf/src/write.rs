@@ -2,12 +2,10 @@
 //! one per road and per Intersection named by its id with its ids and class in `extras`; the
 //! georeference in the asset's `extras` (positions are metres from our local origin, y up).
 
-use crate::markings::markings;
 use crate::mesh::Mesh;
-use crate::structures::{bridge, portals};
 use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
-use roadgen_ir::{GroundMesh, Intersection, Network, Road, Surface};
+use roadgen_ir::{GroundMesh, Intersection, Network, Part, PartKind, Road, Surface};
 use std::collections::BTreeMap;
 use std::io::{self, Write};
 
@@ -177,7 +175,7 @@ fn material(name: &str, colour: [f32; 4], double_sided: bool) -> json::Material 
 }
 
 /// Which material a part of a road is drawn in.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
     Road,
     Marking,
@@ -203,38 +201,48 @@ fn faces_by_surface(g: &GroundMesh) -> BTreeMap<Surface, Vec<usize>> {
     out
 }
 
-/// A road's surface (from the ground mesh when it is on the ground and there is one, else its
-/// Links triangulated at the profile's heights), its markings, and a bridge's deck sides or a
-/// tunnel's portals.
+/// A road's surface (from the ground mesh when it is on the ground, else the scene's deck), its
+/// markings, and a bridge's deck structure or a tunnel's portals, in the scene's order with
+/// consecutive parts of one material merged. A tunnel's carriageway is not drawn: it is inside the
+/// mountain.
 fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) -> Vec<(Mesh, Kind)> {
-    if r.attrs.tunnel {
-        let (wall, mouth) = portals(net, r);
-        return vec![(wall, Kind::Concrete), (mouth, Kind::Mouth)];
-    }
-    let mut parts = Vec::new();
+    let mut parts: Vec<(Mesh, Kind)> = Vec::new();
     let ground: Vec<usize> = [r.left_link, r.right_link]
         .iter()
         .flat_map(|l| faces.get(&Surface::Link(*l)).into_iter().flatten().copied())
         .collect();
-    if r.attrs.is_elevated() || ground.is_empty() {
-        let (deck, sides) = bridge(net, r);
-        parts.push((deck, Kind::Road));
-        if r.attrs.is_elevated() {
-            parts.push((sides, Kind::Concrete));
-        }
-    } else {
-        let g = net
-            .ground
-            .as_ref()
-            .expect("faces come from the ground mesh");
+    if let (Some(g), false) = (
+        &net.ground,
+        ground.is_empty() || r.attrs.is_elevated() || r.attrs.tunnel,
+    ) {
         parts.push((Mesh::from_ground(g, &ground, None), Kind::Road));
     }
-    parts.push((markings(net, r), Kind::Marking));
+    let scene: &[Part] = net
+        .scene
+        .as_ref()
+        .and_then(|s| s.roads.get(r.id.0 as usize))
+        .map_or(&[], |p| p);
+    for part in scene {
+        let kind = match part.kind {
+            PartKind::Carriageway if r.attrs.tunnel => continue,
+            PartKind::Carriageway => Kind::Road,
+            PartKind::Marking => Kind::Marking,
+            PartKind::DeckUnderside | PartKind::DeckSide | PartKind::PortalWall => Kind::Concrete,
+            PartKind::PortalMouth => Kind::Mouth,
+        };
+        match parts.last_mut() {
+            Some((m, k)) if *k == kind => m.append(&part.mesh),
+            _ => {
+                let mut m = Mesh::default();
+                m.append(&part.mesh);
+                parts.push((m, kind));
+            }
+        }
+    }
     parts
 }
 
-/// An Intersection's surface: from the ground mesh, else flat at its height; none for one under
-/// the mountain (every leg in a tunnel).
+/// An Intersection's surface: from the ground mesh, else the scene's flat one.
 fn intersection_surface(
     net: &Network,
     i: &Intersection,
@@ -243,16 +251,14 @@ fn intersection_surface(
     if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Intersection(i.id))) {
         return Some(Mesh::from_ground(g, f, None));
     }
-    let underground = i.links.iter().all(|(l, _)| {
-        net.roads[net.links[l.0 as usize].road.0 as usize]
-            .attrs
-            .tunnel
-    });
-    if underground && net.ground.is_some() {
-        return None;
-    }
+    let flat = net
+        .scene
+        .as_ref()?
+        .intersections
+        .get(i.id.0 as usize)?
+        .as_ref()?;
     let mut m = Mesh::default();
-    m.add_polygon(&i.polygon, |_| i.height.unwrap_or(0.0));
+    m.append(flat);
     Some(m)
 }
 

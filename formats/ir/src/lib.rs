@@ -17,6 +17,7 @@ mod georef;
 mod graph;
 mod ground;
 mod raster;
+mod scene;
 mod semantic;
 mod source;
 
@@ -31,6 +32,7 @@ pub use graph::{
 };
 pub use ground::{GroundMesh, Ortho, Surface};
 pub use raster::{RoadMask, SourceDem, SourceImage};
+pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
     Link, LinkId, Network, Profile, Road, RoadId, Side, Sign, Turn,

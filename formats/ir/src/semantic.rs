@@ -236,6 +236,10 @@ pub struct Network {
     /// serialised IR: it is a mesh of the whole area.
     #[serde(skip)]
     pub ground: Option<crate::GroundMesh>,
+    /// Bridge decks, tunnel portals, markings and the road surfaces the ground mesh does not
+    /// carry (surfaces pass). Not serialised, as `ground`.
+    #[serde(skip)]
+    pub scene: Option<crate::Scene>,
     pub diagnostics: Diagnostics,
 }
 
@@ -253,6 +257,7 @@ impl Network {
             conflicts: Vec::new(),
             road_mask: None,
             ground: None,
+            scene: None,
             diagnostics: Diagnostics::default(),
         }
     }

@@ -1,9 +1,10 @@
 //! What stands off the ground: bridge decks (the road surface, its underside and its sides) and
 //! tunnel portals (a head wall with the mouth, where a road goes underground; the tunnel itself is
-//! not drawn through the mountain).
+//! not modelled through the mountain).
 
-use crate::mesh::{Mesh, gl};
-use roadgen_ir::{Network, Point2, Road};
+use super::{add_polygon, add_quad, at};
+use crate::geometry::unit;
+use roadgen_ir::{LinkId, Network, Point2, Road, TriMesh};
 
 /// Depth of a deck below its surface, and the parapet above it (metres).
 pub const DECK_DEPTH: f64 = 1.0;
@@ -17,36 +18,46 @@ fn height(road: &Road, p: Point2) -> f64 {
     road.surface_height(p).unwrap_or(0.0)
 }
 
-/// A bridge road's deck surface (its two Links), and its underside and sides.
-pub fn bridge(net: &Network, road: &Road) -> (Mesh, Mesh) {
-    let mut deck = Mesh::default();
-    let mut sides = Mesh::default();
-    for link in [road.left_link, road.right_link] {
-        let l = &net.links[link.0 as usize];
-        deck.add_polygon(&l.polygon, |p| height(road, p));
-        sides.add_polygon_facing(&l.polygon, |p| height(road, p) - DECK_DEPTH, false);
-        for w in l.boundary.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            let (ha, hb) = (height(road, a), height(road, b));
-            // Both faces: the side is seen from outside and the parapet from the road.
-            let outer = [
-                gl(a, ha - DECK_DEPTH),
-                gl(b, hb - DECK_DEPTH),
-                gl(b, hb + PARAPET),
-                gl(a, ha + PARAPET),
-            ];
-            sides.add_quad(outer);
-            sides.add_quad([outer[1], outer[0], outer[3], outer[2]]);
-        }
+/// A Link's surface at its road's profile heights.
+pub fn deck(net: &Network, road: &Road, link: LinkId) -> TriMesh {
+    let mut m = TriMesh::default();
+    let l = &net.links[link.0 as usize];
+    add_polygon(&mut m, &l.polygon, |p| height(road, p), true);
+    m
+}
+
+/// Under one Link of a bridge deck: its underside, and its outer side with the parapet.
+pub fn deck_structure(net: &Network, road: &Road, link: LinkId) -> (TriMesh, TriMesh) {
+    let l = &net.links[link.0 as usize];
+    let mut underside = TriMesh::default();
+    let mut sides = TriMesh::default();
+    add_polygon(
+        &mut underside,
+        &l.polygon,
+        |p| height(road, p) - DECK_DEPTH,
+        false,
+    );
+    for w in l.boundary.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (ha, hb) = (height(road, a), height(road, b));
+        // Both faces: the side is seen from outside and the parapet from the road.
+        let outer = [
+            at(a, ha - DECK_DEPTH),
+            at(b, hb - DECK_DEPTH),
+            at(b, hb + PARAPET),
+            at(a, ha + PARAPET),
+        ];
+        add_quad(&mut sides, outer);
+        add_quad(&mut sides, [outer[1], outer[0], outer[3], outer[2]]);
     }
-    (deck, sides)
+    (underside, sides)
 }
 
 /// Portals at the ends of a tunnel road where it comes out (a dead end, or an Intersection with a
 /// leg that is not in a tunnel): the wall and the mouth.
-pub fn portals(net: &Network, road: &Road) -> (Mesh, Mesh) {
-    let mut wall = Mesh::default();
-    let mut mouth = Mesh::default();
+pub fn portals(net: &Network, road: &Road) -> (TriMesh, TriMesh) {
+    let mut wall = TriMesh::default();
+    let mut mouth = TriMesh::default();
     let (left, right) = (
         &net.links[road.left_link.0 as usize].boundary,
         &net.links[road.right_link.0 as usize].boundary,
@@ -71,21 +82,24 @@ pub fn portals(net: &Network, road: &Road) -> (Mesh, Mesh) {
             (*left.last().unwrap(), *right.last().unwrap(), road.cut_end)
         };
         let h = profile.height_at(s);
-        let along = crate::unit(Point2::new(b.x - a.x, b.y - a.y));
+        let along = unit(Point2::new(b.x - a.x, b.y - a.y));
         let (aa, bb) = (
             Point2::new(a.x - along.x * PIER, a.y - along.y * PIER),
             Point2::new(b.x + along.x * PIER, b.y + along.y * PIER),
         );
         let top = h + CLEARANCE + LINTEL;
         for (p, q, lo, hi) in [(aa, a, h, top), (b, bb, h, top), (a, b, h + CLEARANCE, top)] {
-            wall.add_quad([gl(p, lo), gl(q, lo), gl(q, hi), gl(p, hi)]);
+            add_quad(&mut wall, [at(p, lo), at(q, lo), at(q, hi), at(p, hi)]);
         }
-        mouth.add_quad([
-            gl(a, h),
-            gl(b, h),
-            gl(b, h + CLEARANCE),
-            gl(a, h + CLEARANCE),
-        ]);
+        add_quad(
+            &mut mouth,
+            [
+                at(a, h),
+                at(b, h),
+                at(b, h + CLEARANCE),
+                at(a, h + CLEARANCE),
+            ],
+        );
     }
     (wall, mouth)
 }

@@ -2,8 +2,9 @@
 //! solid, lines between lanes of one direction broken. Along the Links only (not through
 //! Intersections), at the profile's heights.
 
-use crate::mesh::{Mesh, gl};
-use roadgen_ir::{Network, Point2, Road};
+use super::at;
+use crate::geometry::{lerp, unit};
+use roadgen_ir::{Network, Point2, Road, TriMesh};
 
 /// Line width, the height above the surface, the inset of edge lines from the outer lane edge,
 /// and the broken line's dash and gap (metres).
@@ -28,8 +29,8 @@ const CENTRE_LINED: &[&str] = &[
     "unclassified",
 ];
 
-pub fn markings(net: &Network, road: &Road) -> Mesh {
-    let mut m = Mesh::default();
+pub fn markings(net: &Network, road: &Road) -> TriMesh {
+    let mut m = TriMesh::default();
     let lanes: Vec<_> = net.lanes.iter().filter(|l| l.road == road.id).collect();
     if lanes.is_empty() || road.seg_axis.len() < 2 {
         return m;
@@ -101,7 +102,7 @@ fn sample_axis(axis: &[Point2], height: &dyn Fn(f64) -> f64) -> Vec<(Point2, f64
             .into_iter()
             .skip(1)
         {
-            out.push((crate::lerp(w[0], w[1], k as f64 / n as f64), samples[k].0));
+            out.push((lerp(w[0], w[1], k as f64 / n as f64), samples[k].0));
         }
         s += len;
     }
@@ -117,7 +118,7 @@ fn offset_line(axis: &[(Point2, f64)], offset: f64) -> Vec<(Point2, f64)> {
             axis[i.saturating_sub(1)].0,
             axis[(i + 1).min(axis.len() - 1)].0,
         );
-        let t = crate::unit(Point2::new(b.x - a.x, b.y - a.y));
+        let t = unit(Point2::new(b.x - a.x, b.y - a.y));
         let n = Point2::new(-t.y, t.x);
         let (p, s) = axis[i];
         out.push((Point2::new(p.x + n.x * offset, p.y + n.y * offset), s));
@@ -152,7 +153,7 @@ fn dashes(pts: &[(Point2, f64)]) -> Vec<Vec<(Point2, f64)>> {
         for c in cuts.windows(2) {
             let mid = s + (c[0] + c[1]) / 2.0;
             let on = mid.rem_euclid(period) < DASH;
-            let at = |d: f64| (crate::lerp(a, b, d / len), ha + (hb - ha) * d / len);
+            let at = |d: f64| (lerp(a, b, d / len), ha + (hb - ha) * d / len);
             if on {
                 if current.is_empty() {
                     current.push(at(c[0]));
@@ -171,7 +172,7 @@ fn dashes(pts: &[(Point2, f64)]) -> Vec<Vec<(Point2, f64)>> {
 }
 
 /// A strip `WIDTH` wide along the points, facing up: two vertices per point (miter normals).
-fn ribbon(m: &mut Mesh, pts: &[(Point2, f64)]) {
+fn ribbon(m: &mut TriMesh, pts: &[(Point2, f64)]) {
     let pts: Vec<(Point2, f64)> = pts
         .iter()
         .enumerate()
@@ -187,11 +188,11 @@ fn ribbon(m: &mut Mesh, pts: &[(Point2, f64)]) {
             pts[i.saturating_sub(1)].0,
             pts[(i + 1).min(pts.len() - 1)].0,
         );
-        let t = crate::unit(Point2::new(b.x - a.x, b.y - a.y));
+        let t = unit(Point2::new(b.x - a.x, b.y - a.y));
         let n = Point2::new(-t.y * WIDTH / 2.0, t.x * WIDTH / 2.0);
         let (p, h) = pts[i];
-        m.positions.push(gl(Point2::new(p.x - n.x, p.y - n.y), h));
-        m.positions.push(gl(Point2::new(p.x + n.x, p.y + n.y), h));
+        m.positions.push(at(Point2::new(p.x - n.x, p.y - n.y), h));
+        m.positions.push(at(Point2::new(p.x + n.x, p.y + n.y), h));
     }
     for i in 0..pts.len() as u32 - 1 {
         let (r0, l0, r1, l1) = (
@@ -200,7 +201,7 @@ fn ribbon(m: &mut Mesh, pts: &[(Point2, f64)]) {
             base + 2 * i + 2,
             base + 2 * i + 3,
         );
-        m.indices.extend([r0, r1, l1, r0, l1, l0]);
+        m.triangles.extend([[r0, r1, l1], [r0, l1, l0]]);
     }
 }
 
