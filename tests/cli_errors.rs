@@ -306,6 +306,7 @@ fn a_good_build_writes_only_its_outputs() {
     assert_eq!(
         listing(&out),
         vec![
+            "good.city.json",
             "good.con.xml",
             "good.edg.xml",
             "good.geojson",
