@@ -48,14 +48,7 @@ fn demo_city_json_is_valid_and_closes_on_the_terrain() {
 #[test]
 fn bridge_fixture_city_json_is_pinned() {
     let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("bridge.osm");
-    std::fs::write(&input, common::fixtures::bridge()).unwrap();
-    let o = roadgen::build(
-        &input,
-        &roadgen::BuildOptions::default(),
-        &roadgen::pipeline::Silent,
-    )
-    .unwrap();
+    let o = common::fixtures::build(dir.path(), "bridge", &common::fixtures::bridge());
     let file = write(&o, dir.path());
     assert_valid(&file);
     let json = city::read(&file);

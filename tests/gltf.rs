@@ -106,14 +106,7 @@ fn demo_road_surfaces_in_the_ground_mesh_are_at_their_heights() {
 #[test]
 fn bridge_fixture_glb_is_pinned() {
     let dir = tempfile::tempdir().unwrap();
-    let input = dir.path().join("bridge.osm");
-    std::fs::write(&input, common::fixtures::bridge()).unwrap();
-    let o = roadgen::build(
-        &input,
-        &roadgen::BuildOptions::default(),
-        &roadgen::pipeline::Silent,
-    )
-    .unwrap();
+    let o = common::fixtures::build(dir.path(), "bridge", &common::fixtures::bridge());
     let file = write(&o, dir.path());
     assert_valid(&file);
     let bytes = std::fs::read(&file).unwrap();

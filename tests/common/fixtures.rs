@@ -68,3 +68,15 @@ pub fn bridge() -> String {
     s += &way(13, &[5, 6], &[("highway", "residential")]);
     s + "</osm>\n"
 }
+
+/// A fixture's OSM text built with the default options (flat: no DEM), its file in `dir`.
+pub fn build(dir: &std::path::Path, name: &str, osm: &str) -> roadgen::Outcome {
+    let input = dir.join(format!("{name}.osm"));
+    std::fs::write(&input, osm).unwrap();
+    roadgen::build(
+        &input,
+        &roadgen::BuildOptions::default(),
+        &roadgen::pipeline::Silent,
+    )
+    .unwrap()
+}

@@ -15,6 +15,7 @@
 //!
 //! Vertices are integers in millimetres from the local origin (`transform`), one per position.
 
+mod model;
 mod objects;
 mod vertices;
 

@@ -1,159 +1,14 @@
-//! The CityJSON object and its City Objects, written in one pass with serde (the Andorra file
-//! has millions of triangles, so no `serde_json::Value` tree of the whole file).
+//! The network as City Objects: the terrain, a Road per way with its sections and Intersections,
+//! bridges and tunnels.
 
+use crate::model::{
+    Builder, CityJson, CityObject, Ordered, Transform, ground_triangles, mesh_triangles,
+};
 use crate::vertices::{SCALE, Vertices};
-use roadgen_ir::{GroundMesh, Intersection, Network, PartKind, Road, Surface, TriMesh};
-use serde::Serialize;
-use serde::ser::SerializeMap;
-use serde_json::{Map, Value, json};
+use roadgen_ir::{GroundMesh, Intersection, Network, PartKind, Road, Surface};
+use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{self, Write};
-
-/// The geometries' level of detail: the road surfaces in 3D with their semantics.
-const LOD: &str = "2";
-
-#[derive(Serialize)]
-struct CityObject {
-    #[serde(rename = "type")]
-    kind: &'static str,
-    #[serde(skip_serializing_if = "Map::is_empty")]
-    attributes: Map<String, Value>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    parents: Vec<String>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    children: Vec<String>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    geometry: Vec<Geometry>,
-}
-
-impl CityObject {
-    fn new(kind: &'static str, attributes: Value) -> Self {
-        let Value::Object(mut attributes) = attributes else {
-            unreachable!("attributes are written as an object")
-        };
-        // An attribute without a value (a road without a name) is left out.
-        attributes.retain(|_, v| !v.is_null());
-        Self {
-            kind,
-            attributes,
-            parents: Vec::new(),
-            children: Vec::new(),
-            geometry: Vec::new(),
-        }
-    }
-}
-
-/// Every surface is a triangle (planar by construction).
-#[derive(Serialize)]
-struct Geometry {
-    #[serde(rename = "type")]
-    kind: &'static str,
-    lod: &'static str,
-    boundaries: Vec<[[u32; 3]; 1]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    semantics: Option<Semantics>,
-}
-
-#[derive(Serialize)]
-struct Semantics {
-    surfaces: Vec<Value>,
-    values: Vec<u32>,
-}
-
-/// A geometry being built: triangles under their semantic surface.
-struct Builder<'v> {
-    vertices: &'v mut Vertices,
-    boundaries: Vec<[[u32; 3]; 1]>,
-    surfaces: Vec<Value>,
-    values: Vec<u32>,
-}
-
-impl<'v> Builder<'v> {
-    fn new(vertices: &'v mut Vertices) -> Self {
-        Self {
-            vertices,
-            boundaries: Vec::new(),
-            surfaces: Vec::new(),
-            values: Vec::new(),
-        }
-    }
-
-    /// Adds the triangles under a semantic surface: the same one as before when it is equal (a
-    /// deck's two sides), else a new one (none when no triangle is left).
-    fn add(&mut self, semantic: Value, triangles: impl IntoIterator<Item = [[f64; 3]; 3]>) {
-        let known = self.surfaces.iter().position(|s| *s == semantic);
-        let index = known.unwrap_or(self.surfaces.len()) as u32;
-        let before = self.boundaries.len();
-        for t in triangles {
-            if let Some(ring) = self.vertices.triangle(t) {
-                self.boundaries.push([ring]);
-                self.values.push(index);
-            }
-        }
-        if known.is_none() && self.boundaries.len() > before {
-            self.surfaces.push(semantic);
-        }
-    }
-
-    /// The geometry, with its semantics unless `plain`; none when it has no surface.
-    fn finish(self, kind: &'static str, plain: bool) -> Option<Geometry> {
-        (!self.boundaries.is_empty()).then(|| Geometry {
-            kind,
-            lod: LOD,
-            boundaries: self.boundaries,
-            semantics: (!plain).then_some(Semantics {
-                surfaces: self.surfaces,
-                values: self.values,
-            }),
-        })
-    }
-}
-
-fn mesh_triangles(m: &TriMesh) -> impl Iterator<Item = [[f64; 3]; 3]> + '_ {
-    m.triangles
-        .iter()
-        .map(|t| t.map(|i| m.positions[i as usize]))
-}
-
-fn ground_triangles<'a>(
-    g: &'a GroundMesh,
-    faces: &'a [usize],
-) -> impl Iterator<Item = [[f64; 3]; 3]> + 'a {
-    faces
-        .iter()
-        .map(|&f| g.triangles[f].map(|i| g.positions[i as usize]))
-}
-
-/// City Objects in the order they are written (a map in the file).
-struct Ordered(Vec<(String, CityObject)>);
-
-impl Serialize for Ordered {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut map = s.serialize_map(Some(self.0.len()))?;
-        for (id, o) in &self.0 {
-            map.serialize_entry(id, o)?;
-        }
-        map.end()
-    }
-}
-
-#[derive(Serialize)]
-struct Transform {
-    scale: [f64; 3],
-    translate: [f64; 3],
-}
-
-#[derive(Serialize)]
-struct CityJson<'a> {
-    #[serde(rename = "type")]
-    kind: &'static str,
-    version: &'static str,
-    transform: Transform,
-    metadata: Value,
-    #[serde(rename = "CityObjects")]
-    city_objects: Ordered,
-    vertices: &'a [[i64; 3]],
-}
 
 fn road_id(r: &Road) -> String {
     format!("road-{}", r.id.0)
@@ -172,90 +27,22 @@ pub fn write_city_json(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     let faces = net
         .ground
         .as_ref()
-        .map(faces_by_surface)
+        .map(GroundMesh::faces_by_surface)
         .unwrap_or_default();
     let mut objects: Vec<(String, CityObject)> = Vec::new();
     if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Terrain)) {
-        let mut b = Builder::new(&mut vertices);
-        b.add(Value::Null, ground_triangles(g, f));
-        let mut terrain = CityObject::new(
-            "TINRelief",
-            json!({ "texture": g.texture.as_ref().map(|t| &t.source) }),
-        );
-        terrain.geometry.extend(b.finish("CompositeSurface", true));
-        objects.push(("terrain".into(), terrain));
+        objects.push(("terrain".into(), terrain(g, f, &mut vertices)));
     }
-
-    // The ways, in the order their first section comes, each with its sections and
-    // Intersections as children.
-    let mut ways: Vec<i64> = Vec::new();
-    let mut children: BTreeMap<i64, Vec<String>> = BTreeMap::new();
-    for r in &net.roads {
-        let c = children.entry(r.way_id).or_insert_with(|| {
-            ways.push(r.way_id);
-            Vec::new()
-        });
-        c.push(road_id(r));
-    }
-    let mut parents_of: Vec<Vec<String>> = Vec::new();
-    for i in &net.intersections {
-        let meeting: BTreeSet<i64> = i
-            .links
-            .iter()
-            .map(|(l, _)| net.roads[net.links[l.0 as usize].road.0 as usize].way_id)
-            .collect();
-        for w in &meeting {
-            children.entry(*w).or_default().push(intersection_id(i));
-        }
-        parents_of.push(meeting.into_iter().map(way_id).collect());
-    }
-    for w in &ways {
-        let first = net
-            .roads
-            .iter()
-            .find(|r| r.way_id == *w)
-            .expect("a way comes from its roads");
-        let a = &first.attrs;
-        let mut way = CityObject::new(
-            "Road",
-            json!({
-                "osm_id": w, "name": a.name, "ref": a.reference, "function": a.class,
-                "bridge": a.bridge, "tunnel": a.tunnel, "layer": a.layer,
-            }),
-        );
-        way.children = children.remove(w).unwrap_or_default();
-        objects.push((way_id(*w), way));
-    }
-
+    let (ways, parents_of) = ways(net);
+    objects.extend(ways);
     for r in &net.roads {
         objects.extend(section(net, r, &faces, &mut vertices));
     }
     for (i, parents) in net.intersections.iter().zip(parents_of) {
-        let mut o = CityObject::new(
-            "Road",
-            json!({
-                "class": "intersection", "osm_nodes": i.nodes, "height": i.height,
-                "roundabout": i.roundabout, "traffic_signals": i.traffic_signals,
-            }),
-        );
+        let mut o = intersection(net, i, &faces, &mut vertices);
         o.parents = parents;
-        let on_ground = faces.contains_key(&Surface::Intersection(i.id));
-        o.attributes.insert("ground".into(), on_ground.into());
-        let mut b = Builder::new(&mut vertices);
-        let surface = json!({ "type": "TrafficArea", "function": "intersection" });
-        if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Intersection(i.id))) {
-            b.add(surface, ground_triangles(g, f));
-        } else if let Some(Some(flat)) = net
-            .scene
-            .as_ref()
-            .and_then(|s| s.intersections.get(i.id.0 as usize))
-        {
-            b.add(surface, mesh_triangles(flat));
-        }
-        o.geometry.extend(b.finish("MultiSurface", false));
         objects.push((intersection_id(i), o));
     }
-
     let file = CityJson {
         kind: "CityJSON",
         version: "2.0",
@@ -271,6 +58,93 @@ pub fn write_city_json(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     serde_json::to_writer(&mut w, &file).map_err(io::Error::other)?;
     w.write_all(b"\n")?;
     w.flush()
+}
+
+/// The terrain's triangles of the ground mesh as one TIN.
+fn terrain(g: &GroundMesh, faces: &[usize], vertices: &mut Vertices) -> CityObject {
+    let mut b = Builder::new(vertices);
+    b.add(Value::Null, ground_triangles(g, faces));
+    let mut o = CityObject::new(
+        "TINRelief",
+        json!({ "texture": g.texture.as_ref().map(|t| &t.source) }),
+    );
+    o.geometry.extend(b.finish("CompositeSurface", true));
+    o
+}
+
+/// A `Road` per OSM way, in the order their first section comes, with its sections and the
+/// Intersections it meets as children; and each Intersection's parents (the ways meeting there).
+fn ways(net: &Network) -> (Vec<(String, CityObject)>, Vec<Vec<String>>) {
+    let mut first: Vec<&Road> = Vec::new();
+    let mut children: BTreeMap<i64, Vec<String>> = BTreeMap::new();
+    for r in &net.roads {
+        children
+            .entry(r.way_id)
+            .or_insert_with(|| {
+                first.push(r);
+                Vec::new()
+            })
+            .push(road_id(r));
+    }
+    let mut parents_of = Vec::with_capacity(net.intersections.len());
+    for i in &net.intersections {
+        let meeting: BTreeSet<i64> = i
+            .links
+            .iter()
+            .map(|(l, _)| net.roads[net.links[l.0 as usize].road.0 as usize].way_id)
+            .collect();
+        for w in &meeting {
+            children.entry(*w).or_default().push(intersection_id(i));
+        }
+        parents_of.push(meeting.into_iter().map(way_id).collect());
+    }
+    let ways = first
+        .into_iter()
+        .map(|r| {
+            let a = &r.attrs;
+            let mut way = CityObject::new(
+                "Road",
+                json!({
+                    "osm_id": r.way_id, "name": a.name, "ref": a.reference, "function": a.class,
+                    "bridge": a.bridge, "tunnel": a.tunnel, "layer": a.layer,
+                }),
+            );
+            way.children = children.remove(&r.way_id).unwrap_or_default();
+            (way_id(r.way_id), way)
+        })
+        .collect();
+    (ways, parents_of)
+}
+
+/// An Intersection's surface: from the ground mesh, else the scene's flat one.
+fn intersection(
+    net: &Network,
+    i: &Intersection,
+    faces: &BTreeMap<Surface, Vec<usize>>,
+    vertices: &mut Vertices,
+) -> CityObject {
+    let ground = faces.get(&Surface::Intersection(i.id));
+    let mut o = CityObject::new(
+        "Road",
+        json!({
+            "class": "intersection", "osm_nodes": i.nodes, "height": i.height,
+            "roundabout": i.roundabout, "traffic_signals": i.traffic_signals,
+            "ground": ground.is_some(),
+        }),
+    );
+    let mut b = Builder::new(vertices);
+    let surface = json!({ "type": "TrafficArea", "function": "intersection" });
+    if let (Some(g), Some(f)) = (&net.ground, ground) {
+        b.add(surface, ground_triangles(g, f));
+    } else if let Some(Some(flat)) = net
+        .scene
+        .as_ref()
+        .and_then(|s| s.intersections.get(i.id.0 as usize))
+    {
+        b.add(surface, mesh_triangles(flat));
+    }
+    o.geometry.extend(b.finish("MultiSurface", false));
+    o
 }
 
 /// A road segment's section (its Links' surfaces and markings), and its Bridge or Tunnel.
@@ -351,15 +225,6 @@ fn section(
         );
         s.geometry.push(g);
         out.push((format!("{prefix}-{}", r.id.0), s));
-    }
-    out
-}
-
-/// The ground mesh's triangles by what they are part of.
-fn faces_by_surface(g: &GroundMesh) -> BTreeMap<Surface, Vec<usize>> {
-    let mut out: BTreeMap<Surface, Vec<usize>> = BTreeMap::new();
-    for (f, s) in g.surfaces.iter().enumerate() {
-        out.entry(*s).or_default().push(f);
     }
     out
 }

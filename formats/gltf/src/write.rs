@@ -61,7 +61,7 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     let faces = net
         .ground
         .as_ref()
-        .map(faces_by_surface)
+        .map(GroundMesh::faces_by_surface)
         .unwrap_or_default();
     if let Some(g) = &net.ground {
         let material = terrain_material(&mut root, &mut bin, g)?;
@@ -192,15 +192,6 @@ fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
     }
 }
 
-/// The ground mesh's triangles by what they are part of.
-fn faces_by_surface(g: &GroundMesh) -> BTreeMap<Surface, Vec<usize>> {
-    let mut out: BTreeMap<Surface, Vec<usize>> = BTreeMap::new();
-    for (f, s) in g.surfaces.iter().enumerate() {
-        out.entry(*s).or_default().push(f);
-    }
-    out
-}
-
 /// A road's surface (from the ground mesh when it is on the ground, else the scene's deck), its
 /// markings, and a bridge's deck structure or a tunnel's portals, in the scene's order with
 /// consecutive parts of one material merged. A tunnel's carriageway is not drawn: it is inside the
@@ -211,10 +202,8 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
         .iter()
         .flat_map(|l| faces.get(&Surface::Link(*l)).into_iter().flatten().copied())
         .collect();
-    if let (Some(g), false) = (
-        &net.ground,
-        ground.is_empty() || r.attrs.is_elevated() || r.attrs.tunnel,
-    ) {
+    let on_ground = !(ground.is_empty() || r.attrs.is_elevated() || r.attrs.tunnel);
+    if let Some(g) = net.ground.as_ref().filter(|_| on_ground) {
         parts.push((Mesh::from_ground(g, &ground, None), Kind::Road));
     }
     let scene: &[Part] = net

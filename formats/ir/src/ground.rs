@@ -29,6 +29,17 @@ pub struct GroundMesh {
     pub texture: Option<Ortho>,
 }
 
+impl GroundMesh {
+    /// The triangles' indices by what they are part of.
+    pub fn faces_by_surface(&self) -> std::collections::BTreeMap<Surface, Vec<usize>> {
+        let mut out: std::collections::BTreeMap<Surface, Vec<usize>> = Default::default();
+        for (f, s) in self.surfaces.iter().enumerate() {
+            out.entry(*s).or_default().push(f);
+        }
+        out
+    }
+}
+
 /// A north-up RGB picture on the local grid: pixel (col, row) covers
 /// `[west + col·dx, west + (col+1)·dx] × [north − (row+1)·dy, north − row·dy]`. Pixels need not
 /// be square: both sides are powers of two, as textures are best in every viewer.
