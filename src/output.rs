@@ -38,6 +38,9 @@ pub struct OutputFormat {
     pub in_all: bool,
     /// Needs the 3D meshes (the terrain and surfaces passes run only when some output does).
     pub needs_meshes: bool,
+    /// Seconds its files took to write for the whole Andorra extract with its DEM (as measured
+    /// once): the longest start first when the writers run side by side.
+    pub cost: f32,
     /// Most formats are one file; SUMO's plain XML is four.
     pub files: &'static [OutputFile],
 }
@@ -48,6 +51,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "what was read and built: counts, lengths, junctions, quality checks, warnings (JSON)",
         in_all: true,
         needs_meshes: false,
+        cost: 0.0,
         files: &[OutputFile {
             extension: "report.json",
             write: write_report,
@@ -58,6 +62,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "Links, Intersections, Seg_Axes, lanes, I_Lanes, Connectors as GeoJSON layers (WGS84)",
         in_all: true,
         needs_meshes: false,
+        cost: 1.0,
         files: &[OutputFile {
             extension: "geojson",
             write: write_geojson,
@@ -68,6 +73,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "a picture of the network: Intersections, Links, lanes, I_Lanes (PNG)",
         in_all: true,
         needs_meshes: false,
+        cost: 0.27,
         files: &[OutputFile {
             extension: "preview.png",
             write: write_preview,
@@ -78,6 +84,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "longitudinal profiles of the longest roads against the ground (PNG; needs --dem)",
         in_all: false,
         needs_meshes: false,
+        cost: 0.1,
         files: &[OutputFile {
             extension: "profiles.png",
             write: write_profiles,
@@ -88,6 +95,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "SUMO network with our junction shapes, lanes and internal lanes (sumo -n)",
         in_all: true,
         needs_meshes: false,
+        cost: 0.49,
         files: &[OutputFile {
             extension: "net.xml",
             write: write_sumo,
@@ -98,6 +106,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "ASAM OpenDRIVE 1.8: roads, lanes, elevation, junctions with connecting roads",
         in_all: true,
         needs_meshes: false,
+        cost: 4.39,
         files: &[OutputFile {
             extension: "xodr",
             write: |o, _, out| roadgen_opendrive::write_xodr(o.network(), out),
@@ -108,6 +117,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "glTF 2.0 binary: textured terrain with the roads cut in, markings, bridge decks, tunnel portals (terrain needs --dem)",
         in_all: true,
         needs_meshes: true,
+        cost: 1.06,
         files: &[OutputFile {
             extension: "glb",
             write: |o, _, out| roadgen_gltf::write_glb(o.network(), out),
@@ -118,6 +128,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "CityJSON 2.0: Roads (per OSM way, with their sections and Intersections), TIN terrain, bridges, tunnel portals (terrain needs --dem)",
         in_all: true,
         needs_meshes: true,
+        cost: 1.39,
         files: &[OutputFile {
             extension: "city.json",
             write: |o, _, out| roadgen_cityjson::write_city_json(o.network(), out),
@@ -128,6 +139,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         description: "SUMO plain XML (nodes, edges, connections, traffic lights) for netconvert to rebuild",
         in_all: true,
         needs_meshes: false,
+        cost: 0.53,
         files: &[
             OutputFile {
                 extension: "nod.xml",
@@ -277,14 +289,32 @@ pub fn write_outputs(
     outcome: &Outcome,
     options: &OutputOptions,
 ) -> Result<Vec<PathBuf>, OutputError> {
+    use rayon::prelude::*;
     create_dir(dir)?;
-    let mut staged = Vec::with_capacity(formats.len());
-    for file in formats.iter().flat_map(|f| f.files) {
-        let file_name = format!("{name}.{}", file.extension);
-        staged.push(stage(dir, &file_name, &|w| {
-            (file.write)(outcome, options, w)
-        })?);
-    }
+    // The writers only read the finished network, so they run side by side (on Andorra with
+    // every writer, writing was half the run). Results are taken in order: a failure reported is
+    // the first a sequential run would have met, and the outputs do not depend on the threads.
+    let mut files: Vec<(usize, &OutputFormat, &OutputFile)> = formats
+        .iter()
+        .flat_map(|f| f.files.iter().map(move |file| (f, file)))
+        .enumerate()
+        .map(|(i, (f, file))| (i, *f, file))
+        .collect();
+    // The longest first, so no thread is left with one at the end.
+    files.sort_by(|a, b| b.1.cost.total_cmp(&a.1.cost).then(a.0.cmp(&b.0)));
+    let mut staged: Vec<(usize, Result<_, OutputError>)> = files
+        .par_iter()
+        .map(|(i, _, file)| {
+            let file_name = format!("{name}.{}", file.extension);
+            let r = stage(dir, &file_name, &|w| (file.write)(outcome, options, w));
+            (*i, r)
+        })
+        .collect();
+    staged.sort_by_key(|(i, _)| *i);
+    let staged = staged
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect::<Result<Vec<_>, _>>()?;
     // Every output is complete: move them into place. If dropped before this, the temporary files
     // delete themselves.
     staged

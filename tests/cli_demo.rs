@@ -1,4 +1,5 @@
-//! The README's first command: `roadgen demo -o DIR` on a fresh clone, deterministic.
+//! The README's first command: `roadgen demo -o DIR` on a fresh clone, deterministic (the same
+//! bytes on every run and thread count).
 
 mod common;
 
@@ -7,10 +8,12 @@ use assert_cmd::Command;
 #[test]
 fn demo_runs_and_is_deterministic() {
     let dir = tempfile::tempdir().unwrap();
-    let run = |name: &str| {
+    // Two threads, then one: the writers run side by side, and the files must not depend on it.
+    let run = |name: &str, threads: &str| {
         let out = dir.path().join(name);
         let assert = Command::cargo_bin("roadgen")
             .unwrap()
+            .env("RAYON_NUM_THREADS", threads)
             .arg("demo")
             .arg("-o")
             .arg(&out)
@@ -19,7 +22,7 @@ fn demo_runs_and_is_deterministic() {
         let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
         (out, stderr)
     };
-    let (a, stderr) = run("a");
+    let (a, stderr) = run("a", "2");
     assert!(stderr.contains("built 21 segments"), "{stderr}");
     assert!(stderr.contains("demo DEM: "), "{stderr}");
     assert_eq!(
@@ -40,7 +43,7 @@ fn demo_runs_and_is_deterministic() {
             "hilltown.xodr"
         ]
     );
-    let (b, _) = run("b");
+    let (b, _) = run("b", "1");
     for f in [
         "hilltown.geojson",
         "hilltown.glb",
