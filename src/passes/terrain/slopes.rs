@@ -8,6 +8,7 @@ use super::Cdt;
 use crate::geometry::{add, left, lerp, scale, sub, unit};
 use crate::terrain::Terrain;
 use roadgen_ir::Point2;
+use rayon::prelude::*;
 use rstar::primitives::{GeomWithData, Line};
 use rstar::{PointDistance, RTree};
 use spade::{PositionInTriangulation, Triangulation};
@@ -29,6 +30,16 @@ type SeamPiece = GeomWithData<Line<[f64; 2]>, f64>;
 pub struct Seam {
     pieces: Vec<(Point2, Point2, f64, f64)>,
     tree: RTree<SeamPiece>,
+}
+
+/// What one seam piece gives: its toes (with the DEM height), how far they reach, the slopes
+/// steepened, and each toe's cut or fill height with where it is.
+#[derive(Default)]
+struct PieceToes {
+    toes: Vec<(Point2, f64)>,
+    reach: f64,
+    steepened: u64,
+    heights: Vec<(f64, Point2)>,
 }
 
 impl Seam {
@@ -71,41 +82,61 @@ impl Seam {
                 .map(|(a, b, _, _)| GeomWithData::new(Line::new([a.x, a.y], [b.x, b.y]), ()))
                 .collect(),
         );
-        let mut toes = Vec::new();
         stats.seam_pieces = self.pieces.len() as u64;
-        let mut indexed = Vec::with_capacity(self.pieces.len());
-        for &(a, b, ha, hb) in &self.pieces {
-            let outward = scale(left(unit(sub(b, a))), -1.0);
-            let n = (a.distance(b) / TOE_STEP).ceil().max(1.0) as usize;
-            let mut reach: f64 = MIN_TOE;
-            for k in 0..n {
-                let t = (k as f64 + 0.5) / n as f64;
-                let s = lerp(a, b, t);
-                let h = ha + t * (hb - ha);
-                let Some((toe, g, d)) = toe(s, h, outward, ground) else {
-                    continue;
+        // Each piece's toes on their own (in parallel), then gathered in piece order, so the mesh
+        // and the figures are the same on any number of threads.
+        let per_piece: Vec<PieceToes> = self
+            .pieces
+            .par_iter()
+            .map(|&(a, b, ha, hb)| {
+                let outward = scale(left(unit(sub(b, a))), -1.0);
+                let n = (a.distance(b) / TOE_STEP).ceil().max(1.0) as usize;
+                let mut piece = PieceToes {
+                    reach: MIN_TOE,
+                    ..PieceToes::default()
                 };
-                // Another road nearer the toe than its own edge: the slopes would cross.
-                let nearest = plain
-                    .nearest_neighbor([toe.x, toe.y])
-                    .map_or(f64::INFINITY, |l| {
-                        l.geom().distance_2(&[toe.x, toe.y]).sqrt()
-                    });
-                if nearest < 0.9 * d || is_road(cdt, labels, toe) {
-                    continue;
+                for k in 0..n {
+                    let t = (k as f64 + 0.5) / n as f64;
+                    let s = lerp(a, b, t);
+                    let h = ha + t * (hb - ha);
+                    let Some((toe, g, d)) = toe(s, h, outward, ground) else {
+                        continue;
+                    };
+                    // Another road nearer the toe than its own edge: the slopes would cross.
+                    let nearest = plain
+                        .nearest_neighbor([toe.x, toe.y])
+                        .map_or(f64::INFINITY, |l| {
+                            l.geom().distance_2(&[toe.x, toe.y]).sqrt()
+                        });
+                    if nearest < 0.9 * d || is_road(cdt, labels, toe) {
+                        continue;
+                    }
+                    piece.reach = piece.reach.max(d);
+                    piece.toes.push((toe, g));
+                    let height = (g - h).abs();
+                    if d >= MAX_TOE && height * CUT_RUN.min(FILL_RUN) > MAX_TOE {
+                        piece.steepened += 1;
+                    }
+                    piece.heights.push((height, s));
                 }
-                reach = reach.max(d);
-                toes.push((toe, g));
-                let height = (g - h).abs();
-                if d >= MAX_TOE && height * CUT_RUN.min(FILL_RUN) > MAX_TOE {
-                    stats.slopes_steepened += 1;
-                }
+                piece
+            })
+            .collect();
+        let mut toes = Vec::new();
+        let mut indexed = Vec::with_capacity(self.pieces.len());
+        for (&(a, b, _, _), piece) in self.pieces.iter().zip(per_piece) {
+            toes.extend(piece.toes);
+            stats.slopes_steepened += piece.steepened;
+            for (height, s) in piece.heights {
                 if height > stats.largest_cut_fill {
                     stats.largest_cut_fill = height;
                     stats.largest_cut_fill_at = [s.x, s.y];
                 }
             }
-            indexed.push(GeomWithData::new(Line::new([a.x, a.y], [b.x, b.y]), reach));
+            indexed.push(GeomWithData::new(
+                Line::new([a.x, a.y], [b.x, b.y]),
+                piece.reach,
+            ));
         }
         self.tree = RTree::bulk_load(indexed);
         toes
