@@ -427,16 +427,24 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             .source_id
     };
     use crate::geometry::polygon::{area, is_simple};
+    use rayon::prelude::*;
+    // The costly tests (simplicity, polygon overlaps) run in parallel; the counters and examples
+    // are then taken in the same order as one thread would, so the report does not change.
     let mut q = Quality {
-        invalid_link_polygons: net.links.iter().filter(|l| !is_simple(&l.polygon)).count() as u64,
+        invalid_link_polygons: net
+            .links
+            .par_iter()
+            .filter(|l| !is_simple(&l.polygon))
+            .count() as u64,
         invalid_intersection_polygons: net
             .intersections
-            .iter()
+            .par_iter()
             .filter(|i| !is_simple(&i.polygon))
             .count() as u64,
         ..Quality::default()
     };
-    let link_polys: Vec<geo::Polygon<f64>> = net.links.iter().map(|l| to_geo(&l.polygon)).collect();
+    let link_polys: Vec<geo::Polygon<f64>> =
+        net.links.par_iter().map(|l| to_geo(&l.polygon)).collect();
     // Links of different roads on one level, wherever they are (not only around a shared
     // Intersection: parallel roads mapped too close overlap without meeting).
     let link_tree = rstar::RTree::bulk_load(
@@ -450,32 +458,45 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             })
             .collect(),
     );
-    for (a, link) in net.links.iter().enumerate() {
-        let ra = &net.roads[link.road.0 as usize];
-        for hit in link_tree.locate_in_envelope_intersecting(envelope(&link.polygon)) {
-            let b = hit.data;
+    let link_overlaps: Vec<Vec<(usize, f64)>> = net
+        .links
+        .par_iter()
+        .enumerate()
+        .map(|(a, link)| {
+            let ra = &net.roads[link.road.0 as usize];
+            link_tree
+                .locate_in_envelope_intersecting(envelope(&link.polygon))
+                .filter_map(|hit| {
+                    let b = hit.data;
+                    let rb = &net.roads[net.links[b].road.0 as usize];
+                    if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
+                        return None;
+                    }
+                    let o = overlap(&link_polys[a], &link_polys[b]);
+                    (o > OVERLAP_TOLERANCE).then_some((b, o))
+                })
+                .collect()
+        })
+        .collect();
+    for (a, hits) in link_overlaps.into_iter().enumerate() {
+        let ra = &net.roads[net.links[a].road.0 as usize];
+        for (b, o) in hits {
             let rb = &net.roads[net.links[b].road.0 as usize];
-            if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
-                continue;
-            }
-            let o = overlap(&link_polys[a], &link_polys[b]);
-            if o > OVERLAP_TOLERANCE {
-                q.overlapping_links += 1;
-                q.max_link_overlap = q.max_link_overlap.max(o);
-                let shared = [ra.start, ra.end]
-                    .into_iter()
-                    .flatten()
-                    .find(|i| rb.start == Some(*i) || rb.end == Some(*i));
-                example(&mut q, "overlapping_links", || match shared {
-                    Some(i) => format!(
-                        "ways {} and {} at node {}: {o:.2} m²",
-                        ra.way_id,
-                        rb.way_id,
-                        node_of(i)
-                    ),
-                    None => format!("ways {} and {}: {o:.2} m²", ra.way_id, rb.way_id),
-                });
-            }
+            q.overlapping_links += 1;
+            q.max_link_overlap = q.max_link_overlap.max(o);
+            let shared = [ra.start, ra.end]
+                .into_iter()
+                .flatten()
+                .find(|i| rb.start == Some(*i) || rb.end == Some(*i));
+            example(&mut q, "overlapping_links", || match shared {
+                Some(i) => format!(
+                    "ways {} and {} at node {}: {o:.2} m²",
+                    ra.way_id,
+                    rb.way_id,
+                    node_of(i)
+                ),
+                None => format!("ways {} and {}: {o:.2} m²", ra.way_id, rb.way_id),
+            });
         }
     }
     for inter in &net.intersections {
@@ -508,35 +529,46 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
             })
             .collect(),
     );
-    for (li, link) in net.links.iter().enumerate() {
-        let r = &net.roads[link.road.0 as usize];
-        for hit in tree.locate_in_envelope_intersecting(envelope(&link.polygon)) {
-            let id = hit.data;
-            if r.start == Some(id) || r.end == Some(id) {
-                continue;
-            }
-            let inter = &net.intersections[id.0 as usize];
-            let same_level = inter.links.iter().any(|(l, _)| {
-                net.roads[net.links[l.0 as usize].road.0 as usize]
-                    .attrs
-                    .level()
-                    == r.attrs.level()
+    let foreign: Vec<Vec<(roadgen_ir::IntersectionId, f64)>> = net
+        .links
+        .par_iter()
+        .enumerate()
+        .map(|(li, link)| {
+            let r = &net.roads[link.road.0 as usize];
+            tree.locate_in_envelope_intersecting(envelope(&link.polygon))
+                .filter_map(|hit| {
+                    let id = hit.data;
+                    if r.start == Some(id) || r.end == Some(id) {
+                        return None;
+                    }
+                    let inter = &net.intersections[id.0 as usize];
+                    let same_level = inter.links.iter().any(|(l, _)| {
+                        net.roads[net.links[l.0 as usize].road.0 as usize]
+                            .attrs
+                            .level()
+                            == r.attrs.level()
+                    });
+                    if !same_level {
+                        return None;
+                    }
+                    let o = overlap(&link_polys[li], &to_geo(&inter.polygon));
+                    (o > OVERLAP_TOLERANCE).then_some((id, o))
+                })
+                .collect()
+        })
+        .collect();
+    for (li, hits) in foreign.into_iter().enumerate() {
+        let r = &net.roads[net.links[li].road.0 as usize];
+        for (id, o) in hits {
+            q.links_overlapping_foreign_intersections += 1;
+            q.max_foreign_overlap = q.max_foreign_overlap.max(o);
+            example(&mut q, "links_overlapping_foreign_intersections", || {
+                format!(
+                    "way {} over the junction at node {}: {o:.2} m²",
+                    r.way_id,
+                    node_of(id)
+                )
             });
-            if !same_level {
-                continue;
-            }
-            let o = overlap(&link_polys[li], &to_geo(&inter.polygon));
-            if o > OVERLAP_TOLERANCE {
-                q.links_overlapping_foreign_intersections += 1;
-                q.max_foreign_overlap = q.max_foreign_overlap.max(o);
-                example(&mut q, "links_overlapping_foreign_intersections", || {
-                    format!(
-                        "way {} over the junction at node {}: {o:.2} m²",
-                        r.way_id,
-                        node_of(id)
-                    )
-                });
-            }
         }
     }
     // Intersections against each other, on a shared level.

@@ -7,8 +7,8 @@
 use super::Cdt;
 use crate::geometry::{add, left, lerp, scale, sub, unit};
 use crate::terrain::Terrain;
-use roadgen_ir::Point2;
 use rayon::prelude::*;
+use roadgen_ir::Point2;
 use rstar::primitives::{GeomWithData, Line};
 use rstar::{PointDistance, RTree};
 use spade::{PositionInTriangulation, Triangulation};
