@@ -21,7 +21,11 @@ use super::Build;
 use crate::BuildError;
 use crate::geometry::{offset, polyline};
 use legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
-use roadgen_ir::{Intersection, IntersectionId, Point2, Road, RoadGraph, RoadId};
+use rayon::prelude::*;
+use roadgen_ir::{
+    Intersection, IntersectionId, JunctionId, Point2, Road, RoadGraph, RoadId, Segment,
+};
+use std::collections::BTreeMap;
 
 /// The paper's L_dis: the size an Intersection may reach from its junction (metres).
 pub const MAX_CUT: f64 = 30.0;
@@ -51,46 +55,63 @@ fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
     for r in roads {
         road_of_segment[r.segment.0 as usize] = Some(r.id);
     }
-    let mut works = Vec::new();
+    // Each junction on its own (in parallel), then gathered in junction order: a road's cut is
+    // the largest any of its junctions wants, which does not depend on the order.
+    let planned: Vec<(Work, Vec<(RoadId, bool, f64)>)> = graph
+        .junctions
+        .par_iter()
+        .enumerate()
+        .filter(|(_, j)| j.legs.len() >= 2)
+        .map(|(ji, j)| {
+            let legs = legs_of(j, &road_of_segment, roads);
+            let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
+            let limit = MAX_CUT + extent.diagonal();
+            let k = legs.len();
+            let corners: Vec<Option<Corner>> = (0..k)
+                .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
+                .collect();
+            let reaches: Vec<Reach> = legs.iter().map(reach).collect();
+            let wants = legs
+                .iter()
+                .enumerate()
+                .map(|(i, leg)| {
+                    let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
+                    let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
+                    // Beyond its corners, a leg is cut where its surface stops overlapping the
+                    // other legs' (slip roads drawn alongside a carriageway, forks whose
+                    // boundaries never cross).
+                    let overlap = (0..k)
+                        .filter(|&o| o != i)
+                        .map(|o| overlap_extent(&reaches[i], &reaches[o]))
+                        .fold(0.0, f64::max);
+                    let want = left
+                        .max(right)
+                        .max(overlap)
+                        .clamp(MIN_CUT, limit.max(GORE_MAX));
+                    (leg.road, leg.at_end, want)
+                })
+                .collect();
+            let work = Work {
+                junction: ji,
+                legs,
+                corners,
+            };
+            (work, wants)
+        })
+        .collect();
+    let mut works = Vec::with_capacity(planned.len());
     let mut want_start = vec![0.0f64; roads.len()];
     let mut want_end = vec![0.0f64; roads.len()];
-    for (ji, j) in graph.junctions.iter().enumerate() {
-        if j.legs.len() < 2 {
-            continue;
-        }
-        let legs = legs_of(j, &road_of_segment, roads);
-        let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
-        let limit = MAX_CUT + extent.diagonal();
-        let k = legs.len();
-        let corners: Vec<Option<Corner>> = (0..k)
-            .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
-            .collect();
-        let reaches: Vec<Reach> = legs.iter().map(reach).collect();
-        for (i, leg) in legs.iter().enumerate() {
-            let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
-            let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
-            // Beyond its corners, a leg is cut where its surface stops overlapping the other legs'
-            // (slip roads drawn alongside a carriageway, forks whose boundaries never cross).
-            let overlap = (0..k)
-                .filter(|&o| o != i)
-                .map(|o| overlap_extent(&reaches[i], &reaches[o]))
-                .fold(0.0, f64::max);
-            let want = left
-                .max(right)
-                .max(overlap)
-                .clamp(MIN_CUT, limit.max(GORE_MAX));
-            let slot = if leg.at_end {
+    for (work, wants) in planned {
+        for (road, at_end, want) in wants {
+            let slot = if at_end {
                 &mut want_end
             } else {
                 &mut want_start
             };
-            slot[leg.road.0 as usize] = slot[leg.road.0 as usize].max(want);
+            slot[road.0 as usize] = slot[road.0 as usize].max(want);
         }
-        works.push(Work {
-            junction: ji,
-            legs,
-            corners,
-        });
+        works.push(work);
     }
     (works, want_start, want_end)
 }
@@ -242,19 +263,34 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         r.seg_axis = straight_ends(polyline::slice(&r.axis, r.cut_start, r.cut_end));
     }
 
-    // Phase 3: polygons with the final cuts.
+    // Phase 3: polygons with the final cuts, each junction's on its own (in parallel: a polygon
+    // reads the roads' cuts, not their ends), then numbered in junction order.
+    let mut internal_of: BTreeMap<JunctionId, Vec<&Segment>> = BTreeMap::new();
+    for s in &graph.segments {
+        if let Some(j) = s.internal_to {
+            internal_of.entry(j).or_default().push(s);
+        }
+    }
+    let polygons: Vec<(Vec<Point2>, u32, bool)> = {
+        let roads = &net.roads;
+        works
+            .par_iter()
+            .map(|w| {
+                let j = &graph.junctions[w.junction];
+                let internal: Vec<Vec<Point2>> = internal_of
+                    .get(&j.id)
+                    .into_iter()
+                    .flatten()
+                    .map(|s| outline::surface(&b.axes[s.id.0 as usize], s.attrs.width / 2.0))
+                    .collect();
+                outline::polygon_of(&w.legs, &w.corners, roads, &internal)
+            })
+            .collect()
+    };
     let mut intersections = Vec::with_capacity(works.len());
-    for w in works {
+    for (w, (polygon, clamped, fallback)) in works.into_iter().zip(polygons) {
         let j = &graph.junctions[w.junction];
         let id = IntersectionId(intersections.len() as u32);
-        let internal: Vec<Vec<Point2>> = graph
-            .segments
-            .iter()
-            .filter(|s| s.internal_to == Some(j.id))
-            .map(|s| outline::surface(&b.axes[s.id.0 as usize], s.attrs.width / 2.0))
-            .collect();
-        let (polygon, clamped, fallback) =
-            outline::polygon_of(&w.legs, &w.corners, &net.roads, &internal);
         for leg in &w.legs {
             let r = &mut net.roads[leg.road.0 as usize];
             if leg.at_end {
