@@ -50,6 +50,9 @@ struct Work {
 }
 
 /// Phase 1: corners and the cut each leg wants (per road: at its start, at its end).
+/// A leg's road, whether the leg is its end (else its start), and the cut the junction wants.
+type Want = (RoadId, bool, f64);
+
 fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
     let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
     for r in roads {
@@ -57,7 +60,7 @@ fn plan(graph: &RoadGraph, roads: &[Road]) -> (Vec<Work>, Vec<f64>, Vec<f64>) {
     }
     // Each junction on its own (in parallel), then gathered in junction order: a road's cut is
     // the largest any of its junctions wants, which does not depend on the order.
-    let planned: Vec<(Work, Vec<(RoadId, bool, f64)>)> = graph
+    let planned: Vec<(Work, Vec<Want>)> = graph
         .junctions
         .par_iter()
         .enumerate()
