@@ -21,6 +21,7 @@ pub mod mask;
 pub mod quality;
 mod smooth;
 
+use rayon::prelude::*;
 use super::Build;
 use crate::BuildError;
 use crate::geometry::polyline;
@@ -83,10 +84,20 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         .iter()
         .map(|r| design::Limits::of(&b.options.typemap, &r.attrs))
         .collect();
+    // Each road's profile on its own (in parallel); taken in road order, so the first error and
+    // the warnings are those one thread would give.
+    let fitted: Vec<Result<_, BuildError>> = {
+        let net = &*net;
+        net.roads
+            .par_iter()
+            .zip(&limits)
+            .map(|(r, lim)| fit(r, *lim, net, &ground))
+            .collect()
+    };
     let mut forced = Vec::new();
     let mut profiles = Vec::with_capacity(net.roads.len());
-    for (r, lim) in net.roads.iter().zip(&limits) {
-        let (profile, kept_limit) = fit(r, *lim, net, &ground)?;
+    for (r, f) in net.roads.iter().zip(fitted) {
+        let (profile, kept_limit) = f?;
         if !kept_limit {
             forced.push(r.way_id);
         }
