@@ -21,11 +21,11 @@ pub mod mask;
 pub mod quality;
 mod smooth;
 
-use rayon::prelude::*;
 use super::Build;
 use crate::BuildError;
 use crate::geometry::polyline;
 use crate::terrain::Terrain;
+use rayon::prelude::*;
 use roadgen_ir::{IntersectionId, Network, Point2, Profile, Road};
 
 /// Largest station spacing along a Seg_Axis (metres).

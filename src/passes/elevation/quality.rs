@@ -5,6 +5,7 @@
 use super::{STEP, design::Limits, stations};
 use crate::geometry::{intersect, polyline};
 use crate::terrain::Terrain;
+use rayon::prelude::*;
 use roadgen_ir::{Network, Road};
 use serde::Serialize;
 
@@ -206,31 +207,35 @@ pub fn crossings(net: &Network) -> Vec<((usize, f64), (usize, f64))> {
         }
     }
     let tree = rstar::RTree::bulk_load(pieces.clone());
-    let mut out = Vec::new();
-    for p in &pieces {
-        let (i, s0, s1) = p.data;
-        let env = rstar::RTreeObject::envelope(p.geom());
-        let mut hits: Vec<_> = tree.locate_in_envelope_intersecting(env).collect();
-        // The R-tree's order is not the input's; the crossings' order must be.
-        hits.sort_by(|a, b| a.data.0.cmp(&b.data.0).then(a.data.1.total_cmp(&b.data.1)));
-        for q in hits {
-            let (j, t0, t1) = q.data;
-            if j <= i || net.roads[j].attrs.level() == net.roads[i].attrs.level() {
-                continue;
+    // Each piece's crossings on their own (in parallel); rayon's collect keeps the pieces' order.
+    pieces
+        .par_iter()
+        .flat_map_iter(|p| {
+            let (i, s0, s1) = p.data;
+            let env = rstar::RTreeObject::envelope(p.geom());
+            let mut hits: Vec<_> = tree.locate_in_envelope_intersecting(env).collect();
+            // The R-tree's order is not the input's; the crossings' order must be.
+            hits.sort_by(|a, b| a.data.0.cmp(&b.data.0).then(a.data.1.total_cmp(&b.data.1)));
+            let mut out = Vec::new();
+            for q in hits {
+                let (j, t0, t1) = q.data;
+                if j <= i || net.roads[j].attrs.level() == net.roads[i].attrs.level() {
+                    continue;
+                }
+                let pt = |l: &Line<[f64; 2]>| {
+                    (
+                        roadgen_ir::Point2::new(l.from[0], l.from[1]),
+                        roadgen_ir::Point2::new(l.to[0], l.to[1]),
+                    )
+                };
+                let ((a0, a1), (b0, b1)) = (pt(p.geom()), pt(q.geom()));
+                if let Some((ta, tb)) = intersect::segments(a0, a1, b0, b1) {
+                    out.push(((i, s0 + ta * (s1 - s0)), (j, t0 + tb * (t1 - t0))));
+                }
             }
-            let pt = |l: &Line<[f64; 2]>| {
-                (
-                    roadgen_ir::Point2::new(l.from[0], l.from[1]),
-                    roadgen_ir::Point2::new(l.to[0], l.to[1]),
-                )
-            };
-            let ((a0, a1), (b0, b1)) = (pt(p.geom()), pt(q.geom()));
-            if let Some((ta, tb)) = intersect::segments(a0, a1, b0, b1) {
-                out.push(((i, s0 + ta * (s1 - s0)), (j, t0 + tb * (t1 - t0))));
-            }
-        }
-    }
-    out
+            out
+        })
+        .collect()
 }
 
 /// How many crossings of levels, the smallest height difference at them, and how many are under

@@ -4,6 +4,7 @@
 
 use crate::projection::{LocalProjection, ProjectionError};
 use crate::terrain::Terrain;
+use rayon::prelude::*;
 use roadgen_ir::{BBox, Georef, Ortho, Point2, SourceImage};
 
 /// Sun azimuth (from north, clockwise) and altitude, degrees.
@@ -25,13 +26,16 @@ pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
     };
     let (dx, dy) = (w / cols as f64, h / rows as f64);
     let (west, north) = (extent.min_x, extent.max_y);
-    let mut heights = Vec::with_capacity(cols * rows);
-    for r in 0..rows {
-        for c in 0..cols {
-            let p = Point2::new(west + (c as f64 + 0.5) * dx, north - (r as f64 + 0.5) * dy);
-            heights.push(ground.height(p).unwrap_or(f64::NAN));
-        }
-    }
+    // Rows in parallel (four million samples for a 2048² picture); collected in row order.
+    let heights: Vec<f64> = (0..rows)
+        .into_par_iter()
+        .flat_map_iter(|r| {
+            (0..cols).map(move |c| {
+                let p = Point2::new(west + (c as f64 + 0.5) * dx, north - (r as f64 + 0.5) * dy);
+                ground.height(p).unwrap_or(f64::NAN)
+            })
+        })
+        .collect();
     let (lo, hi) = heights
         .iter()
         .filter(|v| !v.is_nan())
@@ -43,36 +47,33 @@ pub fn hillshade(ground: &Terrain, extent: BBox, size: u32) -> Ortho {
         if v.is_nan() { heights[r * cols + c] } else { v }
     };
     let (zenith, azimuth) = ((90.0 - ALTITUDE).to_radians(), AZIMUTH.to_radians());
-    let mut rgb = Vec::with_capacity(cols * rows * 3);
-    for r in 0..rows {
-        for c in 0..cols {
-            let z = heights[r * cols + c];
-            if z.is_nan() {
-                rgb.extend([128, 128, 128]);
-                continue;
-            }
-            // East and north gradients by central differences (rows run south).
-            let (cw, ce) = (c.saturating_sub(1), c + 1);
-            let (rn, rs) = (r.saturating_sub(1), r + 1);
-            let dzdx = (at(ce, r) - at(cw, r)) / ((ce.min(cols - 1) - cw).max(1) as f64 * dx);
-            let dzdy = (at(c, rn) - at(c, rs)) / ((rs.min(rows - 1) - rn).max(1) as f64 * dy);
-            let slope = dzdx.hypot(dzdy).atan();
-            // Direction the slope faces, clockwise from north.
-            let aspect = (-dzdx).atan2(-dzdy);
-            let shade = (zenith.cos() * slope.cos()
-                + zenith.sin() * slope.sin() * (azimuth - aspect).cos())
-            .max(0.0);
-            let t = if hi > lo { (z - lo) / (hi - lo) } else { 0.0 };
-            let tint = mix_tint(t);
-            for t in tint {
-                rgb.push(
-                    (255.0 * t * (0.35 + 0.65 * shade))
-                        .round()
-                        .clamp(0.0, 255.0) as u8,
-                );
-            }
+    let pixel = |r: usize, c: usize| -> [u8; 3] {
+        let z = heights[r * cols + c];
+        if z.is_nan() {
+            return [128, 128, 128];
         }
-    }
+        // East and north gradients by central differences (rows run south).
+        let (cw, ce) = (c.saturating_sub(1), c + 1);
+        let (rn, rs) = (r.saturating_sub(1), r + 1);
+        let dzdx = (at(ce, r) - at(cw, r)) / ((ce.min(cols - 1) - cw).max(1) as f64 * dx);
+        let dzdy = (at(c, rn) - at(c, rs)) / ((rs.min(rows - 1) - rn).max(1) as f64 * dy);
+        let slope = dzdx.hypot(dzdy).atan();
+        // Direction the slope faces, clockwise from north.
+        let aspect = (-dzdx).atan2(-dzdy);
+        let shade = (zenith.cos() * slope.cos()
+            + zenith.sin() * slope.sin() * (azimuth - aspect).cos())
+        .max(0.0);
+        let t = if hi > lo { (z - lo) / (hi - lo) } else { 0.0 };
+        mix_tint(t).map(|t| {
+            (255.0 * t * (0.35 + 0.65 * shade))
+                .round()
+                .clamp(0.0, 255.0) as u8
+        })
+    };
+    let rgb: Vec<u8> = (0..rows)
+        .into_par_iter()
+        .flat_map_iter(|r| (0..cols).flat_map(move |c| pixel(r, c)))
+        .collect();
     Ortho {
         west,
         north,
