@@ -17,6 +17,7 @@ use crate::junction::{self, OdrJunction};
 use crate::plan::ReferenceLine;
 use crate::profile::{self, Poly3};
 use crate::signals::{self, Controller, Signal};
+use rayon::prelude::*;
 use roadgen_ir::{ILane, Lane, Network, Point2, Road};
 
 /// Largest distance between a Seg_Axis and its records (metres). The limit is 5 cm; lane
@@ -76,7 +77,9 @@ pub struct OdrNet<'a> {
 
 impl<'a> OdrNet<'a> {
     pub fn new(net: &'a Network) -> Self {
-        let roads: Vec<OdrRoad> = net.roads.iter().map(|r| road(net, r)).collect();
+        // Fitting the reference lines and lane borders is most of the writer's time; each road
+        // on its own, in parallel (rayon keeps the order).
+        let roads: Vec<OdrRoad> = net.roads.par_iter().map(|r| road(net, r)).collect();
         let mut lane_place = vec![(0usize, 0i32); net.lanes.len()];
         for (i, r) in roads.iter().enumerate() {
             for (k, l) in r.right.iter().enumerate() {
@@ -88,7 +91,7 @@ impl<'a> OdrNet<'a> {
         }
         let connecting: Vec<Connecting> = net
             .ilanes
-            .iter()
+            .par_iter()
             .enumerate()
             .map(|(k, il)| connecting_road(net, &roads, &lane_place, roads.len() + k, il))
             .collect();
