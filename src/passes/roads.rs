@@ -8,6 +8,7 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{fillet, polyline, smooth};
+use rayon::prelude::*;
 use roadgen_ir::{LinkId, Network, Point2, Road, RoadGraph, RoadId};
 
 /// The kerb on the inside of a bend keeps at least this radius (metres): the axis bends no
@@ -29,21 +30,28 @@ pub const FILLET_MOVE: f64 = 12.0;
 pub const TIGHT_BEND: &str =
     "bend tighter than half the road's width even after easing (lane borders fold on its inside)";
 
+/// One segment's smoothed axis, its spline's largest distance from the input, the way when a
+/// bend stays tighter than half the road, and how far easing moved it (when it did).
+struct Smoothed {
+    axis: Vec<Point2>,
+    deviation: f64,
+    tight: Option<i64>,
+    moved: Option<f64>,
+}
+
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let graph = b.graph.as_ref().expect("graph passes ran");
-    let mut max_dev: f64 = 0.0;
-    let mut tight = Vec::new();
-    let (mut eased, mut max_move) = (0u64, 0.0f64);
-    let axes: Vec<Vec<Point2>> = graph
+    // Each segment's axis on its own (in parallel), with what it measured; gathered in segment
+    // order, so the warnings and figures are those of one thread.
+    let smoothed: Vec<Smoothed> = graph
         .segments
-        .iter()
+        .par_iter()
         .map(|s| {
             let spline = smooth::catmull_rom(&s.points);
             let dev = spline
                 .iter()
                 .map(|p| polyline::distance_to(&s.points, *p))
                 .fold(0.0, f64::max);
-            max_dev = max_dev.max(dev);
             let mut axis = spline.clone();
             let min_radius = s.attrs.width / 2.0 + MIN_INNER_RADIUS;
             let (mut tightest, mut moved) =
@@ -69,18 +77,33 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                     moved += m;
                 }
             }
-            if tightest < s.attrs.width / 2.0 {
-                tight.push(s.way_id);
-            }
-            if axis != spline {
+            let tight = (tightest < s.attrs.width / 2.0).then_some(s.way_id);
+            let eased = axis != spline;
+            if eased {
                 // The eased bend as a curve again, sampled as finely as the spline is.
                 axis = smooth::catmull_rom(&axis);
-                eased += 1;
-                max_move = max_move.max(moved);
             }
-            axis
+            Smoothed {
+                axis,
+                deviation: dev,
+                tight,
+                moved: eased.then_some(moved),
+            }
         })
         .collect();
+    let mut max_dev: f64 = 0.0;
+    let mut tight = Vec::new();
+    let (mut eased, mut max_move) = (0u64, 0.0f64);
+    let mut axes: Vec<Vec<Point2>> = Vec::with_capacity(smoothed.len());
+    for s in smoothed {
+        max_dev = max_dev.max(s.deviation);
+        tight.extend(s.tight);
+        if let Some(m) = s.moved {
+            eased += 1;
+            max_move = max_move.max(m);
+        }
+        axes.push(s.axis);
+    }
     b.stats.max_smoothing_deviation = max_dev;
     b.stats.eased_roads = eased;
     b.stats.max_bend_move = max_move;

@@ -8,6 +8,7 @@ mod structures;
 
 use crate::BuildError;
 use crate::passes::Build;
+use rayon::prelude::*;
 use roadgen_ir::{Intersection, Network, Part, PartKind, Point2, Road, Scene, Surface, TriMesh};
 use std::collections::BTreeSet;
 
@@ -21,14 +22,15 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         .as_ref()
         .map(|g| g.surfaces.iter().copied().collect())
         .unwrap_or_default();
+    // Each road and Intersection on its own, in parallel (rayon keeps the order).
     let roads = net
         .roads
-        .iter()
+        .par_iter()
         .map(|r| road_parts(net, r, &in_ground))
         .collect();
     let intersections = net
         .intersections
-        .iter()
+        .par_iter()
         .map(|i| intersection_surface(net, i, &in_ground))
         .collect();
     net.scene = Some(Scene {
