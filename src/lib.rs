@@ -12,6 +12,7 @@ pub mod passes;
 pub mod pipeline;
 pub mod projection;
 pub mod registry;
+pub mod staging;
 pub mod summary;
 pub mod tags;
 pub mod terrain;

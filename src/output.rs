@@ -1,9 +1,9 @@
-//! Writers and how their files reach the output directory: every output is written to a temporary
-//! file beside its destination and renamed into place only after all of them succeeded, so a failed
-//! run leaves the directory as it was.
+//! The output formats and their writers. How their files reach the directory (all or nothing) is
+//! [`crate::staging`].
 
 use crate::pipeline::Outcome;
-use std::io::{self, BufWriter, Write};
+use crate::staging::Staging;
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 /// Settings some writers take.
@@ -250,12 +250,7 @@ fn write_preview(
     out.write_all(&png)
 }
 
-#[derive(Debug, thiserror::Error)]
-#[error("{}: {message}", path.display())]
-pub struct OutputError {
-    pub path: PathBuf,
-    pub message: String,
-}
+pub use crate::staging::OutputError;
 
 /// `all`, or a comma-separated list of output format names.
 pub fn parse_formats(list: &str) -> Result<Vec<&'static OutputFormat>, String> {
@@ -290,7 +285,7 @@ pub fn write_outputs(
     options: &OutputOptions,
 ) -> Result<Vec<PathBuf>, OutputError> {
     use rayon::prelude::*;
-    create_dir(dir)?;
+    let staging = Staging::open(dir)?;
     // The writers only read the finished network, so they run side by side (on Andorra with
     // every writer, writing was half the run). Results are taken in order: a failure reported is
     // the first a sequential run would have met, and the outputs do not depend on the threads.
@@ -306,21 +301,12 @@ pub fn write_outputs(
         .par_iter()
         .map(|(i, _, file)| {
             let file_name = format!("{name}.{}", file.extension);
-            let r = stage(dir, &file_name, &|w| (file.write)(outcome, options, w));
+            let r = staging.stage(&file_name, &|w| (file.write)(outcome, options, w));
             (*i, r)
         })
         .collect();
     staged.sort_by_key(|(i, _)| *i);
-    let staged = staged
-        .into_iter()
-        .map(|(_, r)| r)
-        .collect::<Result<Vec<_>, _>>()?;
-    // Every output is complete: move them into place. If dropped before this, the temporary files
-    // delete themselves.
-    staged
-        .into_iter()
-        .map(|(tmp, target)| persist(tmp, target))
-        .collect()
+    staging.commit(staged.into_iter().map(|(_, r)| r).collect())
 }
 
 /// One file written the same way (temporary file, then renamed into place).
@@ -329,56 +315,7 @@ pub fn write_one(
     file_name: &str,
     write: &dyn Fn(&mut dyn Write) -> io::Result<()>,
 ) -> Result<PathBuf, OutputError> {
-    create_dir(dir)?;
-    let (tmp, target) = stage(dir, file_name, write)?;
-    persist(tmp, target)
-}
-
-fn fail(path: &Path, what: &str, e: io::Error) -> OutputError {
-    OutputError {
-        path: path.to_owned(),
-        message: format!("{what}: {e}"),
-    }
-}
-
-fn create_dir(dir: &Path) -> Result<(), OutputError> {
-    std::fs::create_dir_all(dir).map_err(|e| fail(dir, "cannot create the output directory", e))
-}
-
-/// Writes `file_name`'s content to a temporary file beside it, synced.
-fn stage(
-    dir: &Path,
-    file_name: &str,
-    write: &dyn Fn(&mut dyn Write) -> io::Result<()>,
-) -> Result<(tempfile::NamedTempFile, PathBuf), OutputError> {
-    let target = dir.join(file_name);
-    let tmp = tempfile::Builder::new()
-        .prefix(&format!(".{file_name}."))
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| fail(dir, "cannot write in the output directory", e))?;
-    let mut w = BufWriter::new(tmp);
-    write(&mut w).map_err(|e| fail(&target, "cannot write", e))?;
-    let tmp = w
-        .into_inner()
-        .map_err(|e| fail(&target, "cannot write", e.into_error()))?;
-    tmp.as_file()
-        .sync_all()
-        .map_err(|e| fail(&target, "cannot write", e))?;
-    // Temporary files are private (0600); outputs are ordinary files.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let perms = std::fs::Permissions::from_mode(0o644);
-        tmp.as_file()
-            .set_permissions(perms)
-            .map_err(|e| fail(&target, "cannot write", e))?;
-    }
-    Ok((tmp, target))
-}
-
-fn persist(tmp: tempfile::NamedTempFile, target: PathBuf) -> Result<PathBuf, OutputError> {
-    tmp.persist(&target)
-        .map_err(|e| fail(&target, "cannot rename into place", e.error))?;
-    Ok(target)
+    let staging = Staging::open(dir)?;
+    let staged = staging.stage(file_name, write);
+    Ok(staging.commit(vec![staged])?.remove(0))
 }

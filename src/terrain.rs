@@ -85,6 +85,11 @@ impl Terrain {
     /// Ground height at a local point: the first DEM that covers it, else the flat height if one
     /// was given.
     pub fn height(&self, p: Point2) -> Option<f64> {
+        self.dem_height(p).or(self.outside)
+    }
+
+    /// Ground height at a local point from the first DEM that covers it.
+    pub fn dem_height(&self, p: Point2) -> Option<f64> {
         let mut lonlat = None;
         for g in &self.grids {
             let v = if g.same_crs {
@@ -108,7 +113,7 @@ impl Terrain {
                 return v;
             }
         }
-        self.outside
+        None
     }
 }
 

@@ -306,11 +306,13 @@ fn split(
         let mut points: Vec<Point2> = Vec::with_capacity(piece.len());
         let mut signals = Vec::new();
         let last = piece.len() - 1;
+        let mut merged_at = None;
         for (i, &sid) in piece.iter().enumerate() {
             let p = pos[&sid];
             if let Some(prev) = points.last()
                 && prev.distance(p) < SAME_POINT
             {
+                merged_at.get_or_insert(sid);
                 if i == last {
                     // Keep the end node's own position so the segment ends exactly on it.
                     *points.last_mut().expect("nonempty") = p;
@@ -327,6 +329,12 @@ fn split(
                 format!("way {} at node {}", w.way.id, piece[0])
             });
             continue;
+        }
+        if let Some(node) = merged_at {
+            diag.warn(
+                "way with consecutive nodes at the same place (one point kept)",
+                || format!("way {} at node {node}", w.way.id),
+            );
         }
         // turn:lanes describe the approach to the junction at the way's end (forward) or start
         // (backward), not every junction along the way.

@@ -8,6 +8,9 @@ use std::io::Read;
 use std::path::Path;
 
 const VOID: i16 = -32768;
+/// The largest tile (3601² samples of two bytes): more than this is not read, whatever a file or
+/// a zip entry claims (a zip bomb stops here).
+const MAX_BYTES: u64 = 3601 * 3601 * 2;
 
 /// `N42E001` → (lon 1, lat 42), from a file name or a zip entry name.
 fn corner(name: &str) -> Option<(f64, f64)> {
@@ -76,9 +79,10 @@ fn parse(path: &Path, name: &str, bytes: &[u8]) -> Result<SourceDem, ReadError> 
 }
 
 pub fn read_hgt(path: &Path) -> Result<SourceDem, ReadError> {
-    let bytes =
-        std::fs::read(path).map_err(|e| ReadError::new(path, format!("cannot read: {e}")))?;
+    let file =
+        std::fs::File::open(path).map_err(|e| ReadError::new(path, format!("cannot read: {e}")))?;
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    let bytes = read_at_most(path, name, file)?;
     parse(path, name, &bytes)
 }
 
@@ -98,11 +102,25 @@ pub fn read_hgt_zip(path: &Path) -> Result<SourceDem, ReadError> {
         .by_index(index)
         .map_err(|e| ReadError::new(path, format!("cannot open the .hgt inside: {e}")))?;
     let name = entry.name().to_owned();
-    let mut bytes = Vec::with_capacity(entry.size() as usize);
-    entry
-        .read_to_end(&mut bytes)
-        .map_err(|e| ReadError::new(path, format!("{name}: cannot unpack: {e}")))?;
+    let bytes = read_at_most(path, &name, &mut entry)?;
     parse(path, &name, &bytes)
+}
+
+/// Reads up to one byte more than the largest tile, so a larger input is an error, not memory.
+fn read_at_most(path: &Path, name: &str, input: impl Read) -> Result<Vec<u8>, ReadError> {
+    let mut bytes = Vec::new();
+    input
+        .take(MAX_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| ReadError::new(path, format!("{name}: cannot read: {e}")))?;
+    if bytes.len() as u64 > MAX_BYTES {
+        return Err(ReadError::new(
+            path,
+            format!("{name}: larger than any SRTM tile ({MAX_BYTES} bytes)"),
+        )
+        .at(Location::Byte(MAX_BYTES)));
+    }
+    Ok(bytes)
 }
 
 #[cfg(test)]

@@ -16,15 +16,26 @@ use std::io::Read;
 use std::path::Path;
 
 /// Reads a DEM, recognised by content: TIFF magic, a zip archive (of one `.hgt`), else a bare
-/// `.hgt` tile (recognised by its size).
+/// `.hgt` tile (recognised by its size). A DEM without a single height is an error: there is
+/// nothing to fill its voids from.
 pub fn read(path: &Path) -> Result<SourceDem, ReadError> {
     let mut head = [0u8; 4];
     let n = std::fs::File::open(path)
         .and_then(|mut f| f.read(&mut head))
         .map_err(|e| ReadError::new(path, format!("cannot read: {e}")))?;
-    match &head[..n] {
+    let dem = match &head[..n] {
         [b'I', b'I', 42, 0] | [b'M', b'M', 0, 42] => read_geotiff(path),
         [b'P', b'K', 3, 4] => read_hgt_zip(path),
         _ => read_hgt(path),
+    }?;
+    if dem.values.iter().all(|v| v.is_nan()) {
+        return Err(ReadError::new(
+            path,
+            format!(
+                "all {} cells are voids (nodata): no heights to use",
+                dem.values.len()
+            ),
+        ));
     }
+    Ok(dem)
 }

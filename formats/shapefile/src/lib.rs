@@ -59,7 +59,13 @@ pub fn read_shapefile(path: &Path, mapping: &AttributeMapping) -> Result<SourceD
             kind: "record",
             index,
         };
-        let (shape, record) = item.map_err(|e| err(e).at(at.clone()))?;
+        let (shape, record) = item.map_err(|e| match e {
+            // A broken record of the .dbf is the .dbf's error, not the .shp's.
+            shapefile::Error::DbaseError(e) => {
+                ReadError::new(&dbf, format!("invalid dBase file: {e}")).at(at.clone())
+            }
+            e => err(e).at(at.clone()),
+        })?;
         let attributes: Vec<(String, String)> = record
             .into_iter()
             .filter_map(|(name, value)| Some((name, text(value)?)))

@@ -106,6 +106,19 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     for (r, p) in net.roads.iter_mut().zip(profiles) {
         r.profile = Some(p);
     }
+    if terrain.outside.is_some() {
+        // Counted by road (its axis' vertices), not by sample: a summary, not a census.
+        for r in &net.roads {
+            if let Some(p) = r.axis.iter().find(|p| terrain.dem_height(**p).is_none()) {
+                let (lon, lat) = crate::projection::LocalProjection::from_georef(&georef)
+                    .map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, *p));
+                graph.diagnostics.warn(
+                    "road outside every DEM (given the --flat-outside height there)",
+                    || format!("way {} at {lon:.6}, {lat:.6}", r.way_id),
+                );
+            }
+        }
+    }
     for way in &forced {
         graph.diagnostics.warn(
             "road steeper than its grade limit where the terrain is (profile follows the ground)",
