@@ -148,6 +148,9 @@ pub struct TypemapError {
     pub message: String,
 }
 
+/// The largest typemap file read (the built-in one is 6 kB).
+const MAX_TYPEMAP_BYTES: u64 = 1 << 20;
+
 impl Typemap {
     /// The built-in typemap.
     pub fn built_in() -> Typemap {
@@ -156,11 +159,22 @@ impl Typemap {
 
     /// The built-in typemap with a user file merged over it.
     pub fn load(path: &Path) -> Result<Typemap, TypemapError> {
+        use std::io::Read;
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| TypemapError {
+        let fail = |message: String| TypemapError {
             file: name.clone(),
-            message: format!("cannot read: {e}"),
-        })?;
+            message,
+        };
+        // A typemap is a page of settings: read no more than a bound, whatever the file is.
+        let mut text = String::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_TYPEMAP_BYTES + 1).read_to_string(&mut text))
+            .map_err(|e| fail(format!("cannot read: {e}")))?;
+        if text.len() as u64 > MAX_TYPEMAP_BYTES {
+            return Err(fail(format!(
+                "larger than {MAX_TYPEMAP_BYTES} bytes: not a typemap"
+            )));
+        }
         Self::from_user_str(&name, &text)
     }
 

@@ -330,6 +330,55 @@ fn a_good_build_writes_only_its_outputs() {
     }
 }
 
+/// Good outputs from an earlier run stay as they were, byte for byte, when a later run fails:
+/// in the build (a broken input) or while writing (a directory where one output must go, so the
+/// files written before it must be taken back).
+#[test]
+fn a_failed_run_leaves_the_earlier_outputs_as_they_were() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "good.osm", GOOD.as_bytes());
+    let out = dir.path().join("out");
+    let run = |input: &Path| {
+        Command::cargo_bin("roadgen")
+            .unwrap()
+            .arg("build")
+            .arg(input)
+            .arg("-o")
+            .arg(&out)
+            .args(["-q", "--formats", "report,sumo,opendrive,geojson"])
+            .output()
+            .unwrap()
+    };
+    assert!(run(&input).status.success());
+    let snapshot = || -> Vec<(String, Vec<u8>)> {
+        listing(&out)
+            .into_iter()
+            .map(|n| {
+                let bytes = std::fs::read(out.join(&n)).unwrap_or_default();
+                (n, bytes)
+            })
+            .collect()
+    };
+    let before = snapshot();
+    // The same name, other roads: a run that succeeded would change every file.
+    let other = GOOD.replace("42.502", "42.503");
+    let broken = write(dir.path(), "good.osm", &other.as_bytes()[..other.len() / 2]);
+    let failed = run(&broken);
+    assert_eq!(failed.status.code(), Some(1));
+    assert_eq!(snapshot(), before, "a failed build changed the outputs");
+    write(dir.path(), "good.osm", other.as_bytes());
+    // The last file in the order they are put in place is blocked by a directory.
+    std::fs::remove_file(out.join("good.geojson")).unwrap();
+    std::fs::create_dir(out.join("good.geojson")).unwrap();
+    let before = snapshot();
+    let failed = run(&input);
+    let stderr = String::from_utf8_lossy(&failed.stderr);
+    assert_eq!(failed.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("good.geojson"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(snapshot(), before, "a failed write changed the outputs");
+}
+
 #[test]
 fn profiles_without_a_dem_is_a_clear_error_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();

@@ -358,4 +358,11 @@ fn typemap_truncated_or_not_utf8_is_an_error_naming_the_file() {
     bytes.insert(40, 0xff);
     let e = error_of(load(&write(dir.path(), "bad.toml", &bytes)));
     assert!(e.contains("bad.toml") && e.contains("UTF-8"), "{e}");
+    // Any file can be named as the typemap: only its first mebibyte is read.
+    let huge = "# padding\n".repeat(200_000);
+    let e = error_of(load(&write(dir.path(), "huge.toml", huge.as_bytes())));
+    assert!(
+        e.contains("huge.toml") && e.contains("not a typemap"),
+        "{e}"
+    );
 }

@@ -24,6 +24,24 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     }
     let positions = project(b, &ways)?;
     let mut graph = split(b, &ways, &positions.local, positions.georef, &mut diag)?;
+    if graph.segments.is_empty() {
+        // Every road way was repaired away (missing nodes, one node, zero length): an empty
+        // network would have no extent to place it by.
+        let repairs: Vec<String> = diag
+            .warnings
+            .iter()
+            .map(|(kind, w)| format!("{} × {kind}", w.count))
+            .collect();
+        return Err(BuildError::NoRoads {
+            file: b.input.to_owned(),
+            detail: format!(
+                "{} road way{}, none left after the repairs: {}",
+                ways.len(),
+                if ways.len() == 1 { "" } else { "s" },
+                repairs.join("; ")
+            ),
+        });
+    }
     graph.diagnostics.merge(diag);
     junctions::rebuild(&mut graph, None);
     b.graph = Some(graph);

@@ -69,7 +69,13 @@ pub fn read_geojson(path: &Path, mapping: &AttributeMapping) -> Result<SourceDat
         for part in parts {
             let mut coords = Vec::with_capacity(part.len());
             for p in part {
-                let (x, y) = (p[0], p[1]);
+                let [x, y, ..] = p[..] else {
+                    return Err(ReadError::new(
+                        path,
+                        format!("a position needs two numbers or more, found {p:?}"),
+                    )
+                    .at(at));
+                };
                 if crs == SourceCrs::Wgs84 && !(x.abs() <= 180.0 && y.abs() <= 90.0) {
                     return Err(ReadError::new(
                         path,

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# fuzz/run.sh [--seconds N] [TARGET...]: runs each fuzz target (all by default) for N seconds
+# (default 300) from its seeds (fuzz/seeds/TARGET) and its growing corpus (fuzz/corpus/TARGET,
+# not committed), and prints per target: executions, coverage, and at which execution coverage
+# last grew (the plateau). Crashes land in fuzz/artifacts/TARGET; a crash makes the run fail.
+# Needs the nightly toolchain and cargo-fuzz (`cargo install cargo-fuzz`).
+set -euo pipefail
+cd "$(dirname "$0")"
+SECONDS_EACH=300
+if [[ ${1:-} == --seconds ]]; then SECONDS_EACH=$2; shift 2; fi
+TARGETS=("$@")
+if [[ ${#TARGETS[@]} -eq 0 ]]; then
+  mapfile -t TARGETS < <(cargo +nightly fuzz list)
+fi
+# Inputs as large as a real file's head, but no larger: bigger inputs only slow every execution.
+max_len() { case $1 in hgt|hgt_zip|geotiff|imagery|osm_pbf) echo 65536 ;; *) echo 16384 ;; esac; }
+status=0
+for t in "${TARGETS[@]}"; do
+  mkdir -p "corpus/$t" "artifacts/$t" "seeds/$t"
+  log=$(mktemp)
+  if ! cargo +nightly fuzz run -O -a --sanitizer none "$t" "corpus/$t" "seeds/$t" -- \
+      -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=20 -max_len="$(max_len "$t")" \
+      -print_final_stats=1 >"$log" 2>&1; then
+    status=1
+    echo "$t: FAILED (see fuzz/artifacts/$t):"; grep -E "panicked|ERROR|SUMMARY" "$log" | head -5
+  fi
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
+  last_new=$(grep -E '^#[0-9]+\s+(NEW|REDUCE)' "$log" | grep NEW | tail -1 | grep -oE '^#[0-9]+' | tr -d '#' || true)
+  printf '%-10s %6ss %12s execs  cov %6s  last new coverage at exec %s\n' \
+    "$t" "$SECONDS_EACH" "$execs" "$cov" "${last_new:-0}"
+  rm -f "$log"
+done
+exit $status
