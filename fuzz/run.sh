@@ -14,11 +14,15 @@ if [[ ${#TARGETS[@]} -eq 0 ]]; then
 fi
 # Inputs as large as a real file's head, but no larger: bigger inputs only slow every execution.
 max_len() { case $1 in hgt|hgt_zip|geotiff|imagery|osm_pbf) echo 65536 ;; *) echo 16384 ;; esac; }
+# Built once (release, with debug assertions so overflows panic; no sanitizer: the code is safe
+# Rust, and what is hunted is panics, hangs and memory blow-ups), then each binary run directly.
+cargo +nightly fuzz build -O -a --sanitizer none
+BIN=target/$(rustc +nightly -vV | sed -n 's/^host: //p')/release
 status=0
 for t in "${TARGETS[@]}"; do
   mkdir -p "corpus/$t" "artifacts/$t" "seeds/$t"
   log=$(mktemp)
-  if ! cargo +nightly fuzz run -O -a --sanitizer none "$t" "corpus/$t" "seeds/$t" -- \
+  if ! "$BIN/$t" "corpus/$t" "seeds/$t" -artifact_prefix="artifacts/$t/" \
       -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=20 -max_len="$(max_len "$t")" \
       -print_final_stats=1 >"$log" 2>&1; then
     status=1

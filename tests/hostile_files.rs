@@ -366,3 +366,44 @@ fn typemap_truncated_or_not_utf8_is_an_error_naming_the_file() {
         "{e}"
     );
 }
+
+/// CRC-32 (ISO-HDLC), as PNG chunks carry it.
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= u32::from(b);
+        for _ in 0..8 {
+            c = if c & 1 == 1 {
+                0xedb8_8320 ^ (c >> 1)
+            } else {
+                c >> 1
+            };
+        }
+    }
+    !c
+}
+
+fn png_chunk(kind: &[u8; 4], data: &[u8]) -> Vec<u8> {
+    let mut body = kind.to_vec();
+    body.extend_from_slice(data);
+    let mut chunk = (data.len() as u32).to_be_bytes().to_vec();
+    chunk.extend_from_slice(&body);
+    chunk.extend_from_slice(&crc32(&body).to_be_bytes());
+    chunk
+}
+
+/// A PNG whose header claims 100,000 × 100,000 pixels (30 GB decoded), followed by a first
+/// scrap of data: refused before any buffer is made for it.
+#[test]
+fn imagery_claiming_a_huge_size_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut ihdr = 100_000u32.to_be_bytes().repeat(2);
+    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]);
+    let mut bytes = b"\x89PNG\r\n\x1a\n".to_vec();
+    bytes.extend(png_chunk(b"IHDR", &ihdr));
+    bytes.extend(png_chunk(b"IDAT", &[0x78, 0x9c, 0x03, 0x00]));
+    let png = write(dir.path(), "huge.png", &bytes);
+    write(dir.path(), "huge.pgw", b"1\n0\n0\n-1\n0\n0\n");
+    let e = error_of(roadgen_dem::read_imagery(&png, Some(32631)));
+    assert!(e.contains("huge.png") && e.contains("megapixels"), "{e}");
+}

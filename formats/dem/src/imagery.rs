@@ -83,6 +83,24 @@ fn split(pixels: &[u8], n: usize, bands: usize, nodata: Option<f64>) -> (Vec<u8>
     (rgb, valid)
 }
 
+/// The most pixels an image may have (about 2.5 GB once decoded with its mask): a header can
+/// claim any size, and a larger picture is better cropped to the network first.
+const MAX_PIXELS: usize = 500_000_000;
+
+/// Refuses a picture larger than [`MAX_PIXELS`] before anything is allocated for it.
+fn within_limit(path: &Path, cols: usize, rows: usize) -> Result<(), ReadError> {
+    if cols.saturating_mul(rows) > MAX_PIXELS {
+        return Err(ReadError::new(
+            path,
+            format!(
+                "{cols}×{rows} pixels is more than the {} megapixels roadgen reads; crop the imagery to the roads (gdal_translate -projwin)",
+                MAX_PIXELS / 1_000_000
+            ),
+        ));
+    }
+    Ok(())
+}
+
 struct Decoded {
     cols: usize,
     rows: usize,
@@ -97,6 +115,8 @@ fn decode_png(path: &Path, bytes: &[u8]) -> Result<Decoded, ReadError> {
     let mut reader = decoder
         .read_info()
         .map_err(|e| fail(format!("not a readable PNG: {e}")))?;
+    let header = reader.info();
+    within_limit(path, header.width as usize, header.height as usize)?;
     let mut buf = vec![0; reader.output_buffer_size().unwrap_or(0)];
     let info = reader
         .next_frame(&mut buf)
@@ -133,6 +153,11 @@ fn decode_jpeg(path: &Path, bytes: &[u8]) -> Result<Decoded, ReadError> {
     let options = zune_jpeg::zune_core::options::DecoderOptions::default()
         .jpeg_set_out_colorspace(zune_jpeg::zune_core::colorspace::ColorSpace::RGB);
     let mut d = zune_jpeg::JpegDecoder::new_with_options(bytes, options);
+    d.decode_headers()
+        .map_err(|e| fail(format!("cannot decode the JPEG: {e:?}")))?;
+    if let Some((cols, rows)) = d.dimensions() {
+        within_limit(path, cols, rows)?;
+    }
     let rgb = d
         .decode()
         .map_err(|e| fail(format!("cannot decode the JPEG: {e:?}")))?;
