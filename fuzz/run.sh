@@ -22,6 +22,7 @@ status=0
 for t in "${TARGETS[@]}"; do
   mkdir -p "corpus/$t" "artifacts/$t" "seeds/$t"
   log=$(mktemp)
+  start=$SECONDS
   if ! "$BIN/$t" "corpus/$t" "seeds/$t" -artifact_prefix="artifacts/$t/" \
       -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=20 -max_len="$(max_len "$t")" \
       -print_final_stats=1 >"$log" 2>&1; then
@@ -32,7 +33,7 @@ for t in "${TARGETS[@]}"; do
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
   last_new=$(grep -E '^#[0-9]+\s+(NEW|REDUCE)' "$log" | grep NEW | tail -1 | grep -oE '^#[0-9]+' | tr -d '#' || true)
   printf '%-10s %6ss %12s execs  cov %6s  last new coverage at exec %s\n' \
-    "$t" "$SECONDS_EACH" "$execs" "$cov" "${last_new:-0}"
+    "$t" "$((SECONDS - start))" "$execs" "$cov" "${last_new:-0}"
   rm -f "$log"
 done
 exit $status

@@ -52,7 +52,8 @@ fn network_cases_build_or_fail_cleanly() {
             Ok(outcome) => {
                 let out = roadgen::output::OutputOptions::default();
                 for format in roadgen::output::OUTPUTS {
-                    if format.needs_meshes || format.name == "preview" {
+                    // Profiles need a DEM, which these cases have none of.
+                    if format.needs_meshes || matches!(format.name, "preview" | "profiles") {
                         continue;
                     }
                     for file in format.files {

@@ -19,5 +19,10 @@ pub fn sample(c: &[Point2; 4], spacing: f64) -> Vec<Point2> {
     pts[0] = c[0];
     pts[n] = c[3];
     super::polyline::dedup(&mut pts);
+    if pts.len() < 2 {
+        // All four control points at one place (a lane ending where the next begins): still a
+        // curve of two points, so it has ends, and writers can take its first and last piece.
+        pts = vec![c[0], c[3]];
+    }
     pts
 }
