@@ -31,9 +31,12 @@ for t in "${TARGETS[@]}"; do
   fi
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo 0)
-  last_new=$(grep -E '^#[0-9]+\s+(NEW|REDUCE)' "$log" | grep NEW | tail -1 | grep -oE '^#[0-9]+' | tr -d '#' || true)
-  printf '%-10s %6ss %12s execs  cov %6s  last new coverage at exec %s\n' \
-    "$t" "$((SECONDS - start))" "$execs" "$cov" "${last_new:-0}"
-  rm -f "$log"
+  # The plateau: the execution at which the count of covered edges (cov) last went up.
+  last_cov=$(awk '/^#[0-9]+/ && / cov: / {
+      n = substr($1, 2); for (i = 1; i < NF; i++) if ($i == "cov:") c = $(i + 1)
+      if (c > best) { best = c; at = n } } END { print at + 0 }' "$log")
+  printf '%-10s %6ss %12s execs  cov %6s  cov last grew at exec %s\n' \
+    "$t" "$((SECONDS - start))" "$execs" "$cov" "$last_cov"
+  mkdir -p logs && mv "$log" "logs/$t.log"
 done
 exit $status

@@ -10,6 +10,7 @@ pub mod offset;
 pub mod overlay;
 pub mod polygon;
 pub mod polyline;
+pub mod segment_index;
 pub mod simplify;
 pub mod smooth;
 

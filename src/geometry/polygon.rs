@@ -28,22 +28,44 @@ pub fn is_simple(ring: &[Point2]) -> bool {
         return false;
     }
     let edge = |i: usize| (ring[i], ring[(i + 1) % n]);
-    for i in 0..n {
-        let (a0, a1) = edge(i);
-        if a0.distance(a1) < 1e-9 {
-            return false;
-        }
-        for j in i + 1..n {
-            if j == i + 1 || (i == 0 && j == n - 1) {
-                continue;
-            }
-            let (b0, b1) = edge(j);
-            if super::intersect::segments(a0, a1, b0, b1).is_some() {
-                return false;
-            }
-        }
+    let adjacent = |i: usize, j: usize| j == i + 1 || (i == 0 && j == n - 1);
+    if (0..n).any(|i| ring[i].distance(ring[(i + 1) % n]) < 1e-9) {
+        return false;
     }
-    true
+    let crosses = |i: usize, j: usize| {
+        let ((a0, a1), (b0, b1)) = (edge(i), edge(j));
+        super::intersect::segments(a0, a1, b0, b1).is_some()
+    };
+    if n <= SMALL_RING || forced_pairwise() {
+        return !(0..n).any(|i| (i + 1..n).any(|j| !adjacent(i, j) && crosses(i, j)));
+    }
+    // Long rings: only the pairs whose boxes meet (the same answer, without n² pairs).
+    let index = super::segment_index::SegmentIndex::new((0..n).map(edge));
+    !(0..n).any(|i| {
+        let (a0, a1) = edge(i);
+        index
+            .near(a0, a1)
+            .any(|j| j > i && !adjacent(i, j) && crosses(i, j))
+    })
+}
+
+/// Rings up to this many points are checked pair by pair (faster than building an index).
+const SMALL_RING: usize = 64;
+
+#[cfg(not(test))]
+fn forced_pairwise() -> bool {
+    false
+}
+
+#[cfg(test)]
+fn forced_pairwise() -> bool {
+    PAIRWISE.with(|p| p.get())
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Tests compare the indexed check with the pairwise one on the same rings.
+    static PAIRWISE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 /// Whether `p` lies inside the ring (even-odd rule).
@@ -144,5 +166,47 @@ mod tests {
         ]));
         assert_eq!(hull.len(), 4);
         assert!(signed_area2(&hull) > 0.0);
+    }
+}
+
+#[cfg(test)]
+mod indexed_tests {
+    use super::*;
+
+    /// A star-shaped ring of `n` points with radii from a fixed sequence: simple.
+    fn star(n: usize) -> Vec<Point2> {
+        (0..n)
+            .map(|k| {
+                let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                let r = 10.0 + ((k * 7919) % 13) as f64;
+                Point2::new(r * a.cos(), r * a.sin())
+            })
+            .collect()
+    }
+
+    fn both(ring: &[Point2]) -> (bool, bool) {
+        let indexed = is_simple(ring);
+        PAIRWISE.with(|p| p.set(true));
+        let pairwise = is_simple(ring);
+        PAIRWISE.with(|p| p.set(false));
+        (indexed, pairwise)
+    }
+
+    #[test]
+    fn the_indexed_check_agrees_with_the_pairwise_one() {
+        for n in [65, 200, 1000] {
+            let ring = star(n);
+            assert_eq!(both(&ring), (true, true), "{n}");
+            // Two points swapped far apart: the ring crosses itself.
+            let mut crossed = ring.clone();
+            crossed.swap(3, n / 2);
+            assert_eq!(both(&crossed), (false, false), "{n}");
+            // A point pulled across the ring's far side.
+            let mut spike = ring.clone();
+            spike[n / 3] = Point2::new(-spike[n / 3].x * 1.9, -spike[n / 3].y * 1.9);
+            let (a, b) = both(&spike);
+            assert_eq!(a, b, "{n}");
+            assert!(!a, "{n}");
+        }
     }
 }

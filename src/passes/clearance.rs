@@ -362,13 +362,14 @@ fn along_normals(
             ));
         }
     }
+    let index = crate::geometry::segment_index::SegmentIndex::new(edges.iter().copied());
     let t: Vec<f64> = stations
         .iter()
         .map(|&(p, n)| {
             let far = add(p, scale(n, reach));
-            edges
-                .iter()
-                .filter_map(|&(a, b)| intersect::segments(p, far, a, b))
+            index
+                .near(p, far)
+                .filter_map(|k| intersect::segments(p, far, edges[k].0, edges[k].1))
                 .map(|(t, _)| t * reach)
                 .filter(|&t| t > 1e-6)
                 .fold(reach, f64::min)
