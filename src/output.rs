@@ -252,6 +252,15 @@ fn write_preview(
 
 pub use crate::staging::OutputError;
 
+/// The formats written from the network alone, for checking many builds quickly (the `network`
+/// fuzz target, the odd-network tests): none that needs the meshes, not the preview (its picture
+/// takes longer than a small build), and the profiles only with a DEM (they are an error without).
+pub fn network_only_outputs(has_dem: bool) -> impl Iterator<Item = &'static OutputFormat> {
+    OUTPUTS.iter().filter(move |f| {
+        !f.needs_meshes && f.name != "preview" && (f.name != "profiles" || has_dem)
+    })
+}
+
 /// `all`, or a comma-separated list of output format names.
 pub fn parse_formats(list: &str) -> Result<Vec<&'static OutputFormat>, String> {
     if list.trim() == "all" {

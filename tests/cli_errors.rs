@@ -350,15 +350,7 @@ fn a_failed_run_leaves_the_earlier_outputs_as_they_were() {
             .unwrap()
     };
     assert!(run(&input).status.success());
-    let snapshot = || -> Vec<(String, Vec<u8>)> {
-        listing(&out)
-            .into_iter()
-            .map(|n| {
-                let bytes = std::fs::read(out.join(&n)).unwrap_or_default();
-                (n, bytes)
-            })
-            .collect()
-    };
+    let snapshot = || common::contents(&out);
     let before = snapshot();
     // The same name, other roads: a run that succeeded would change every file.
     let other = GOOD.replace("42.502", "42.503");

@@ -33,16 +33,7 @@ fn build_and_write(
         roadgen::output::write_outputs(out, "clip", &formats, &outcome, &Default::default())
             .unwrap();
     });
-    std::fs::read_dir(out)
-        .unwrap()
-        .map(|e| {
-            let e = e.unwrap();
-            (
-                e.file_name().to_string_lossy().into_owned(),
-                std::fs::read(e.path()).unwrap(),
-            )
-        })
-        .collect()
+    common::contents(out)
 }
 
 #[test]

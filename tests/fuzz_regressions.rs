@@ -51,11 +51,8 @@ fn network_cases_build_or_fail_cleanly() {
         match roadgen::build(&path, &options, &roadgen::pipeline::Silent) {
             Ok(outcome) => {
                 let out = roadgen::output::OutputOptions::default();
-                for format in roadgen::output::OUTPUTS {
-                    // Profiles need a DEM, which these cases have none of.
-                    if format.needs_meshes || matches!(format.name, "preview" | "profiles") {
-                        continue;
-                    }
+                // As the fuzz target wrote them: these cases have no DEM.
+                for format in roadgen::output::network_only_outputs(false) {
                     for file in format.files {
                         (file.write)(&outcome, &out, &mut std::io::sink()).unwrap();
                     }

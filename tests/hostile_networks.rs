@@ -38,12 +38,7 @@ fn build_in(dir: &Path, name: &str, text: &str, options: BuildOptions) -> Result
     std::fs::write(&input, text).unwrap();
     let outcome =
         roadgen::build(&input, &options, &roadgen::pipeline::Silent).map_err(|e| e.to_string())?;
-    let formats: Vec<_> = roadgen::output::OUTPUTS
-        .iter()
-        .filter(|f| {
-            !f.needs_meshes && f.name != "preview" && (f.name != "profiles" || has_dem(&options))
-        })
-        .collect();
+    let formats: Vec<_> = roadgen::output::network_only_outputs(!options.dems.is_empty()).collect();
     roadgen::output::write_outputs(
         &dir.join("out"),
         name,
@@ -60,10 +55,6 @@ fn build_in(dir: &Path, name: &str, text: &str, options: BuildOptions) -> Result
         .map(|(k, w)| (k.clone(), w.count))
         .collect();
     Ok(Built { outcome, warnings })
-}
-
-fn has_dem(o: &BuildOptions) -> bool {
-    !o.dems.is_empty()
 }
 
 fn build(name: &str, text: &str) -> Result<Built, String> {

@@ -71,10 +71,7 @@ libfuzzer_sys::fuzz_target!(|net: Net| {
         return;
     };
     let out = roadgen::output::OutputOptions::default();
-    for format in roadgen::output::OUTPUTS {
-        if format.needs_meshes || format.name == "preview" {
-            continue;
-        }
+    for format in roadgen::output::network_only_outputs(false) {
         for file in format.files {
             let _ = (file.write)(&outcome, &out, &mut std::io::sink());
         }

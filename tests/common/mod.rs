@@ -106,6 +106,17 @@ pub fn listing(dir: &Path) -> Vec<String> {
     names
 }
 
+/// Every file in `dir` with its bytes, by name (for comparing a directory before and after).
+pub fn contents(dir: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    listing(dir)
+        .into_iter()
+        .map(|n| {
+            let bytes = std::fs::read(dir.join(&n)).unwrap_or_default();
+            (n, bytes)
+        })
+        .collect()
+}
+
 /// An OSM XML node `x`, `y` metres east and north of 42.5 N, 1.5 E (the fixtures' origin).
 pub fn osm_node(id: i64, x: f64, y: f64) -> String {
     let lat = 42.5 + y / 111_320.0;

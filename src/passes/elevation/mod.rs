@@ -69,10 +69,15 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             });
     }
     let georef = net.georef.clone();
+    // For naming places in messages; without a projection they are given in local metres.
+    let proj = crate::projection::LocalProjection::from_georef(&georef).ok();
+    let lonlat = |p: Point2| {
+        proj.as_ref()
+            .map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, p))
+    };
     let ground = |p: Point2, way: i64| {
         terrain.height(p).ok_or_else(|| {
-            let proj = crate::projection::LocalProjection::from_georef(&georef).ok();
-            let (lon, lat) = proj.map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, p));
+            let (lon, lat) = lonlat(p);
             BuildError::Elevation(format!(
                 "no DEM covers way {way} at {lon:.6}, {lat:.6} (give a DEM that covers the roads, or --flat-outside HEIGHT)"
             ))
@@ -110,8 +115,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         // Counted by road (its axis' vertices), not by sample: a summary, not a census.
         for r in &net.roads {
             if let Some(p) = r.axis.iter().find(|p| terrain.dem_height(**p).is_none()) {
-                let (lon, lat) = crate::projection::LocalProjection::from_georef(&georef)
-                    .map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, *p));
+                let (lon, lat) = lonlat(*p);
                 graph.diagnostics.warn(
                     "road outside every DEM (given the --flat-outside height there)",
                     || format!("way {} at {lon:.6}, {lat:.6}", r.way_id),
