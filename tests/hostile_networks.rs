@@ -190,6 +190,28 @@ fn roads_a_tenth_of_a_metre_apart_are_kept_and_the_overlap_counted() {
     );
 }
 
+/// The same, 6 km long and winding (2,000 nodes each): every vertex of one surface lies under the
+/// other, so the cut puts thousands of points back into a ring of thousands of edges (was seconds
+/// of scans per pair in release; now indexed). Both roads are kept and the cuts counted.
+#[test]
+fn long_winding_roads_a_tenth_of_a_metre_apart_are_kept_and_the_overlap_counted() {
+    let n = 2000;
+    let mut body = String::new();
+    for (w, dy) in [(0, 0.0), (1, 0.1)] {
+        for i in 0..n {
+            let x = i as f64 * 3.0;
+            body += &node(w * n + i + 1, x, 20.0 * (x / 45.0).sin() + dy);
+        }
+    }
+    for w in 0..2 {
+        let refs: Vec<i64> = (w * n + 1..=w * n + n).collect();
+        body += &way(10 + w, &refs, &[("highway", "primary")]);
+    }
+    let b = build("long-parallel", &osm(&body)).unwrap();
+    assert_eq!(b.outcome.network().roads.len(), 2);
+    assert!(b.count("cut back") >= 1, "{:?}", b.warnings);
+}
+
 // DEMs -----------------------------------------------------------------------------------------
 
 /// A sloping ground (1,000 m at the fixtures' origin, rising 20 m per km northwards) as a

@@ -3,6 +3,7 @@
 //! arc-length queries); Douglas–Peucker and polygon overlap come from `geo`.
 
 pub mod bezier;
+pub mod coincident;
 pub mod fillet;
 pub mod intersect;
 pub mod nearest;
@@ -10,6 +11,7 @@ pub mod offset;
 pub mod overlay;
 pub mod polygon;
 pub mod polyline;
+pub mod ring_insert;
 pub mod segment_index;
 pub mod simplify;
 pub mod smooth;

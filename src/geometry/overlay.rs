@@ -17,9 +17,10 @@ pub fn outer_ring(poly: &geo::Polygon<f64>, exact: &[Point2]) -> Vec<Point2> {
         .map(|c| Point2::new(c.x, c.y))
         .collect();
     ring.pop();
+    let index = super::coincident::PointIndex::new(exact);
     for p in &mut ring {
-        if let Some(q) = exact.iter().find(|q| q.distance(*p) < 1e-3) {
-            *p = *q;
+        if let Some(k) = index.first_within(*p, 1e-3) {
+            *p = exact[k];
         }
     }
     ring

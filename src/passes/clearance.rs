@@ -13,6 +13,7 @@
 
 use super::Build;
 use crate::BuildError;
+use crate::geometry::coincident::PointIndex;
 use crate::geometry::overlay::{envelope, outer_ring, to_geo};
 use crate::geometry::{polygon, polyline};
 use crate::passes::intersections::cut_points;
@@ -228,13 +229,21 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
     polygon::make_ccw(&mut cut);
     // A point that must stay but lies just inside `by` (a cut point a few centimetres over the
     // other's edge) is put back: the overlap it leaves must still be below the tolerance.
-    let mut restored = false;
-    for q in &keep {
-        if !cut.iter().any(|p| p.distance(*q) < 1e-9) {
-            put_back(&mut cut, *q);
-            restored = true;
+    let missing: Vec<Point2> = {
+        let (in_cut, in_keep) = (PointIndex::new(&cut), PointIndex::new(&keep));
+        let mut missing = vec![false; keep.len()];
+        for (i, q) in keep.iter().enumerate() {
+            // Against the cut as it will be, with the points put back before this one.
+            missing[i] = in_cut.first_within(*q, 1e-9).is_none()
+                && !in_keep.within(*q, 1e-9).any(|j| j < i && missing[j]);
         }
-    }
+        keep.iter()
+            .zip(&missing)
+            .filter_map(|(q, &m)| m.then_some(*q))
+            .collect()
+    };
+    let restored = !missing.is_empty();
+    crate::geometry::ring_insert::insert_on_nearest_edges(&mut cut, &missing);
     let left = if restored {
         to_geo(&cut).intersection(&theirs).unsigned_area()
     } else {
@@ -283,14 +292,26 @@ fn untangle(mut ring: Vec<Point2>, keep: &[Point2]) -> Option<Vec<Point2>> {
             polyline::dedup(&mut ring);
             continue;
         }
-        let pinch =
-            (0..n).find_map(|i| (i + 1..n).find(|&j| same(ring[i], ring[j])).map(|j| (i, j)));
+        // The first point the ring passes through again, and where it first does.
+        let pinch = {
+            let index = PointIndex::new(&ring);
+            (0..n).find_map(|i| {
+                index
+                    .within(ring[i], 1e-9)
+                    .filter(|&j| j > i)
+                    .min()
+                    .map(|j| (i, j))
+            })
+        };
         let Some((i, j)) = pinch else {
             return Some(ring);
         };
         let inner = ring[i..j].to_vec();
         let outer: Vec<Point2> = ring[j..].iter().chain(&ring[..i]).copied().collect();
-        let holds_all = |lobe: &[Point2]| keep.iter().all(|q| lobe.iter().any(|p| same(*p, *q)));
+        let holds_all = |lobe: &[Point2]| {
+            let index = PointIndex::new(lobe);
+            keep.iter().all(|q| index.first_within(*q, 1e-9).is_some())
+        };
         ring = if holds_all(&inner) {
             inner
         } else if holds_all(&outer) {
@@ -299,18 +320,6 @@ fn untangle(mut ring: Vec<Point2>, keep: &[Point2]) -> Option<Vec<Point2>> {
             return None;
         };
     }
-}
-
-/// Inserts `q` into the ring on the edge nearest to it.
-fn put_back(ring: &mut Vec<Point2>, q: Point2) {
-    let n = ring.len();
-    let nearest = (0..n)
-        .min_by(|&i, &j| {
-            let d = |k: usize| polyline::distance_to(&[ring[k], ring[(k + 1) % n]], q);
-            d(i).total_cmp(&d(j))
-        })
-        .expect("a ring has edges");
-    ring.insert(nearest + 1, q);
 }
 
 fn describe(net: &Network, graph: &RoadGraph, link: usize, by: Surface, area: f64) -> String {
@@ -346,7 +355,8 @@ fn along_normals(
     let sign = if side == Side::Left { 1.0 } else { -1.0 };
     let reach = road.attrs.width / 2.0 + 1.0;
     // The ring's edges other than the Seg_Axis's own.
-    let on_axis = |p: Point2| polyline::distance_to(axis, p) < 1e-9;
+    let axis_index = crate::geometry::nearest::PolylineIndex::new(axis);
+    let on_axis = |p: Point2| axis_index.project(p).1 < 1e-9;
     let edges: Vec<(Point2, Point2)> = (0..cut.len())
         .map(|k| (cut[k], cut[(k + 1) % cut.len()]))
         .filter(|&(a, b)| !(on_axis(a) && on_axis(b)))
@@ -483,7 +493,7 @@ mod tests {
     #[test]
     fn a_point_is_put_back_on_its_nearest_edge() {
         let mut ring = vec![p(0.0, 0.0), p(4.0, 0.0), p(4.0, 4.0), p(0.0, 4.0)];
-        put_back(&mut ring, p(4.1, 2.0));
+        crate::geometry::ring_insert::insert_on_nearest_edges(&mut ring, &[p(4.1, 2.0)]);
         assert_eq!(ring[2], p(4.1, 2.0));
         assert!(polygon::is_simple(&ring));
     }

@@ -48,9 +48,11 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         .par_iter()
         .map(|s| {
             let spline = smooth::catmull_rom(&s.points);
+            // Indexed: a way of thousands of nodes made this a scan of every piece per point.
+            let source = crate::geometry::nearest::PolylineIndex::new(&s.points);
             let dev = spline
                 .iter()
-                .map(|p| polyline::distance_to(&s.points, *p))
+                .map(|p| source.project(*p).1)
                 .fold(0.0, f64::max);
             let mut axis = spline.clone();
             let min_radius = s.attrs.width / 2.0 + MIN_INNER_RADIUS;
