@@ -129,6 +129,21 @@ fn a_self_crossing_way_builds() {
     assert!(b.outcome.network().roads.len() >= 3);
 }
 
+/// A way zigzagging 6 m sideways every 2 m, 1,500 times: each bend is eased and filleted (the
+/// check of how far that moved the axis was a scan of the whole way per point: 44 s in release
+/// at 5,000 nodes, now indexed). It builds as one road.
+#[test]
+fn a_way_of_a_thousand_hairpins_builds() {
+    let n = 1500;
+    let mut body: String = (0..n)
+        .map(|i| node(i + 1, i as f64 * 2.0, (i % 2) as f64 * 6.0))
+        .collect();
+    let refs: Vec<i64> = (1..=n).collect();
+    body += &way(10, &refs, &[("highway", "primary")]);
+    let b = build("zigzag", &osm(&body)).unwrap();
+    assert_eq!(b.outcome.network().roads.len(), 1);
+}
+
 /// Two nodes at the same place in one way: the zero-length segment is dropped and counted.
 #[test]
 fn a_zero_length_segment_is_dropped_and_counted() {

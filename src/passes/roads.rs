@@ -72,9 +72,10 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
                 if fillet::fillet_tight_bends(&mut axis, fold, FILLET_MOVE, smooth::bend_radius) > 0
                 {
                     tightest = smooth::tightest_bend(&axis);
+                    let before = crate::geometry::nearest::PolylineIndex::new(&before);
                     let m = axis
                         .iter()
-                        .map(|p| polyline::distance_to(&before, *p))
+                        .map(|p| before.project(*p).1)
                         .fold(0.0, f64::max);
                     moved += m;
                 }
