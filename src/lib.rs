@@ -45,6 +45,18 @@ pub enum BuildError {
     },
     #[error(transparent)]
     Output(#[from] output::OutputError),
+    /// A node joining more roads than any real junction (a mapping error): its lanes through it
+    /// would grow with the square of its legs.
+    #[error(
+        "{}: the junction at node {node} has {legs} legs, more than {max}: too many to build lanes through (a mapping error? split the node)",
+        file.display()
+    )]
+    JunctionTooLarge {
+        file: PathBuf,
+        node: i64,
+        legs: usize,
+        max: usize,
+    },
     /// The elevation inputs do not fit the roads (a DEM that does not cover them).
     #[error("{0}")]
     Elevation(String),

@@ -186,6 +186,25 @@ fn a_thirty_leg_junction_builds_one_intersection() {
     assert_eq!(biggest, Some(60), "both Links of every road meet it");
 }
 
+/// A node joining 129 roads (more than any real junction): an error naming the node, not
+/// minutes of lanes through it; 128 roads build, the junction unregulated.
+#[test]
+fn a_junction_of_more_than_128_legs_is_an_error_naming_its_node() {
+    let star = |n: usize| {
+        let legs: Vec<(f64, &str)> = (0..n)
+            .map(|k| (k as f64 * 360.0 / n as f64, "service"))
+            .collect();
+        common::fixtures::star(&legs)
+    };
+    let e = build("crowded", &star(129)).err().expect("an error");
+    assert!(e.contains("crowded.osm"), "{e}");
+    assert!(e.contains("node 1 has 129 legs, more than 128"), "{e}");
+    // Legs 2.8° apart overlap near the node: some are cut back to nothing, and counted.
+    let b = build("full", &star(128)).unwrap();
+    assert!(b.outcome.network().roads.len() > 64);
+    assert_eq!(b.count("left unregulated"), 1, "{:?}", b.warnings);
+}
+
 /// Two roads mapped 0.1 m apart (side by side, never joined): both are kept, narrowed or cut
 /// back where they overlap, and that is counted.
 #[test]

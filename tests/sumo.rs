@@ -79,6 +79,26 @@ fn assert_simulates(checker: &Path, net: &Path, args: &[&str]) {
     assert_eq!(number(&r, "teleports"), 0.0, "{}", r["output"]);
 }
 
+/// Thirty roads into one node: 870 I_Lanes, more than SUMO's junction logic holds (256). The
+/// junction is written unregulated, without request rows (as netconvert leaves it), and the net
+/// simulates; with right of way it was refused by `sumo` ("junction logic is larger than allowed").
+#[test]
+fn a_thirty_leg_junction_is_unregulated_and_simulates() {
+    let legs: Vec<(f64, &str)> = (0..30).map(|k| (k as f64 * 12.0, "residential")).collect();
+    let dir = tempfile::tempdir().unwrap();
+    let o = build_osm(dir.path(), "thirty.osm", &common::fixtures::star(&legs));
+    let warned = &o.graph().diagnostics.warnings;
+    assert_eq!(warned[roadgen::passes::conflicts::UNREGULATED].count, 1);
+    let net = write_sumo(&o, dir.path(), "thirty");
+    let text = std::fs::read_to_string(&net).unwrap();
+    assert_eq!(text.matches("type=\"unregulated\"").count(), 1);
+    assert!(!text.contains("<request index=\"256\""));
+    let Some(checker) = shared_tool("check-sumo-net") else {
+        return;
+    };
+    assert_simulates(&checker, &net, &[]);
+}
+
 #[test]
 fn demo_net_and_its_plain_rebuild_simulate() {
     let Some(checker) = shared_tool("check-sumo-net") else {

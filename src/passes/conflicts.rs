@@ -8,12 +8,32 @@
 use super::Build;
 use crate::BuildError;
 use crate::geometry::{self, intersect};
-use roadgen_ir::{Conflict, ConflictKind, ILane, Intersection, Network, Point2, RoadId, Turn};
+use roadgen_ir::{
+    Conflict, ConflictKind, ILane, Intersection, MAX_REGULATED_ILANES, Network, Point2, RoadId,
+    Turn,
+};
+
+/// The warning for an Intersection left without right of way.
+pub const UNREGULATED: &str =
+    "junction too complicated for right of way (more I_Lanes than SUMO allows): left unregulated";
 
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let net = b.network.as_mut().expect("network");
+    let graph = b.graph.as_mut().expect("graph");
     let mut conflicts = Vec::new();
     for inter in &net.intersections {
+        if inter.ilanes.len() > MAX_REGULATED_ILANES {
+            let node = graph
+                .node(graph.junction(inter.junction).nodes[0])
+                .source_id;
+            graph.diagnostics.warn(UNREGULATED, || {
+                format!(
+                    "junction at node {node}: {} I_Lanes, at most {MAX_REGULATED_ILANES}",
+                    inter.ilanes.len()
+                )
+            });
+            continue;
+        }
         let main = main_road(net, inter);
         let ils: Vec<&ILane> = inter
             .ilanes

@@ -21,6 +21,11 @@ const LEG_DIRECTION_DISTANCE: f64 = 10.0;
 const SIGNAL_REACH: f64 = 25.0;
 const SIGNALLED_LEGS: usize = 2;
 
+/// The most legs a junction may have. Real ones have a handful (the largest OSM nodes a few
+/// dozen); every pair of legs gets lanes through the junction, so a node of thousands of ways
+/// would take minutes and gigabytes. Above this the build stops and names the node.
+pub const MAX_LEGS: usize = 128;
+
 pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let distance = b.options.junction_join;
     let graph = b.graph_mut();
@@ -28,7 +33,21 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
         let groups = join_groups(graph, distance);
         rebuild(graph, Some(groups));
     }
-    Ok(())
+    check_legs(b)
+}
+
+/// The first junction (in junction order) with more than [`MAX_LEGS`] legs, as an error.
+pub fn check_legs(b: &Build) -> Result<(), BuildError> {
+    let graph = b.graph.as_ref().expect("graph");
+    match graph.junctions.iter().find(|j| j.legs.len() > MAX_LEGS) {
+        Some(j) => Err(BuildError::JunctionTooLarge {
+            file: b.input.to_owned(),
+            node: graph.node(j.nodes[0]).source_id,
+            legs: j.legs.len(),
+            max: MAX_LEGS,
+        }),
+        None => Ok(()),
+    }
 }
 
 fn degree(graph: &RoadGraph) -> Vec<u32> {

@@ -35,6 +35,6 @@ pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
-    Link, LinkId, Network, Profile, Road, RoadId, Side, Sign, Turn,
+    Link, LinkId, MAX_REGULATED_ILANES, Network, Profile, Road, RoadId, Side, Sign, Turn,
 };
 pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

@@ -208,6 +208,12 @@ pub enum ConflictKind {
     Diverging,
 }
 
+/// Right of way is decided only at Intersections with at most this many I_Lanes; a larger one is
+/// left unregulated, without conflicts, as netconvert leaves it: SUMO's junction logic holds at
+/// most 256 links (`sumo` refuses a larger one), and the pairs to check grow with the square of
+/// the count (a 300-leg junction has 90,000 I_Lanes).
+pub const MAX_REGULATED_ILANES: usize = 256;
+
 /// A pair of I_Lanes of one Intersection that meet, and which of them gives way.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct Conflict {

@@ -2,13 +2,18 @@
 //! Intersection and per dead end, and at each junction its links (one per I_Lane) in SUMO's index
 //! order, with the right-of-way matrices SUMO's `request` rows are made of.
 
-use roadgen_ir::{ConflictKind, ILaneId, IntersectionId, LaneId, Network, Point2, RoadId, Turn};
+use roadgen_ir::{
+    ConflictKind, ILaneId, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2, RoadId,
+    Turn,
+};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JunctionKind {
     Priority,
     TrafficLight,
     DeadEnd,
+    /// Too many links for SUMO's junction logic: no right of way, no request rows.
+    Unregulated,
 }
 
 impl JunctionKind {
@@ -17,6 +22,7 @@ impl JunctionKind {
             JunctionKind::Priority => "priority",
             JunctionKind::TrafficLight => "traffic_light",
             JunctionKind::DeadEnd => "dead_end",
+            JunctionKind::Unregulated => "unregulated",
         }
     }
 }
@@ -323,6 +329,13 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             j.kind = JunctionKind::Priority;
         }
         let n = j.links.len();
+        if n > MAX_REGULATED_ILANES {
+            // The build decided no conflicts here; SUMO would refuse the junction's logic.
+            j.kind = JunctionKind::Unregulated;
+            j.foes = vec![Vec::new(); n];
+            j.response = vec![Vec::new(); n];
+            continue;
+        }
         j.foes = vec![vec![false; n]; n];
         j.response = vec![vec![false; n]; n];
     }

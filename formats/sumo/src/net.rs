@@ -252,7 +252,7 @@ fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             ("shape", outline.as_str()),
         ]);
         let e = w.create_element("junction").with_attributes(attrs);
-        if j.links.is_empty() {
+        if j.links.is_empty() || j.kind == JunctionKind::Unregulated {
             e.write_empty()?;
             continue;
         }

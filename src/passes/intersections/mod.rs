@@ -242,6 +242,8 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
             round += 1;
         }
     };
+    // Junctions merged for short roads between them have the legs of all.
+    super::junctions::check_legs(b)?;
     let graph = b.graph.as_ref().expect("graph");
     let net = b.network.as_mut().expect("roads pass ran");
 
