@@ -85,16 +85,49 @@ pub fn cubic_pieces(stations: &[(f64, f64)], tolerance: f64) -> Vec<Poly3> {
     }
     let mut out = Vec::new();
     let mut i = 0;
-    while i + 1 < st.len() {
+    let last = st.len() - 1;
+    let fits_to = |i: usize, j: usize| fits(&st, &out_slope, &in_slope, i, j, tolerance);
+    while i < last {
+        // Each record as long as it fits: one station at a time, then, past `STEP_ALONE`
+        // stations (a cut-back Link's width has one every 25 cm over kilometres: each check
+        // costs the length, so stepping was quadratic), by doubling and halving the step.
         let mut j = i + 1;
-        while j + 1 < st.len() && fits(&st, &out_slope, &in_slope, i, j + 1, tolerance) {
+        while j < last && j - i < STEP_ALONE && fits_to(i, j + 1) {
             j += 1;
+        }
+        if j - i == STEP_ALONE && j < last && fits_to(i, j + 1) {
+            let (mut lo, mut step) = (j + 1, STEP_ALONE);
+            let hi = loop {
+                let next = (lo + step).min(last);
+                if next == lo {
+                    break lo + 1;
+                }
+                if !fits_to(i, next) {
+                    break next;
+                }
+                lo = next;
+                step *= 2;
+            };
+            // The last that fits between `lo` (fits) and `hi` (does not, or past the end).
+            let mut hi = hi;
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if fits_to(i, mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            j = lo;
         }
         out.push(hermite(st[i], st[j], out_slope[i], in_slope[j]));
         i = j;
     }
     out
 }
+
+/// Records are grown station by station up to this many stations, then by bisection.
+const STEP_ALONE: usize = 64;
 
 /// Slope at each station: the distance-weighted mean of the two neighbouring secants (the ends
 /// take their one secant).
@@ -150,6 +183,31 @@ fn fits(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Twenty thousand stations, two grades meeting at station 10,000: past `STEP_ALONE` stations
+    /// a record grows by bisection, and still ends at the kink; every station within tolerance.
+    #[test]
+    fn long_profiles_grow_by_bisection_and_keep_their_kink() {
+        let st: Vec<(f64, f64)> = (0..20_000)
+            .map(|k| {
+                let s = k as f64 * 0.25;
+                let h = if k <= 10_000 {
+                    0.02 * s
+                } else {
+                    50.0 - 0.03 * (s - 2500.0)
+                };
+                (s, h)
+            })
+            .collect();
+        let r = cubic_pieces(&st, 0.01);
+        // One record up to the kink, one easing over it (a few stations), one after.
+        assert_eq!(r.len(), 3, "{r:?}");
+        assert!(r[1].s > 2499.0 && r[2].s < 2503.0, "{r:?}");
+        let value = |s: f64| r.iter().rev().find(|p| p.s <= s).unwrap().at(s);
+        for (s, h) in &st {
+            assert!((value(*s) - h).abs() <= 0.01 + 1e-9, "{s}");
+        }
+    }
 
     #[test]
     fn an_even_grade_is_one_record_and_exact() {
