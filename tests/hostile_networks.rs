@@ -144,6 +144,25 @@ fn a_way_of_a_thousand_hairpins_builds() {
     assert_eq!(b.outcome.network().roads.len(), 1);
 }
 
+/// A way of 150 nodes scribbled inside one metre, then on for 200 m: every vertex is a bend too
+/// tight for the road, eased and filleted try after try (17 s in release before the fillet kept
+/// its stations; 500 nodes took 84 s). It builds, the fold it cannot ease counted.
+#[test]
+fn a_way_scribbled_inside_a_metre_builds() {
+    let mut body: String = (0..150)
+        .map(|i| {
+            let i = i as f64;
+            node(i as i64 + 1, 0.5 * i.cos(), 0.5 * (1.3 * i).sin())
+        })
+        .collect();
+    body += &node(151, 200.0, 0.0);
+    let refs: Vec<i64> = (1..=151).collect();
+    body += &way(10, &refs, &[("highway", "primary")]);
+    let b = build("scribble", &osm(&body)).unwrap();
+    assert_eq!(b.outcome.network().roads.len(), 1);
+    assert_eq!(b.count("bend tighter"), 1, "{:?}", b.warnings);
+}
+
 /// Two nodes at the same place in one way: the zero-length segment is dropped and counted.
 #[test]
 fn a_zero_length_segment_is_dropped_and_counted() {

@@ -71,31 +71,38 @@ fn fillet_at(
     while first > 1 && tight(points, first - 1) < min_radius {
         first -= 1;
     }
+    // With the stations computed once: `polyline::point_at` and `tangent_at` compute them per
+    // call, which over every try at every tight vertex of a long way was quadratic (a way of 150
+    // nodes crammed into a metre took 17 s).
+    let point_at = |s: f64| {
+        let (k, t) = polyline::locate(points, &st, s);
+        super::lerp(points[k], points[k + 1], t)
+    };
+    let tangent_at = |s: f64| {
+        let (k, _) = polyline::locate(points, &st, s);
+        super::unit(sub(points[k + 1], points[k]))
+    };
     let mut reach = STEP;
     while reach <= MAX_REACH {
         let (s0, s1) = ((st[first] - reach).max(0.0), (st[last] + reach).min(len));
-        let (a, b) = (
-            polyline::point_at(points, s0),
-            polyline::point_at(points, s1),
-        );
-        let (ta, tb) = (
-            polyline::tangent_at(points, s0),
-            polyline::tangent_at(points, (s1 - 1e-6).max(0.0)),
-        );
+        let (a, b) = (point_at(s0), point_at(s1));
+        let (ta, tb) = (tangent_at(s0), tangent_at((s1 - 1e-6).max(0.0)));
         let chord = a.distance(b);
+        // The stretch replaced, taken once the first candidate is round enough to compare.
+        let mut old: Option<Vec<Point2>> = None;
         for k in HANDLES.map(|h| h * chord) {
             let c = [a, add(a, scale(ta, k)), sub(b, scale(tb, k)), b];
             if min_bezier_radius(&c) < DESIGN_MARGIN * min_radius {
                 continue;
             }
             let curve = bezier::sample(&c, SPACING);
-            let old = polyline::slice(points, s0, s1);
+            let old = old.get_or_insert_with(|| polyline::slice_at_stations(points, &st, s0, s1));
             let strays = old
                 .iter()
                 .any(|p| polyline::distance_to(&curve, *p) > max_move)
                 || curve
                     .iter()
-                    .any(|p| polyline::distance_to(&old, *p) > max_move);
+                    .any(|p| polyline::distance_to(old, *p) > max_move);
             if strays {
                 continue;
             }

@@ -21,7 +21,7 @@ pub fn length(points: &[Point2]) -> f64 {
 }
 
 /// Index `i` of the piece `[i, i+1]` that holds arc length `s` (clamped), and the fraction along it.
-fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
+pub fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
     let n = points.len();
     if s <= 0.0 {
         return (0, 0.0);
@@ -100,9 +100,13 @@ pub fn tangent_at(points: &[Point2], s: f64) -> Point2 {
 
 /// The part of the polyline between arc lengths `s0 < s1`, with exact end points.
 pub fn slice(points: &[Point2], s0: f64, s1: f64) -> Vec<Point2> {
-    let st = stations(points);
-    let (i0, t0) = locate(points, &st, s0);
-    let (i1, t1) = locate(points, &st, s1);
+    slice_at_stations(points, &stations(points), s0, s1)
+}
+
+/// [`slice`] with the polyline's stations given, for many slices of one polyline.
+pub fn slice_at_stations(points: &[Point2], st: &[f64], s0: f64, s1: f64) -> Vec<Point2> {
+    let (i0, t0) = locate(points, st, s0);
+    let (i1, t1) = locate(points, st, s1);
     let mut out = vec![lerp(points[i0], points[i0 + 1], t0)];
     for (k, p) in points.iter().enumerate().take(i1 + 1).skip(i0 + 1) {
         if st[k] > s0 && st[k] < s1 {
