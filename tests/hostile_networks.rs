@@ -78,6 +78,43 @@ fn good_roads() -> String {
         + &way(11, &[1, 3], &[("highway", "primary")])
 }
 
+/// Tag values no road has (100,000 lanes, a width of 1e9 m, 1e300 km/h, negative widths, a layer
+/// of 2^31 - 1, a turn:lanes of 100,000 bars): each is unreadable, counted, and the typemap's value
+/// is used; nothing is allocated per claimed lane.
+#[test]
+fn absurd_tag_values_are_counted_and_replaced() {
+    let text = osm(&(good_roads()
+        + &node(4, 200.0, 0.0)
+        + &node(5, 100.0, 100.0)
+        + &way(
+            20,
+            &[2, 4],
+            &[
+                ("highway", "primary"),
+                ("lanes", "100000"),
+                ("width", "1e9"),
+                ("maxspeed", "1e300"),
+            ],
+        )
+        + &way(
+            21,
+            &[2, 5],
+            &[
+                ("highway", "residential"),
+                ("lanes", "-3"),
+                ("width", "-5"),
+                ("layer", "2147483647"),
+                ("turn:lanes", &"|".repeat(100_000)),
+            ],
+        )));
+    let b = build("absurd", &text).unwrap();
+    assert_eq!(b.count("unreadable lanes"), 2, "{:?}", b.warnings);
+    assert_eq!(b.count("unreadable width"), 2, "{:?}", b.warnings);
+    assert_eq!(b.count("unreadable maxspeed"), 1, "{:?}", b.warnings);
+    assert_eq!(b.count("unreadable layer"), 1, "{:?}", b.warnings);
+    assert!(b.outcome.network().lanes.len() < 40);
+}
+
 #[test]
 fn a_way_of_one_node_is_skipped_and_counted() {
     let text = osm(&(good_roads() + &way(20, &[2], &[("highway", "residential")])));
