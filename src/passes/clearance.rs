@@ -330,8 +330,7 @@ fn describe(net: &Network, graph: &RoadGraph, link: usize, by: Surface, area: f6
             road_of(net, o).way_id
         ),
         Surface::Intersection(i) => {
-            let j = graph.junction(net.intersections[i].junction);
-            let node = graph.node(j.nodes[0]).source_id;
+            let node = graph.junction_node_id(net.intersections[i].junction);
             format!("way {way}: {area:.2} m² under the junction at node {node}")
         }
     }

@@ -23,9 +23,7 @@ pub fn run(b: &mut Build) -> Result<(), BuildError> {
     let mut conflicts = Vec::new();
     for inter in &net.intersections {
         if inter.ilanes.len() > MAX_REGULATED_ILANES {
-            let node = graph
-                .node(graph.junction(inter.junction).nodes[0])
-                .source_id;
+            let node = graph.junction_node_id(inter.junction);
             graph.diagnostics.warn(UNREGULATED, || {
                 format!(
                     "junction at node {node}: {} I_Lanes, at most {MAX_REGULATED_ILANES}",

@@ -42,7 +42,7 @@ pub fn check_legs(b: &Build) -> Result<(), BuildError> {
     match graph.junctions.iter().find(|j| j.legs.len() > MAX_LEGS) {
         Some(j) => Err(BuildError::JunctionTooLarge {
             file: b.input.to_owned(),
-            node: graph.node(j.nodes[0]).source_id,
+            node: graph.junction_node_id(j.id),
             legs: j.legs.len(),
             max: MAX_LEGS,
         }),

@@ -150,6 +150,11 @@ impl RoadGraph {
         &self.junctions[id.0 as usize]
     }
 
+    /// The input id of a junction's first node: how messages name the junction.
+    pub fn junction_node_id(&self, id: JunctionId) -> i64 {
+        self.node(self.junction(id).nodes[0]).source_id
+    }
+
     /// The junction a segment end belongs to.
     pub fn junction_at(&self, leg: Leg) -> JunctionId {
         let s = self.segment(leg.segment);
