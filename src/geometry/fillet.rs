@@ -74,14 +74,8 @@ fn fillet_at(
     // With the stations computed once: `polyline::point_at` and `tangent_at` compute them per
     // call, which over every try at every tight vertex of a long way was quadratic (a way of 150
     // nodes crammed into a metre took 17 s).
-    let point_at = |s: f64| {
-        let (k, t) = polyline::locate(points, &st, s);
-        super::lerp(points[k], points[k + 1], t)
-    };
-    let tangent_at = |s: f64| {
-        let (k, _) = polyline::locate(points, &st, s);
-        super::unit(sub(points[k + 1], points[k]))
-    };
+    let point_at = |s: f64| polyline::point_at_stations(points, &st, s);
+    let tangent_at = |s: f64| polyline::tangent_at_stations(points, &st, s);
     let mut reach = STEP;
     while reach <= MAX_REACH {
         let (s0, s1) = ((st[first] - reach).max(0.0), (st[last] + reach).min(len));

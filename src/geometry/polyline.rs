@@ -21,7 +21,7 @@ pub fn length(points: &[Point2]) -> f64 {
 }
 
 /// Index `i` of the piece `[i, i+1]` that holds arc length `s` (clamped), and the fraction along it.
-pub fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
+fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
     let n = points.len();
     if s <= 0.0 {
         return (0, 0.0);
@@ -41,8 +41,12 @@ pub fn locate(points: &[Point2], st: &[f64], s: f64) -> (usize, f64) {
 
 /// The point at arc length `s` (clamped to the ends).
 pub fn point_at(points: &[Point2], s: f64) -> Point2 {
-    let st = stations(points);
-    let (i, t) = locate(points, &st, s);
+    point_at_stations(points, &stations(points), s)
+}
+
+/// [`point_at`] with the polyline's stations given, for many queries on one polyline.
+pub fn point_at_stations(points: &[Point2], st: &[f64], s: f64) -> Point2 {
+    let (i, t) = locate(points, st, s);
     lerp(points[i], points[i + 1], t)
 }
 
@@ -93,8 +97,12 @@ pub fn project_along(points: &[Point2], queries: &[Point2]) -> Vec<f64> {
 
 /// Unit tangent at arc length `s`: the direction of the piece that holds it.
 pub fn tangent_at(points: &[Point2], s: f64) -> Point2 {
-    let st = stations(points);
-    let (i, _) = locate(points, &st, s);
+    tangent_at_stations(points, &stations(points), s)
+}
+
+/// [`tangent_at`] with the polyline's stations given.
+pub fn tangent_at_stations(points: &[Point2], st: &[f64], s: f64) -> Point2 {
+    let (i, _) = locate(points, st, s);
     unit(sub(points[i + 1], points[i]))
 }
 

@@ -97,7 +97,7 @@ pub fn cubic_pieces(stations: &[(f64, f64)], tolerance: f64) -> Vec<Poly3> {
         }
         if j - i == STEP_ALONE && j < last && fits_to(i, j + 1) {
             let (mut lo, mut step) = (j + 1, STEP_ALONE);
-            let hi = loop {
+            let mut hi = loop {
                 let next = (lo + step).min(last);
                 if next == lo {
                     break lo + 1;
@@ -109,7 +109,6 @@ pub fn cubic_pieces(stations: &[(f64, f64)], tolerance: f64) -> Vec<Poly3> {
                 step *= 2;
             };
             // The last that fits between `lo` (fits) and `hi` (does not, or past the end).
-            let mut hi = hi;
             while hi - lo > 1 {
                 let mid = (lo + hi) / 2;
                 if fits_to(i, mid) {
