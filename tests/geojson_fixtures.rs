@@ -4,14 +4,14 @@
 
 mod common;
 
-use common::fixtures::{roundabout, star};
+use common::fixtures::named;
 use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
 
-fn check(name: &str, osm: &str) {
+fn check(name: &str) {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join(format!("{name}.osm"));
-    std::fs::write(&input, osm).unwrap();
+    std::fs::write(&input, named(name)).unwrap();
     let outcome = build(&input, &BuildOptions::default(), &Silent).unwrap();
     let q = &outcome.summary().network.quality;
     assert_eq!(
@@ -41,61 +41,30 @@ fn check(name: &str, osm: &str) {
 
 #[test]
 fn t_junction() {
-    check(
-        "t",
-        &star(&[(0.0, "primary"), (90.0, "residential"), (180.0, "primary")]),
-    );
+    check("t");
 }
 
 #[test]
 fn x_junction() {
-    check(
-        "x",
-        &star(&[
-            (0.0, "secondary"),
-            (90.0, "residential"),
-            (180.0, "secondary"),
-            (270.0, "residential"),
-        ]),
-    );
+    check("x");
 }
 
 #[test]
 fn y_junction() {
-    check(
-        "y",
-        &star(&[(90.0, "tertiary"), (210.0, "tertiary"), (330.0, "tertiary")]),
-    );
+    check("y");
 }
 
 #[test]
 fn five_legs() {
-    check(
-        "five",
-        &star(&[
-            (0.0, "secondary"),
-            (70.0, "residential"),
-            (150.0, "residential"),
-            (220.0, "secondary"),
-            (290.0, "service"),
-        ]),
-    );
+    check("five");
 }
 
 #[test]
 fn skewed_x() {
-    check(
-        "skewed",
-        &star(&[
-            (0.0, "primary"),
-            (60.0, "residential"),
-            (180.0, "primary"),
-            (240.0, "residential"),
-        ]),
-    );
+    check("skewed");
 }
 
 #[test]
 fn roundabout_entries() {
-    check("roundabout", &roundabout());
+    check("roundabout");
 }

@@ -234,8 +234,7 @@ fn coordinates_outside_the_globe_are_named() {
 /// Thirty roads into one node: one Intersection with thirty legs, its outline valid.
 #[test]
 fn a_thirty_leg_junction_builds_one_intersection() {
-    let legs: Vec<(f64, &str)> = (0..30).map(|k| (k as f64 * 12.0, "residential")).collect();
-    let b = build("thirty", &common::fixtures::star(&legs)).unwrap();
+    let b = build("thirty", &common::fixtures::named("thirty")).unwrap();
     let net = b.outcome.network();
     assert_eq!(net.roads.len(), 30);
     let biggest = net.intersections.iter().map(|i| i.links.len()).max();

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::fixtures::{bridge, roundabout, star};
+use common::fixtures::named;
 use common::xodr::{Fidelity, measure};
 use common::{build_with_dem, demo_3d, run_checker, shared_data, shared_tool};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
@@ -88,10 +88,10 @@ fn the_large_file_check_agrees_with_check_xodr_on_its_samples() {
 }
 
 /// The fixture's `.xodr` is pinned, reads back within the tolerances and passes the checker.
-fn fixture(name: &str, osm: &str) {
+fn fixture(name: &str) {
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join(format!("{name}.osm"));
-    std::fs::write(&input, osm).unwrap();
+    std::fs::write(&input, named(name)).unwrap();
     let o = build(&input, &BuildOptions::default(), &Silent).unwrap();
     let xodr = xodr_text(&o);
     insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false}, {
@@ -103,33 +103,22 @@ fn fixture(name: &str, osm: &str) {
 
 #[test]
 fn t_junction() {
-    fixture(
-        "t",
-        &star(&[(0.0, "primary"), (90.0, "residential"), (180.0, "primary")]),
-    );
+    fixture("t");
 }
 
 #[test]
 fn x_junction() {
-    fixture(
-        "x",
-        &star(&[
-            (0.0, "secondary"),
-            (90.0, "residential"),
-            (180.0, "secondary"),
-            (270.0, "residential"),
-        ]),
-    );
+    fixture("x");
 }
 
 #[test]
 fn roundabout_entries() {
-    fixture("roundabout", &roundabout());
+    fixture("roundabout");
 }
 
 #[test]
 fn bridge_over_a_road() {
-    fixture("bridge", &bridge());
+    fixture("bridge");
 }
 
 #[test]

@@ -5,26 +5,10 @@
 
 mod common;
 
-use common::{osm_node as node, osm_way as way, run_checker, shared_data, shared_tool};
+use common::{run_checker, shared_data, shared_tool};
 use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use std::path::{Path, PathBuf};
-
-/// A T: a secondary road east-west, a residential road from the south, a dead end on each leg.
-fn t_junction() -> String {
-    let mut s = String::from("<osm version=\"0.6\">\n");
-    s += &node(1, 0.0, 0.0);
-    s += &node(2, -60.0, 0.0);
-    s += &node(3, 60.0, 0.0);
-    s += &node(4, 0.0, -60.0);
-    s += &way(
-        10,
-        &[2, 1, 3],
-        &[("highway", "secondary"), ("name", "Main")],
-    );
-    s += &way(11, &[4, 1], &[("highway", "residential")]);
-    s + "</osm>\n"
-}
 
 fn build_osm(dir: &Path, name: &str, osm: &str) -> Outcome {
     let input = dir.join(name);
@@ -45,7 +29,7 @@ fn write_sumo(o: &Outcome, dir: &Path, name: &str) -> PathBuf {
 #[test]
 fn t_junction_net_xml() {
     let dir = tempfile::tempdir().unwrap();
-    let o = build_osm(dir.path(), "t.osm", &t_junction());
+    let o = build_osm(dir.path(), "t.osm", &common::fixtures::named("t-dead-ends"));
     let net = write_sumo(&o, dir.path(), "t");
     let text = std::fs::read_to_string(net).unwrap();
     insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false}, {
@@ -84,9 +68,8 @@ fn assert_simulates(checker: &Path, net: &Path, args: &[&str]) {
 /// simulates; with right of way it was refused by `sumo` ("junction logic is larger than allowed").
 #[test]
 fn a_thirty_leg_junction_is_unregulated_and_simulates() {
-    let legs: Vec<(f64, &str)> = (0..30).map(|k| (k as f64 * 12.0, "residential")).collect();
     let dir = tempfile::tempdir().unwrap();
-    let o = build_osm(dir.path(), "thirty.osm", &common::fixtures::star(&legs));
+    let o = build_osm(dir.path(), "thirty.osm", &common::fixtures::named("thirty"));
     let warned = &o.graph().diagnostics.warnings;
     assert_eq!(warned[roadgen::passes::conflicts::UNREGULATED].count, 1);
     let net = write_sumo(&o, dir.path(), "thirty");

@@ -1,6 +1,94 @@
 //! Small OSM fixtures the snapshot tests share: junctions of given legs, a roundabout, a bridge.
+//! [`named`] lists them all; `examples/fixture_files.rs` writes them out (for comparing every
+//! writer's files between two builds of roadgen: `scripts/same-outputs.sh`).
 
-use super::{osm_node as node, osm_way as way};
+/// An OSM XML node `x`, `y` metres east and north of 42.5 N, 1.5 E (the fixtures' origin).
+pub fn osm_node(id: i64, x: f64, y: f64) -> String {
+    let lat = 42.5 + y / 111_320.0;
+    let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
+    format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n")
+}
+
+/// An OSM XML way.
+pub fn osm_way(id: i64, refs: &[i64], tags: &[(&str, &str)]) -> String {
+    let mut s = format!("<way id=\"{id}\">");
+    for r in refs {
+        s += &format!("<nd ref=\"{r}\"/>");
+    }
+    for (k, v) in tags {
+        s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
+    }
+    s + "</way>\n"
+}
+
+use osm_node as node;
+use osm_way as way;
+
+/// Every fixture by name: the snapshot tests' junctions (`t`, `x`, `y`, `five`, `skewed`),
+/// `roundabout`, `bridge`, SUMO's `t-dead-ends` and the 30-leg `thirty`.
+pub fn named(name: &str) -> String {
+    match name {
+        "t" => star(&[(0.0, "primary"), (90.0, "residential"), (180.0, "primary")]),
+        "x" => star(&[
+            (0.0, "secondary"),
+            (90.0, "residential"),
+            (180.0, "secondary"),
+            (270.0, "residential"),
+        ]),
+        "y" => star(&[(90.0, "tertiary"), (210.0, "tertiary"), (330.0, "tertiary")]),
+        "five" => star(&[
+            (0.0, "secondary"),
+            (70.0, "residential"),
+            (150.0, "residential"),
+            (220.0, "secondary"),
+            (290.0, "service"),
+        ]),
+        "skewed" => star(&[
+            (0.0, "primary"),
+            (60.0, "residential"),
+            (180.0, "primary"),
+            (240.0, "residential"),
+        ]),
+        "roundabout" => roundabout(),
+        "bridge" => bridge(),
+        "t-dead-ends" => t_dead_ends(),
+        "thirty" => {
+            let legs: Vec<(f64, &str)> =
+                (0..30).map(|k| (k as f64 * 12.0, "residential")).collect();
+            star(&legs)
+        }
+        _ => panic!("no fixture named {name}"),
+    }
+}
+
+/// The names [`named`] knows.
+pub const NAMES: &[&str] = &[
+    "t",
+    "x",
+    "y",
+    "five",
+    "skewed",
+    "roundabout",
+    "bridge",
+    "t-dead-ends",
+    "thirty",
+];
+
+/// A T: a secondary road east-west, a residential road from the south, a dead end on each leg.
+pub fn t_dead_ends() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    s += &node(1, 0.0, 0.0);
+    s += &node(2, -60.0, 0.0);
+    s += &node(3, 60.0, 0.0);
+    s += &node(4, 0.0, -60.0);
+    s += &way(
+        10,
+        &[2, 1, 3],
+        &[("highway", "secondary"), ("name", "Main")],
+    );
+    s += &way(11, &[4, 1], &[("highway", "residential")]);
+    s + "</osm>\n"
+}
 
 /// A junction at the origin with legs 60 m long at the given angles (degrees) and classes.
 pub fn star(legs: &[(f64, &str)]) -> String {

@@ -117,24 +117,8 @@ pub fn contents(dir: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
         .collect()
 }
 
-/// An OSM XML node `x`, `y` metres east and north of 42.5 N, 1.5 E (the fixtures' origin).
-pub fn osm_node(id: i64, x: f64, y: f64) -> String {
-    let lat = 42.5 + y / 111_320.0;
-    let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
-    format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n")
-}
-
-/// An OSM XML way.
-pub fn osm_way(id: i64, refs: &[i64], tags: &[(&str, &str)]) -> String {
-    let mut s = format!("<way id=\"{id}\">");
-    for r in refs {
-        s += &format!("<nd ref=\"{r}\"/>");
-    }
-    for (k, v) in tags {
-        s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
-    }
-    s + "</way>\n"
-}
+#[allow(unused_imports)]
+pub use fixtures::{osm_node, osm_way};
 
 /// Runs a validator script and returns its `key: value` lines (first occurrence of each key),
 /// with `result` holding its verdict line.
