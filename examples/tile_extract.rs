@@ -24,7 +24,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n: usize = n.parse()?;
     let input = PathBuf::from(input);
     let options = roadgen::BuildOptions::default();
-    let source = (roadgen::registry::detect_input(&input)?.read)(&input, &options)?;
+    let source = (roadgen::read::detect_input(&input)?.read)(&input, &options)?;
     let dem = roadgen_dem::read(&PathBuf::from(dem))?;
     if dem.epsg != 4326 {
         return Err("the DEM must be in longitude/latitude (EPSG:4326), as the OSM nodes".into());

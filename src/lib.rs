@@ -1,23 +1,33 @@
 //! roadgen: 3D road networks from open GIS data.
 //!
-//! The crate holds what sits between the readers and writers of `formats/`: the generation passes
-//! ([`passes`]), their invariants ([`validate`]), the typemap, the projection to a local metric CRS,
-//! the format registry, and the command line (feature `cli`).
+//! The data's way through the crate, in order ([`pipeline`] drives it):
+//! 1. [`read`]: the input formats (readers in `formats/`, recognised by content) give the
+//!    format-neutral [`roadgen_ir::SourceData`];
+//! 2. [`stages`]: the generation, stage after stage ([`stages::PassId`]): the road graph, the
+//!    paper's semantic network (Links, Intersections, lanes), heights, meshes;
+//! 3. [`check`]: the invariants after every stage (a violation is a bug, and stops the build);
+//!    [`measure`]: the report's quality measures of the result;
+//! 4. [`write`]: the output formats (writers in `formats/`), all or nothing;
+//! 5. the command line (`src/main.rs`, feature `cli`).
+//!
+//! Besides: the [`options`] and the [`typemap`] (road classes) with the [`tags`] that refine
+//! them, the local metric CRS ([`projection`]), the DEMs as one height field ([`dems`]), the
+//! geometry the stages share ([`geometry`]), the [`summary`] (the report) and the [`demo`].
 
+pub mod check;
 pub mod demo;
+pub mod dems;
 pub mod geometry;
+pub mod measure;
 pub mod options;
-pub mod output;
-pub mod passes;
 pub mod pipeline;
 pub mod projection;
-pub mod registry;
-pub mod staging;
+pub mod read;
+pub mod stages;
 pub mod summary;
 pub mod tags;
-pub mod terrain;
 pub mod typemap;
-pub mod validate;
+pub mod write;
 
 pub use options::BuildOptions;
 pub use pipeline::{Outcome, Progress, build};
@@ -25,7 +35,7 @@ pub use pipeline::{Outcome, Progress, build};
 use std::path::PathBuf;
 
 /// Why a build failed. Input problems name the file and the element; invariant failures name the
-/// pass that broke them (a bug in roadgen).
+/// stage that broke them (a bug in roadgen).
 #[derive(Debug, thiserror::Error)]
 pub enum BuildError {
     #[error(transparent)]
@@ -39,12 +49,10 @@ pub enum BuildError {
     },
     #[error("internal error: pass '{pass}' broke {count} invariant(s): {}", listed.join("; "))]
     Invariant {
-        pass: &'static str,
+        pass: stages::PassId,
         count: usize,
         listed: Vec<String>,
     },
-    #[error(transparent)]
-    Output(#[from] output::OutputError),
     /// A node joining more roads than any real junction (a mapping error): its lanes through it
     /// would grow with the square of its legs.
     #[error(

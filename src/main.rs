@@ -4,7 +4,8 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use roadgen::pipeline::{Outcome, Progress};
-use roadgen::{BuildOptions, output, registry, typemap::Typemap};
+use roadgen::write as output;
+use roadgen::{BuildOptions, read, typemap::Typemap};
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -401,20 +402,18 @@ fn run(cli: Cli) -> Result<()> {
                 file.file_stem()
                     .map_or("terrain".into(), |s| s.to_string_lossy().into_owned())
             });
-            progress.start("terrain");
-            let net = roadgen::passes::terrain::terrain_only(&options)?;
-            progress.finish("terrain");
+            let outcome = roadgen::pipeline::build_terrain(&options, &progress)?;
             let path = output::write_one(&output, &format!("{name}.glb"), &|out| {
-                roadgen_gltf::write_glb(&net, out)
+                roadgen_gltf::write_glb(outcome.network(), out)
             })?;
             println!("wrote {}", path.display());
-            for (what, w) in &net.diagnostics.warnings {
+            for (what, w) in &outcome.diagnostics().warnings {
                 eprintln!("  {} × {what}", w.count);
             }
         }
         Command::Formats => {
             println!("Inputs (recognised by content, then by extension):");
-            for f in registry::INPUTS {
+            for f in read::INPUTS {
                 println!(
                     "  {:<10} {} [{}]",
                     f.name,

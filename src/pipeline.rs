@@ -1,9 +1,18 @@
-//! Read, run the passes with their checks, summarise.
+//! The way through: read the input ([`crate::read`]), run the stages ([`crate::stages`]) in
+//! order with the invariants ([`crate::check`]) checked after each, measure the result
+//! ([`crate::measure`]) and summarise it ([`crate::summary`]). Only this module makes an
+//! [`Outcome`], so a writer that takes one only ever sees a checked network.
 
-use crate::passes::{Build, PASSES, Stats};
-use crate::summary::Summary;
-use crate::{BuildError, BuildOptions, registry, validate};
-use roadgen_ir::{Network, RoadGraph};
+use crate::check::Checked;
+use crate::stages::ground_mesh::alone;
+use crate::stages::intersections::cuts::{self, Cuts};
+use crate::stages::{
+    Built, Context, PassId, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
+    intersections, junctions, lanes, links, merge, roads, surfaces, topology, widths,
+};
+use crate::summary::{SourceSummary, Summary};
+use crate::{BuildError, BuildOptions};
+use roadgen_ir::{Diagnostics, Network, RoadGraph, SourceData};
 use std::path::Path;
 
 /// Told when each step starts and ends, so a front end can show progress. The library prints nothing.
@@ -16,12 +25,12 @@ pub trait Progress {
 pub struct Silent;
 impl Progress for Silent {}
 
-/// What a build produces: the graph and the semantic network, checked after every pass, and their
-/// summary. Only [`build`] makes one, so a writer that takes an `Outcome` only ever sees a
-/// validated network.
+/// What a build produces: the graph and the semantic network, checked after every stage, the
+/// build's warnings, and their summary.
 pub struct Outcome {
     graph: RoadGraph,
     network: Network,
+    diagnostics: Diagnostics,
     summary: Summary,
 }
 
@@ -34,93 +43,227 @@ impl Outcome {
         &self.network
     }
 
+    /// Every warning of the build: the reader's, then each stage's.
+    pub fn diagnostics(&self) -> &Diagnostics {
+        &self.diagnostics
+    }
+
     pub fn summary(&self) -> &Summary {
         &self.summary
     }
 }
 
-/// Reads `input` (format by content, then extension) and runs every pass.
+/// Reads `input` (format by content, then extension) and runs every stage: the road network,
+/// with its heights and meshes when the options ask for them.
 pub fn build(
     input: &Path,
     options: &BuildOptions,
     progress: &dyn Progress,
 ) -> Result<Outcome, BuildError> {
-    let (mut b, source_summary) = read(input, options, progress)?;
-    run_passes(&mut b, PASSES.len(), progress)?;
-    let mut graph = b.graph.take().expect("built");
-    let network = b.network.take().expect("built");
-    progress.start("measuring");
-    let quality = validate::measure(&network, &graph);
-    progress.finish("measuring");
-    let mut diagnostics = b.source.diagnostics;
-    diagnostics.merge(std::mem::take(&mut graph.diagnostics));
-    graph.diagnostics = diagnostics;
-    let summary = Summary::new(source_summary, &graph, &network, &b.stats, quality);
-    Ok(Outcome {
-        graph,
-        network,
-        summary,
-    })
+    let (mut source, source_summary) = read(input, options, progress)?;
+    let mut run = Run::new(input, options, progress, &mut source);
+    let graph = run.graph_stages(&source)?;
+    drop(source);
+    let mut b = run.make(PassId::Roads, |cx| roads::run(cx, graph))?;
+    run.apply(PassId::Widths, &mut b, widths::run)?;
+    let cuts = run.merge_short_roads(&mut b)?;
+    run.apply(PassId::Intersections, &mut b, |cx, b| {
+        intersections::run(cx, b, cuts)
+    })?;
+    run.apply(PassId::Links, &mut b, links::run)?;
+    run.apply(PassId::Clearance, &mut b, clearance::run)?;
+    run.apply(PassId::Lanes, &mut b, lanes::run)?;
+    run.apply(PassId::ILanes, &mut b, ilanes::run)?;
+    run.apply(PassId::Conflicts, &mut b, conflicts::run)?;
+    let dems = run.apply(PassId::Elevation, &mut b, elevation::run)?;
+    if options.terrain_mesh {
+        if let Some(dems) = &dems {
+            run.apply(PassId::GroundMesh, &mut b, |cx, b| {
+                ground_mesh::run(cx, b, dems)
+            })?;
+        }
+        run.apply(PassId::Surfaces, &mut b, surfaces::run)?;
+    }
+    drop(dems);
+    Ok(run.finish(b.graph, b.network, source_summary))
 }
 
-/// Reads `input` and runs only the road-graph passes (topology, junctions), for callers that need
-/// no more; the reading benchmark measures this.
+/// Reads `input` and runs only the road-graph stages (topology, junctions), for callers that
+/// need no more; the reading benchmark measures this.
 pub fn build_graph(
     input: &Path,
     options: &BuildOptions,
     progress: &dyn Progress,
 ) -> Result<RoadGraph, BuildError> {
-    let (mut b, _) = read(input, options, progress)?;
-    let graph_passes = PASSES
-        .iter()
-        .position(|p| p.name == "roads")
-        .unwrap_or(PASSES.len());
-    run_passes(&mut b, graph_passes, progress)?;
-    Ok(b.graph.take().expect("built"))
+    let (mut source, _) = read(input, options, progress)?;
+    Run::new(input, options, progress, &mut source).graph_stages(&source)
 }
 
-fn read<'a>(
-    input: &'a Path,
-    options: &'a BuildOptions,
+/// The terrain alone, from the options' DEMs and imagery (no roads): for `roadgen terrain`. The
+/// network has no roads and the graph no nodes; the ground mesh covers the imagery's extent
+/// where it overlaps the DEMs, else theirs.
+pub fn build_terrain(
+    options: &BuildOptions,
     progress: &dyn Progress,
-) -> Result<(Build<'a>, crate::summary::SourceSummary), BuildError> {
-    let format = registry::detect_input(input)?;
+) -> Result<Outcome, BuildError> {
+    let Some(first) = options.dems.first() else {
+        return Err(BuildError::Elevation(
+            "the terrain needs at least one DEM".into(),
+        ));
+    };
+    let mut run = Run {
+        cx: Context {
+            input: first,
+            options,
+            diagnostics: Diagnostics::default(),
+            stats: Default::default(),
+        },
+        progress,
+    };
+    let mut ground = run.make(PassId::TerrainExtent, alone::extent)?;
+    run.apply(PassId::GroundMesh, &mut ground, alone::run)?;
+    let graph = RoadGraph {
+        georef: ground.network.georef.clone(),
+        nodes: Vec::new(),
+        segments: Vec::new(),
+        junctions: Vec::new(),
+    };
+    let source = SourceSummary::of(first, "dem", &SourceData::default());
+    Ok(run.finish(graph, ground.network, source))
+}
+
+fn read(
+    input: &Path,
+    options: &BuildOptions,
+    progress: &dyn Progress,
+) -> Result<(SourceData, SourceSummary), BuildError> {
+    let format = crate::read::detect_input(input)?;
     let step = format!("reading {} ({})", input.display(), format.name);
     progress.start(&step);
     let source = (format.read)(input, options)?;
     progress.finish(&step);
-    let source_summary = crate::summary::SourceSummary::of(input, format.name, &source);
-    let b = Build {
-        input,
-        options,
-        source,
-        graph: None,
-        network: None,
-        axes: Vec::new(),
-        ground: None,
-        stats: Stats::default(),
-    };
-    Ok((b, source_summary))
+    let summary = SourceSummary::of(input, format.name, &source);
+    Ok((source, summary))
 }
 
-/// Runs the first `count` passes, checking the invariants after each.
-fn run_passes(b: &mut Build, count: usize, progress: &dyn Progress) -> Result<(), BuildError> {
-    for (index, pass) in PASSES.iter().enumerate().take(count) {
-        progress.start(pass.name);
-        (pass.run)(b)?;
-        let graph = b.graph.as_ref().expect("topology builds the graph");
-        let mut v = validate::check_graph(graph);
-        if let Some(net) = &b.network {
-            v.merge(validate::check_network(net, graph, index));
+/// One build under way: the context every stage shares, and where progress goes.
+struct Run<'a> {
+    cx: Context<'a>,
+    progress: &'a dyn Progress,
+}
+
+impl<'a> Run<'a> {
+    /// The run of `source`: its reader's warnings are the first of the build's.
+    fn new(
+        input: &'a Path,
+        options: &'a BuildOptions,
+        progress: &'a dyn Progress,
+        source: &mut SourceData,
+    ) -> Self {
+        Self {
+            cx: Context {
+                input,
+                options,
+                diagnostics: std::mem::take(&mut source.diagnostics),
+                stats: Default::default(),
+            },
+            progress,
         }
-        if v.count > 0 {
-            return Err(BuildError::Invariant {
-                pass: pass.name,
-                count: v.count,
-                listed: v.listed,
-            });
-        }
-        progress.finish(pass.name);
     }
-    Ok(())
+
+    /// A stage that makes the state the next ones work on, checked.
+    fn make<S: Checked>(
+        &mut self,
+        id: PassId,
+        stage: impl FnOnce(&mut Context<'a>) -> Result<S, BuildError>,
+    ) -> Result<S, BuildError> {
+        self.progress.start(id.name());
+        let state = stage(&mut self.cx)?;
+        check(id, &state)?;
+        self.progress.finish(id.name());
+        Ok(state)
+    }
+
+    /// A stage that changes the state in place (and may hand on a value of its own), checked.
+    fn apply<S: Checked, T>(
+        &mut self,
+        id: PassId,
+        state: &mut S,
+        stage: impl FnOnce(&mut Context<'a>, &mut S) -> Result<T, BuildError>,
+    ) -> Result<T, BuildError> {
+        self.progress.start(id.name());
+        let out = stage(&mut self.cx, state)?;
+        check(id, state)?;
+        self.progress.finish(id.name());
+        Ok(out)
+    }
+
+    /// `topology` and `junctions`: the road graph.
+    fn graph_stages(&mut self, source: &SourceData) -> Result<RoadGraph, BuildError> {
+        let mut graph = self.make(PassId::Topology, |cx| topology::run(cx, source))?;
+        self.apply(PassId::Junctions, &mut graph, junctions::run)?;
+        Ok(graph)
+    }
+
+    /// Stage `MergeShortRoads`, a fixed point the pipeline drives: plan the cuts; where a road is
+    /// too short for the cuts of both its ends, merge its two junctions (grouping step) and make
+    /// the roads again (roads step); again until no merge is left, at most
+    /// [`merge::MERGE_ROUNDS`] times. Hands the last cuts, planned on the final roads, to the
+    /// intersections stage.
+    fn merge_short_roads(&mut self, b: &mut Built) -> Result<Cuts, BuildError> {
+        let id = PassId::MergeShortRoads;
+        self.progress.start(id.name());
+        let mut round = 0;
+        let cuts = loop {
+            let cuts = cuts::plan(&b.graph, &b.network.roads);
+            let merge = if round < merge::MERGE_ROUNDS {
+                merge::short_roads(&b.graph, &b.network.roads, &cuts)
+            } else {
+                None
+            };
+            let Some(merge) = merge else {
+                break cuts;
+            };
+            self.cx.stats.merged_for_short_roads += merge.merged;
+            grouping::regroup(&mut b.graph, Some(merge.group));
+            b.network.roads = roads::roads_of(&b.graph, &b.axes);
+            check(id, b)?;
+            round += 1;
+        };
+        // Junctions merged for short roads between them have the legs of all.
+        grouping::check_legs(&b.graph, self.cx.input)?;
+        check(id, b)?;
+        self.progress.finish(id.name());
+        Ok(cuts)
+    }
+
+    /// Measures the checked network and summarises the build.
+    fn finish(self, graph: RoadGraph, network: Network, source: SourceSummary) -> Outcome {
+        self.progress.start("measuring");
+        let quality = crate::measure::measure(&network, &graph);
+        self.progress.finish("measuring");
+        let Context {
+            diagnostics, stats, ..
+        } = self.cx;
+        let summary = Summary::new(source, &graph, &network, &stats, quality, &diagnostics);
+        Outcome {
+            graph,
+            network,
+            diagnostics,
+            summary,
+        }
+    }
+}
+
+/// The invariants after stage `id`, as an error naming the stage when one is broken.
+fn check<S: Checked>(id: PassId, state: &S) -> Result<(), BuildError> {
+    let v = state.violations(id);
+    if v.count == 0 {
+        return Ok(());
+    }
+    Err(BuildError::Invariant {
+        pass: id,
+        count: v.count,
+        listed: v.listed,
+    })
 }

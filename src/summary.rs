@@ -2,7 +2,7 @@
 //! the table `roadgen info` prints, and what the snapshot tests pin. No times, no absolute paths:
 //! the same input gives the same summary on every machine.
 
-use roadgen_ir::{BBox, JunctionKind, RoadGraph, SourceData, WarningKind};
+use roadgen_ir::{BBox, Diagnostics, JunctionKind, RoadGraph, SourceData, WarningKind};
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::Path;
@@ -28,8 +28,8 @@ pub struct NetworkSummary {
     pub ilanes_by_turn: BTreeMap<String, u64>,
     pub connectors: u64,
     pub conflicts_by_kind: BTreeMap<String, u64>,
-    pub passes: crate::passes::Stats,
-    pub quality: crate::validate::Quality,
+    pub passes: crate::stages::Stats,
+    pub quality: crate::measure::Quality,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -149,8 +149,9 @@ impl Summary {
         input: SourceSummary,
         g: &RoadGraph,
         net: &roadgen_ir::Network,
-        stats: &crate::passes::Stats,
-        quality: crate::validate::Quality,
+        stats: &crate::stages::Stats,
+        quality: crate::measure::Quality,
+        diagnostics: &Diagnostics,
     ) -> Self {
         let mut by_legs: BTreeMap<u32, u64> = BTreeMap::new();
         let (mut joined, mut in_joined, mut signals) = (0, 0, 0);
@@ -213,7 +214,7 @@ impl Summary {
                 lane_km: round(lane_km, 3),
             },
             network: network_summary(net, stats, quality),
-            warnings: g.diagnostics.warnings.clone(),
+            warnings: diagnostics.warnings.clone(),
         }
     }
 
@@ -245,8 +246,8 @@ impl Summary {
 
 fn network_summary(
     net: &roadgen_ir::Network,
-    stats: &crate::passes::Stats,
-    quality: crate::validate::Quality,
+    stats: &crate::stages::Stats,
+    quality: crate::measure::Quality,
 ) -> NetworkSummary {
     let mut by_turn: BTreeMap<String, u64> = BTreeMap::new();
     for il in &net.ilanes {

@@ -33,11 +33,8 @@ fn the_lesser_road_yields_and_keeps_its_axis() {
         (0, 0),
         "{q:?}"
     );
-    let warned = o
-        .graph()
-        .diagnostics
-        .count(roadgen::passes::clearance::CUT_BACK);
-    assert_eq!(warned, 1, "{:?}", o.graph().diagnostics);
+    let warned = o.diagnostics().count(roadgen::stages::clearance::CUT_BACK);
+    assert_eq!(warned, 1, "{:?}", o.diagnostics());
     let road = |way| n.roads.iter().find(|r| r.way_id == way).unwrap();
     let (primary, service) = (road(10), road(20));
     // The primary road keeps its full surface; the service road's right Link (towards the
@@ -81,9 +78,7 @@ fn roads_far_enough_apart_are_left_alone() {
     let o = side_by_side(10.0);
     let n = o.network();
     assert_eq!(
-        o.graph()
-            .diagnostics
-            .count(roadgen::passes::clearance::CUT_BACK),
+        o.diagnostics().count(roadgen::stages::clearance::CUT_BACK),
         0
     );
     for l in &n.links {

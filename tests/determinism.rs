@@ -26,11 +26,11 @@ fn build_and_write(
             ..Default::default()
         };
         let outcome = roadgen::build(input, &options, &roadgen::pipeline::Silent).unwrap();
-        let formats: Vec<_> = roadgen::output::OUTPUTS
+        let formats: Vec<_> = roadgen::write::OUTPUTS
             .iter()
             .filter(|f| f.in_all)
             .collect();
-        roadgen::output::write_outputs(out, "clip", &formats, &outcome, &Default::default())
+        roadgen::write::write_outputs(out, "clip", &formats, &outcome, &Default::default())
             .unwrap();
     });
     common::contents(out)

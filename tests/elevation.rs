@@ -11,7 +11,7 @@ use roadgen::{BuildOptions, build, pipeline::Silent};
 fn elevation(
     input: &std::path::Path,
     dem: std::path::PathBuf,
-) -> roadgen::passes::elevation::quality::ElevationStats {
+) -> roadgen::stages::elevation::quality::ElevationStats {
     let o = common::build_with_dem(input, dem);
     // Every lane point has a height.
     assert!(o.network().lanes.iter().all(|l| {
@@ -169,7 +169,7 @@ fn grade_limits_come_from_the_typemap_where_it_gives_them() {
 fn elevation_of(
     input: &std::path::Path,
     options: &BuildOptions,
-) -> roadgen::passes::elevation::quality::ElevationStats {
+) -> roadgen::stages::elevation::quality::ElevationStats {
     let o = build(input, options, &Silent).unwrap();
     o.summary().network.passes.elevation.clone().unwrap()
 }

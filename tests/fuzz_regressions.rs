@@ -50,9 +50,9 @@ fn network_cases_build_or_fail_cleanly() {
         };
         match roadgen::build(&path, &options, &roadgen::pipeline::Silent) {
             Ok(outcome) => {
-                let out = roadgen::output::OutputOptions::default();
+                let out = roadgen::write::OutputOptions::default();
                 // As the fuzz target wrote them: these cases have no DEM.
-                for format in roadgen::output::network_only_outputs(false) {
+                for format in roadgen::write::network_only_outputs(false) {
                     for file in format.files {
                         (file.write)(&outcome, &out, &mut std::io::sink()).unwrap();
                     }

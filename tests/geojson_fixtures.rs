@@ -5,7 +5,7 @@
 mod common;
 
 use common::fixtures::named;
-use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
+use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
 
 fn check(name: &str) {

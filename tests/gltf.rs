@@ -35,11 +35,12 @@ fn bangkok_imagery_drapes_north_up_unmirrored() {
         imagery: Some(imagery.clone()),
         ..roadgen::BuildOptions::default()
     };
-    let net = roadgen::passes::terrain::terrain_only(&options).unwrap();
+    let outcome = roadgen::pipeline::build_terrain(&options, &roadgen::pipeline::Silent).unwrap();
+    let net = outcome.network();
     let tmp = tempfile::tempdir().unwrap();
     let file = tmp.path().join("bangkok.glb");
     let mut f = std::io::BufWriter::new(std::fs::File::create(&file).unwrap());
-    roadgen_gltf::write_glb(&net, &mut f).unwrap();
+    roadgen_gltf::write_glb(net, &mut f).unwrap();
     drop(f);
     assert_valid(&file);
     let source = roadgen_dem::read_imagery(&imagery, None).unwrap();

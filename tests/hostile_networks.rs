@@ -38,8 +38,8 @@ fn build_in(dir: &Path, name: &str, text: &str, options: BuildOptions) -> Result
     std::fs::write(&input, text).unwrap();
     let outcome =
         roadgen::build(&input, &options, &roadgen::pipeline::Silent).map_err(|e| e.to_string())?;
-    let formats: Vec<_> = roadgen::output::network_only_outputs(!options.dems.is_empty()).collect();
-    roadgen::output::write_outputs(
+    let formats: Vec<_> = roadgen::write::network_only_outputs(!options.dems.is_empty()).collect();
+    roadgen::write::write_outputs(
         &dir.join("out"),
         name,
         &formats,
@@ -48,8 +48,7 @@ fn build_in(dir: &Path, name: &str, text: &str, options: BuildOptions) -> Result
     )
     .map_err(|e| e.to_string())?;
     let warnings = outcome
-        .graph()
-        .diagnostics
+        .diagnostics()
         .warnings
         .iter()
         .map(|(k, w)| (k.clone(), w.count))

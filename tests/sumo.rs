@@ -6,7 +6,7 @@
 mod common;
 
 use common::{run_checker, shared_data, shared_tool};
-use roadgen::output::{OUTPUTS, OutputOptions, write_outputs};
+use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use std::path::{Path, PathBuf};
 
@@ -70,8 +70,8 @@ fn assert_simulates(checker: &Path, net: &Path, args: &[&str]) {
 fn a_thirty_leg_junction_is_unregulated_and_simulates() {
     let dir = tempfile::tempdir().unwrap();
     let o = build_osm(dir.path(), "thirty.osm", &common::fixtures::named("thirty"));
-    let warned = &o.graph().diagnostics.warnings;
-    assert_eq!(warned[roadgen::passes::conflicts::UNREGULATED].count, 1);
+    let warned = &o.diagnostics().warnings;
+    assert_eq!(warned[roadgen::stages::conflicts::UNREGULATED].count, 1);
     let net = write_sumo(&o, dir.path(), "thirty");
     let text = std::fs::read_to_string(&net).unwrap();
     assert_eq!(text.matches("type=\"unregulated\"").count(), 1);

@@ -70,8 +70,8 @@ libfuzzer_sys::fuzz_target!(|net: Net| {
     let Ok(outcome) = roadgen::build(&path, &options, &roadgen::pipeline::Silent) else {
         return;
     };
-    let out = roadgen::output::OutputOptions::default();
-    for format in roadgen::output::network_only_outputs(false) {
+    let out = roadgen::write::OutputOptions::default();
+    for format in roadgen::write::network_only_outputs(false) {
         for file in format.files {
             let _ = (file.write)(&outcome, &out, &mut std::io::sink());
         }

@@ -90,6 +90,14 @@ fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
     pts
 }
 
+/// The surface along `axis`, `half_width` each side, as a ring: the right edge forward, the left
+/// edge back.
+pub fn band(axis: &[Point2], half_width: f64) -> Vec<Point2> {
+    let right = offset(axis, -half_width).into_iter().map(|o| o.p);
+    let left: Vec<Point2> = offset(axis, half_width).into_iter().map(|o| o.p).collect();
+    right.chain(left.into_iter().rev()).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

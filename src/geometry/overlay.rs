@@ -3,6 +3,10 @@
 
 use roadgen_ir::{BBox, Point2};
 
+/// Overlaps of two surfaces below this area (m²) are rounding, not overlaps: the clearance stage
+/// leaves them, the quality measures do not count them.
+pub const OVERLAP_TOLERANCE: f64 = 0.1;
+
 /// A ring (first point not repeated) as a `geo` polygon.
 pub fn to_geo(ring: &[Point2]) -> geo::Polygon<f64> {
     geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new())

@@ -1,6 +1,6 @@
 //! The road graph: the paper's input, road centre axes split into segments between junctions.
 
-use crate::{Diagnostics, Georef, Point2};
+use crate::{Georef, Point2};
 use serde::Serialize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
@@ -134,7 +134,6 @@ pub struct RoadGraph {
     pub nodes: Vec<Node>,
     pub segments: Vec<Segment>,
     pub junctions: Vec<Junction>,
-    pub diagnostics: Diagnostics,
 }
 
 impl RoadGraph {

@@ -4,7 +4,7 @@
 //!
 //! All geometry is in the local metric CRS of the network's [`Georef`].
 
-use crate::{Diagnostics, Georef, JunctionId, Point2, RoadAttrs, SegmentId};
+use crate::{Georef, JunctionId, Point2, RoadAttrs, SegmentId};
 use serde::Serialize;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
@@ -246,7 +246,6 @@ pub struct Network {
     /// carry (surfaces pass). Not serialised, as `ground`.
     #[serde(skip)]
     pub scene: Option<crate::Scene>,
-    pub diagnostics: Diagnostics,
 }
 
 impl Network {
@@ -264,7 +263,6 @@ impl Network {
             road_mask: None,
             ground: None,
             scene: None,
-            diagnostics: Diagnostics::default(),
         }
     }
 }

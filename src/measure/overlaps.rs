@@ -1,0 +1,188 @@
+//! Surfaces on one level that overlap by more than rounding ([`OVERLAP_TOLERANCE`]): Links of
+//! different roads, Links over an Intersection that is not at either end of their road, and
+//! Intersections over each other.
+
+use super::{Quality, example, node_of};
+use crate::geometry::overlay::{OVERLAP_TOLERANCE, envelope, to_geo};
+use rayon::prelude::*;
+use roadgen_ir::{IntersectionId, Network, RoadGraph};
+use rstar::RTree;
+use rstar::primitives::{GeomWithData, Rectangle};
+
+fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
+    use geo::{Area, BooleanOps};
+    a.intersection(b).unsigned_area()
+}
+
+/// Every Link's polygon, for the boolean operations.
+pub(super) fn link_polygons(net: &Network) -> Vec<geo::Polygon<f64>> {
+    net.links.par_iter().map(|l| to_geo(&l.polygon)).collect()
+}
+
+/// The Intersections' boxes.
+pub(super) struct IntersectionIndex(RTree<GeomWithData<Rectangle<[f64; 2]>, IntersectionId>>);
+
+impl IntersectionIndex {
+    pub(super) fn new(net: &Network) -> Self {
+        Self(RTree::bulk_load(
+            net.intersections
+                .iter()
+                .map(|i| GeomWithData::new(Rectangle::from_aabb(envelope(&i.polygon)), i.id))
+                .collect(),
+        ))
+    }
+}
+
+/// Links of different roads on one level, wherever they are (not only around a shared
+/// Intersection: parallel roads mapped too close overlap without meeting).
+pub(super) fn between_links(
+    net: &Network,
+    graph: &RoadGraph,
+    link_polys: &[geo::Polygon<f64>],
+    q: &mut Quality,
+) {
+    let link_tree = RTree::bulk_load(
+        net.links
+            .iter()
+            .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id.0 as usize))
+            .collect(),
+    );
+    let link_overlaps: Vec<Vec<(usize, f64)>> = net
+        .links
+        .par_iter()
+        .enumerate()
+        .map(|(a, link)| {
+            let ra = &net.roads[link.road.0 as usize];
+            link_tree
+                .locate_in_envelope_intersecting(envelope(&link.polygon))
+                .filter_map(|hit| {
+                    let b = hit.data;
+                    let rb = &net.roads[net.links[b].road.0 as usize];
+                    if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
+                        return None;
+                    }
+                    let o = overlap(&link_polys[a], &link_polys[b]);
+                    (o > OVERLAP_TOLERANCE).then_some((b, o))
+                })
+                .collect()
+        })
+        .collect();
+    for (a, hits) in link_overlaps.into_iter().enumerate() {
+        let ra = &net.roads[net.links[a].road.0 as usize];
+        for (b, o) in hits {
+            let rb = &net.roads[net.links[b].road.0 as usize];
+            q.overlapping_links += 1;
+            q.max_link_overlap = q.max_link_overlap.max(o);
+            let shared = [ra.start, ra.end]
+                .into_iter()
+                .flatten()
+                .find(|i| rb.start == Some(*i) || rb.end == Some(*i));
+            example(q, "overlapping_links", || match shared {
+                Some(i) => format!(
+                    "ways {} and {} at node {}: {o:.2} m²",
+                    ra.way_id,
+                    rb.way_id,
+                    node_of(net, graph, i)
+                ),
+                None => format!("ways {} and {}: {o:.2} m²", ra.way_id, rb.way_id),
+            });
+        }
+    }
+}
+
+/// Links against Intersections away from their own road's ends, on the same level.
+pub(super) fn links_over_foreign_intersections(
+    net: &Network,
+    graph: &RoadGraph,
+    link_polys: &[geo::Polygon<f64>],
+    tree: &IntersectionIndex,
+    q: &mut Quality,
+) {
+    let foreign: Vec<Vec<(roadgen_ir::IntersectionId, f64)>> = net
+        .links
+        .par_iter()
+        .enumerate()
+        .map(|(li, link)| {
+            let r = &net.roads[link.road.0 as usize];
+            tree.0
+                .locate_in_envelope_intersecting(envelope(&link.polygon))
+                .filter_map(|hit| {
+                    let id = hit.data;
+                    if r.start == Some(id) || r.end == Some(id) {
+                        return None;
+                    }
+                    let inter = &net.intersections[id.0 as usize];
+                    let same_level = inter.links.iter().any(|(l, _)| {
+                        net.roads[net.links[l.0 as usize].road.0 as usize]
+                            .attrs
+                            .level()
+                            == r.attrs.level()
+                    });
+                    if !same_level {
+                        return None;
+                    }
+                    let o = overlap(&link_polys[li], &to_geo(&inter.polygon));
+                    (o > OVERLAP_TOLERANCE).then_some((id, o))
+                })
+                .collect()
+        })
+        .collect();
+    for (li, hits) in foreign.into_iter().enumerate() {
+        let r = &net.roads[net.links[li].road.0 as usize];
+        for (id, o) in hits {
+            q.links_overlapping_foreign_intersections += 1;
+            q.max_foreign_overlap = q.max_foreign_overlap.max(o);
+            example(q, "links_overlapping_foreign_intersections", || {
+                format!(
+                    "way {} over the junction at node {}: {o:.2} m²",
+                    r.way_id,
+                    node_of(net, graph, id)
+                )
+            });
+        }
+    }
+}
+
+/// Intersections against each other, on a shared level.
+pub(super) fn between_intersections(
+    net: &Network,
+    graph: &RoadGraph,
+    tree: &IntersectionIndex,
+    q: &mut Quality,
+) {
+    let inter_polys: Vec<geo::Polygon<f64>> = net
+        .intersections
+        .iter()
+        .map(|i| to_geo(&i.polygon))
+        .collect();
+    let levels = |x: &roadgen_ir::Intersection| {
+        x.links
+            .iter()
+            .map(|(l, _)| {
+                net.roads[net.links[l.0 as usize].road.0 as usize]
+                    .attrs
+                    .level()
+            })
+            .collect::<std::collections::BTreeSet<_>>()
+    };
+    for (a, x) in net.intersections.iter().enumerate() {
+        for hit in tree.0.locate_in_envelope_intersecting(envelope(&x.polygon)) {
+            let b = hit.data.0 as usize;
+            if b <= a || levels(x).is_disjoint(&levels(&net.intersections[b])) {
+                continue;
+            }
+            let o = overlap(&inter_polys[a], &inter_polys[b]);
+            if o > OVERLAP_TOLERANCE {
+                q.overlapping_intersections += 1;
+                q.max_intersection_overlap = q.max_intersection_overlap.max(o);
+                example(q, "overlapping_intersections", || {
+                    format!(
+                        "junctions at nodes {} and {}: {o:.2} m²",
+                        node_of(net, graph, x.id),
+                        node_of(net, graph, net.intersections[b].id)
+                    )
+                });
+            }
+        }
+    }
+}

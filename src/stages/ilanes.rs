@@ -1,0 +1,254 @@
+//! Pass `ilanes`: which incoming lane connects to which outgoing lane in each Intersection, and the
+//! I_Lane between them: a cubic Bezier leaving the incoming L_Lane's end along its heading and
+//! reaching the outgoing L_Lane's start along its heading. Connectors record the Links joined.
+//!
+//! Lane choice, in the spirit of the paper's Algorithm 1 (lanes paired in order, counts clamped):
+//! right turns leave from the rightmost lane into the rightmost lane, left turns from the leftmost
+//! into the leftmost, straight movements pair lanes in order; OSM `turn:lanes` overrides this where
+//! tagged. No U-turns. Lanes that no rule served are connected afterwards so that every incoming lane
+//! has an exit and every outgoing lane an entry where the law allows one.
+
+use super::{Built, Context};
+use crate::BuildError;
+use crate::geometry::{self, bezier, polyline};
+use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, Point2, RoadId, Turn};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The way on at a junction may bend by up to this (radians, 60°) and still be straight on.
+const CONTINUATION_WITHIN: f64 = 1.05;
+
+fn end_heading(l: &Lane) -> Point2 {
+    let c = &l.centre;
+    geometry::unit(geometry::sub(c[c.len() - 1], c[c.len() - 2]))
+}
+
+fn start_heading(l: &Lane) -> Point2 {
+    geometry::unit(geometry::sub(l.centre[1], l.centre[0]))
+}
+
+/// The angle (radians, left positive) from the end of `from` to the start of `to`.
+fn turn_angle(from: &Lane, to: &Lane) -> f64 {
+    geometry::signed_angle(end_heading(from), start_heading(to))
+}
+
+/// The movement classes a `turn:lanes` entry allows (`none` and empty mean straight on).
+fn allowed(entry: &str) -> BTreeSet<u8> {
+    let mut set = BTreeSet::new();
+    for part in entry.split(';').map(str::trim) {
+        match part {
+            "left" | "slight_left" | "sharp_left" => drop(set.insert(2)),
+            "right" | "slight_right" | "sharp_right" => drop(set.insert(0)),
+            "through" | "" | "none" | "merge_to_left" | "merge_to_right" => drop(set.insert(1)),
+            "reverse" => {}
+            _ => drop(set.insert(1)),
+        }
+    }
+    set
+}
+
+fn class_code(t: Turn) -> u8 {
+    match t {
+        Turn::Right => 0,
+        Turn::Straight => 1,
+        Turn::Left | Turn::UTurn => 2,
+    }
+}
+
+pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+    let net = &mut b.network;
+    let mut ilanes = Vec::new();
+    let mut connectors = BTreeSet::new();
+    let mut incoming: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
+    let mut outgoing: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
+    for l in &net.lanes {
+        if let Some(i) = l.to {
+            incoming[i.0 as usize].push(l.id);
+        }
+        if let Some(i) = l.from {
+            outgoing[i.0 as usize].push(l.id);
+        }
+    }
+    for inter in 0..net.intersections.len() {
+        let lane = |id: LaneId| &net.lanes[id.0 as usize];
+        // Group by road (a leg), lanes ordered from the right.
+        let group = |ids: &[LaneId]| -> BTreeMap<RoadId, Vec<LaneId>> {
+            let mut g: BTreeMap<RoadId, Vec<LaneId>> = BTreeMap::new();
+            for &id in ids {
+                g.entry(lane(id).road).or_default().push(id);
+            }
+            for v in g.values_mut() {
+                v.sort_by_key(|id| lane(*id).index_from_right);
+            }
+            g
+        };
+        let (ins, outs) = (group(&incoming[inter]), group(&outgoing[inter]));
+        // The movement from each incoming leg to each outgoing leg, decided once per leg pair so
+        // that every I_Lane of it is labelled alike and lanes are paired for it consistently.
+        let mut leg_turn: BTreeMap<(RoadId, RoadId), Turn> = BTreeMap::new();
+        let mut pairs: BTreeMap<(LaneId, LaneId), Turn> = BTreeMap::new();
+        for (in_road, in_lanes) in &ins {
+            // Targets: every other leg with outgoing lanes, ordered from the sharpest right turn.
+            // The movement is filled in by `relabel`, from the targets' angles to each other.
+            let mut targets: Vec<(f64, Turn, &Vec<LaneId>, RoadId)> = outs
+                .iter()
+                .filter(|(r, _)| *r != in_road)
+                .map(|(r, v)| {
+                    (
+                        turn_angle(lane(in_lanes[0]), lane(v[0])),
+                        Turn::Straight,
+                        v,
+                        *r,
+                    )
+                })
+                .collect();
+            targets.sort_by(|a, b| a.0.total_cmp(&b.0));
+            relabel(&mut targets);
+            for t in &targets {
+                leg_turn.insert((*in_road, t.3), t.1);
+            }
+            let n = in_lanes.len();
+            let tagged = in_lanes.iter().all(|id| lane(*id).turns.is_some());
+            for (_, turn, out_lanes, _) in &targets {
+                let p = out_lanes.len();
+                let code = class_code(*turn);
+                let mut from: Vec<usize> = if tagged {
+                    (0..n)
+                        .filter(|&k| {
+                            allowed(lane(in_lanes[k]).turns.as_deref().unwrap_or(""))
+                                .contains(&code)
+                        })
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                if from.is_empty() {
+                    from = match turn {
+                        Turn::Right => vec![0],
+                        Turn::Left | Turn::UTurn => vec![n - 1],
+                        Turn::Straight => (0..n).collect(),
+                    };
+                }
+                let m = from.len();
+                for (rank, &k) in from.iter().enumerate() {
+                    let target = match turn {
+                        Turn::Right => rank.min(p - 1),
+                        Turn::Left | Turn::UTurn => p.saturating_sub(m - rank).min(p - 1),
+                        Turn::Straight => (rank * p / m).min(p - 1),
+                    };
+                    pairs.insert((in_lanes[k], out_lanes[target]), *turn);
+                }
+                // Straight on into more lanes than arrive: the lanes fan out, so that every lane
+                // of the way on can be reached from the lanes before it (a road widening from one
+                // lane to two must not leave traffic in a lane that only turns).
+                if *turn == Turn::Straight && p > m {
+                    for (q, out) in out_lanes.iter().enumerate() {
+                        pairs.insert((in_lanes[from[q * m / p]], *out), *turn);
+                    }
+                }
+            }
+            // An incoming lane no rule served takes the straightest target.
+            if let Some((_, turn, best, _)) = targets
+                .iter()
+                .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+            {
+                for (k, id) in in_lanes.iter().enumerate() {
+                    if !pairs.keys().any(|(f, _)| f == id) {
+                        pairs.insert((*id, best[(k * best.len() / n).min(best.len() - 1)]), *turn);
+                    }
+                }
+            }
+        }
+        // An outgoing lane nobody reaches takes the straightest incoming leg's nearest lane.
+        for (out_road, out_lanes) in &outs {
+            for (q, id) in out_lanes.iter().enumerate() {
+                if pairs.keys().any(|(_, t)| t == id) {
+                    continue;
+                }
+                let best = ins
+                    .iter()
+                    .filter(|(r, _)| *r != out_road)
+                    .map(|(r, v)| (turn_angle(lane(v[0]), lane(*id)).abs(), r, v))
+                    .min_by(|a, b| a.0.total_cmp(&b.0));
+                if let Some((_, r, v)) = best {
+                    let turn = leg_turn[&(*r, *out_road)];
+                    pairs.insert(
+                        (v[(q * v.len() / out_lanes.len()).min(v.len() - 1)], *id),
+                        turn,
+                    );
+                }
+            }
+        }
+        for ((f, t), turn) in pairs {
+            let (lf, lt) = (lane(f), lane(t));
+            let control = controls(lf, lt, turn);
+            let centre = bezier::sample(&control, 1.0);
+            let length = polyline::length(&centre);
+            let id = ILaneId(ilanes.len() as u32);
+            connectors.insert((inter, lf.link, lt.link));
+            ilanes.push(ILane {
+                id,
+                intersection: roadgen_ir::IntersectionId(inter as u32),
+                from: f,
+                to: t,
+                turn,
+                control,
+                centre,
+                length,
+            });
+        }
+    }
+    for il in &ilanes {
+        net.intersections[il.intersection.0 as usize]
+            .ilanes
+            .push(il.id);
+    }
+    net.connectors = connectors
+        .into_iter()
+        .map(|(i, from, to)| Connector {
+            intersection: roadgen_ir::IntersectionId(i as u32),
+            from,
+            to,
+        })
+        .collect();
+    net.ilanes = ilanes;
+    Ok(())
+}
+
+/// Leg movements relative to each other (targets sorted from the sharpest right): the straightest
+/// target within `CONTINUATION_WITHIN` of straight ahead is the way on, targets right of it are
+/// right turns and left of it left turns, however the road bends. Without such a target (the stem
+/// of a T) each is right or left by its own angle.
+fn relabel<L, R>(targets: &mut [(f64, Turn, L, R)]) {
+    let on = (0..targets.len())
+        .filter(|&i| targets[i].0.abs() < CONTINUATION_WITHIN)
+        .min_by(|&i, &j| targets[i].0.abs().total_cmp(&targets[j].0.abs()));
+    for (i, t) in targets.iter_mut().enumerate() {
+        t.1 = match on {
+            Some(s) if i == s => Turn::Straight,
+            Some(s) if i < s => Turn::Right,
+            Some(_) => Turn::Left,
+            None if t.0 < 0.0 => Turn::Right,
+            None => Turn::Left,
+        };
+    }
+}
+
+/// Bezier control points: handles along the lanes' headings, a third of the chord for straight
+/// movements and more for turns (0.55 of the chord approximates a quarter circle).
+fn controls(from: &Lane, to: &Lane, turn: Turn) -> [Point2; 4] {
+    let p0 = *from.centre.last().expect("lane");
+    let p3 = to.centre[0];
+    let chord = p0.distance(p3);
+    let k = if turn == Turn::Straight {
+        1.0 / 3.0
+    } else {
+        0.39
+    };
+    let h = chord * k;
+    [
+        p0,
+        geometry::add(p0, geometry::scale(end_heading(from), h)),
+        geometry::sub(p3, geometry::scale(start_heading(to), h)),
+        p3,
+    ]
+}

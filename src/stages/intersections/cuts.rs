@@ -1,0 +1,99 @@
+//! The intersections stage's first step: the corner arcs of every junction and the cut each leg
+//! wants (the paper's steps 2 and 3), before the cuts of a road's two ends are reconciled.
+
+use super::legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
+use super::limits::{GORE_MAX, MAX_CUT, MIN_CUT};
+use rayon::prelude::*;
+use roadgen_ir::{Road, RoadGraph, RoadId};
+
+/// The corners of one junction.
+pub(super) struct Work {
+    pub(super) junction: usize,
+    pub(super) legs: Vec<Leg>,
+    pub(super) corners: Vec<Option<Corner>>,
+}
+
+/// What the Intersections will cut: the corners of every junction of two or more legs (in
+/// junction order), and the cut each road's start and end want (by road: the largest its
+/// junction wants; both may together want more than the road has).
+pub struct Cuts {
+    pub(super) works: Vec<Work>,
+    pub want_start: Vec<f64>,
+    pub want_end: Vec<f64>,
+}
+
+/// A leg's road, whether the leg is its end (else its start), and the cut the junction wants.
+type Want = (RoadId, bool, f64);
+
+/// The corners and the cut each leg wants: the intersections stage's first step, and the cuts
+/// step of the pipeline's merging fixed point (which merges junctions whose road between them
+/// is too short for both cuts).
+pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
+    let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
+    for r in roads {
+        road_of_segment[r.segment.0 as usize] = Some(r.id);
+    }
+    // Each junction on its own (in parallel), then gathered in junction order: a road's cut is
+    // the largest any of its junctions wants, which does not depend on the order.
+    let planned: Vec<(Work, Vec<Want>)> = graph
+        .junctions
+        .par_iter()
+        .enumerate()
+        .filter(|(_, j)| j.legs.len() >= 2)
+        .map(|(ji, j)| {
+            let legs = legs_of(j, &road_of_segment, roads);
+            let extent: roadgen_ir::BBox = j.nodes.iter().map(|n| graph.node(*n).pos).collect();
+            let limit = MAX_CUT + extent.diagonal();
+            let k = legs.len();
+            let corners: Vec<Option<Corner>> = (0..k)
+                .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
+                .collect();
+            let reaches: Vec<Reach> = legs.iter().map(reach).collect();
+            let wants = legs
+                .iter()
+                .enumerate()
+                .map(|(i, leg)| {
+                    let left = corners[i].as_ref().map_or(0.0, |c| c.s_i);
+                    let right = corners[(i + k - 1) % k].as_ref().map_or(0.0, |c| c.s_j);
+                    // Beyond its corners, a leg is cut where its surface stops overlapping the
+                    // other legs' (slip roads drawn alongside a carriageway, forks whose
+                    // boundaries never cross).
+                    let overlap = (0..k)
+                        .filter(|&o| o != i)
+                        .map(|o| overlap_extent(&reaches[i], &reaches[o]))
+                        .fold(0.0, f64::max);
+                    let want = left
+                        .max(right)
+                        .max(overlap)
+                        .clamp(MIN_CUT, limit.max(GORE_MAX));
+                    (leg.road, leg.at_end, want)
+                })
+                .collect();
+            let work = Work {
+                junction: ji,
+                legs,
+                corners,
+            };
+            (work, wants)
+        })
+        .collect();
+    let mut works = Vec::with_capacity(planned.len());
+    let mut want_start = vec![0.0f64; roads.len()];
+    let mut want_end = vec![0.0f64; roads.len()];
+    for (work, wants) in planned {
+        for (road, at_end, want) in wants {
+            let slot = if at_end {
+                &mut want_end
+            } else {
+                &mut want_start
+            };
+            slot[road.0 as usize] = slot[road.0 as usize].max(want);
+        }
+        works.push(work);
+    }
+    Cuts {
+        works,
+        want_start,
+        want_end,
+    }
+}

@@ -1,0 +1,426 @@
+//! Pass `topology`: from source ways to the road graph. Selects the road classes that count, projects
+//! to the local metric CRS, and splits every way at each node it shares with another way (or with
+//! itself), so that segments meet only at their ends. Dead ends are kept.
+
+use super::Context;
+use super::grouping;
+use crate::BuildError;
+use crate::options::BuildOptions;
+use crate::projection::{LocalProjection, ToLonLat};
+use crate::tags::{self, Direction};
+use roadgen_ir::{
+    BBox, Diagnostics, Location, Node, NodeId, Point2, ReadError, RoadGraph, Segment, SegmentId,
+    SourceData, SourceWay,
+};
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+/// Points closer than this are one point: a zero-length piece of road has no direction.
+const SAME_POINT: f64 = 1e-3;
+
+/// What the stage reads: the source and how to take it.
+struct Input<'a> {
+    input: &'a Path,
+    options: &'a BuildOptions,
+    source: &'a SourceData,
+}
+
+pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildError> {
+    let b = &Input {
+        input: cx.input,
+        options: cx.options,
+        source,
+    };
+    let mut diag = Diagnostics::default();
+    let ways = select_ways(b, &mut diag);
+    if ways.is_empty() {
+        return Err(no_roads(b));
+    }
+    let positions = project(b, &ways)?;
+    let mut graph = split(b, &ways, &positions.local, positions.georef, &mut diag)?;
+    if graph.segments.is_empty() {
+        // Every road way was repaired away (missing nodes, one node, zero length): an empty
+        // network would have no extent to place it by.
+        let repairs: Vec<String> = diag
+            .warnings
+            .iter()
+            .map(|(kind, w)| format!("{} × {kind}", w.count))
+            .collect();
+        return Err(BuildError::NoRoads {
+            file: b.input.to_owned(),
+            detail: format!(
+                "{} road way{}, none left after the repairs: {}",
+                ways.len(),
+                if ways.len() == 1 { "" } else { "s" },
+                repairs.join("; ")
+            ),
+        });
+    }
+    cx.diagnostics.merge(diag);
+    grouping::regroup(&mut graph, None);
+    Ok(graph)
+}
+
+/// A way chosen for the network, in forward order (`oneway=-1` reversed), with repeated nodes removed.
+struct Chosen<'a> {
+    way: &'a SourceWay,
+    class: &'a str,
+    nodes: Vec<i64>,
+    reversed: bool,
+}
+
+fn select_ways<'a>(b: &'a Input, diag: &mut Diagnostics) -> Vec<Chosen<'a>> {
+    let typemap = &b.options.typemap;
+    let mut chosen = Vec::new();
+    for way in &b.source.ways {
+        let Some(class) = way.tags.get("highway") else {
+            continue;
+        };
+        let Some(spec) = typemap.class(class) else {
+            diag.warn("highway class not in the typemap (way skipped)", || {
+                format!("way {}: {class}", way.id)
+            });
+            continue;
+        };
+        if !b.options.is_included(class) {
+            continue;
+        }
+        if way.tags.get("area").is_some_and(|v| v == "yes") {
+            diag.warn("highway area, not a road axis (way skipped)", || {
+                format!("way {}", way.id)
+            });
+            continue;
+        }
+        let mut nodes = way.nodes.clone();
+        nodes.dedup();
+        if nodes.len() < way.nodes.len() {
+            diag.warn("way repeats a node in a row (repeat removed)", || {
+                format!("way {}", way.id)
+            });
+        }
+        if nodes.len() < 2 {
+            diag.warn("way with fewer than two nodes (dropped)", || {
+                format!("way {}", way.id)
+            });
+            continue;
+        }
+        let reversed = tags::direction(&way.tags, spec) == Direction::Backward;
+        if reversed {
+            nodes.reverse();
+        }
+        chosen.push(Chosen {
+            way,
+            class,
+            nodes,
+            reversed,
+        });
+    }
+    chosen
+}
+
+fn no_roads(b: &Input) -> BuildError {
+    let mut classes: BTreeMap<&str, u64> = BTreeMap::new();
+    for w in &b.source.ways {
+        if let Some(c) = w.tags.get("highway") {
+            *classes.entry(c).or_default() += 1;
+        }
+    }
+    let seen = if classes.is_empty() {
+        format!(
+            "the file has {} ways, none with a road class (highway=*)",
+            b.source.ways_in_file
+        )
+    } else {
+        let list: Vec<String> = classes.iter().map(|(c, n)| format!("{c} {n}")).collect();
+        format!(
+            "road classes present but not drivable: {}; --classes adds them",
+            list.join(", ")
+        )
+    };
+    BuildError::NoRoads {
+        file: b.input.to_owned(),
+        detail: seen,
+    }
+}
+
+struct Positions {
+    local: HashMap<i64, Point2>,
+    georef: roadgen_ir::Georef,
+}
+
+/// Local coordinates of every node the chosen ways use.
+fn project(b: &Input, ways: &[Chosen]) -> Result<Positions, BuildError> {
+    let crs = b
+        .options
+        .source_crs
+        .clone()
+        .or_else(|| b.source.crs.clone())
+        .unwrap_or(roadgen_ir::SourceCrs::Wgs84);
+    let to_lonlat = ToLonLat::new(&crs).map_err(|e| BuildError::Projection {
+        file: b.input.to_owned(),
+        source: e,
+    })?;
+    let mut lonlat: HashMap<i64, Point2> = HashMap::new();
+    let mut lonlat_bbox = BBox::EMPTY;
+    for w in ways {
+        for &id in &w.nodes {
+            if lonlat.contains_key(&id) {
+                continue;
+            }
+            let Some(n) = b.source.node(id) else {
+                if b.options.allow_missing_nodes {
+                    continue;
+                }
+                return Err(BuildError::Input(
+                    ReadError::new(
+                        b.input,
+                        format!("references node {id}, which is not in the file (a clipped extract? --allow-missing-nodes cuts such ways)"),
+                    )
+                    .at(Location::Element { kind: "way", id: w.way.id }),
+                ));
+            };
+            let (lon, lat) = to_lonlat
+                .apply(n.x, n.y)
+                .map_err(|e| BuildError::Projection {
+                    file: b.input.to_owned(),
+                    source: e,
+                })?;
+            if !(lon.abs() <= 180.0 && lat.abs() <= 90.0) {
+                return Err(BuildError::Input(
+                    ReadError::new(
+                        b.input,
+                        format!(
+                            "coordinates out of range after conversion to lon/lat: {lon}, {lat}"
+                        ),
+                    )
+                    .at(Location::Element { kind: "node", id }),
+                ));
+            }
+            let p = Point2::new(lon, lat);
+            lonlat_bbox.include(p);
+            lonlat.insert(id, p);
+        }
+    }
+    let target = LocalProjection::new(b.options.crs, lonlat_bbox.centre()).map_err(|e| {
+        BuildError::Projection {
+            file: b.input.to_owned(),
+            source: e,
+        }
+    })?;
+    let mut projected = HashMap::with_capacity(lonlat.len());
+    let mut projected_bbox = BBox::EMPTY;
+    for (&id, p) in &lonlat {
+        let q = target
+            .forward(p.x, p.y)
+            .map_err(|e| BuildError::Projection {
+                file: b.input.to_owned(),
+                source: e,
+            })?;
+        projected_bbox.include(q);
+        projected.insert(id, q);
+    }
+    let georef = target.georef(projected_bbox, lonlat_bbox);
+    let origin = georef.origin;
+    let local = projected
+        .into_iter()
+        .map(|(id, q)| (id, Point2::new(q.x - origin.x, q.y - origin.y)))
+        .collect();
+    Ok(Positions { local, georef })
+}
+
+/// Splits the chosen ways into segments at shared nodes.
+fn split(
+    b: &Input,
+    ways: &[Chosen],
+    pos: &HashMap<i64, Point2>,
+    georef: roadgen_ir::Georef,
+    diag: &mut Diagnostics,
+) -> Result<RoadGraph, BuildError> {
+    // A way cut at missing nodes (only with --allow-missing-nodes) becomes several runs.
+    let mut runs: Vec<(&Chosen, Vec<i64>)> = Vec::new();
+    for w in ways {
+        let mut run = Vec::new();
+        for &id in &w.nodes {
+            if pos.contains_key(&id) {
+                run.push(id);
+            } else {
+                diag.warn("way cut at a node missing from the file", || {
+                    format!("way {} at node {id}", w.way.id)
+                });
+                if run.len() >= 2 {
+                    runs.push((w, std::mem::take(&mut run)));
+                }
+                run.clear();
+            }
+        }
+        if run.len() >= 2 {
+            runs.push((w, run));
+        }
+    }
+
+    // Nodes used more than once (by two ways, or twice by one) and every run's ends split.
+    let mut uses: HashMap<i64, u32> = HashMap::new();
+    for (_, run) in &runs {
+        for &id in run {
+            *uses.entry(id).or_default() += 1;
+        }
+        *uses.entry(run[0]).or_default() += 1;
+        *uses.entry(*run.last().expect("two nodes")).or_default() += 1;
+    }
+    let splits = |id: i64| uses[&id] >= 2;
+
+    // Pieces between split nodes, with the source node ids along them.
+    let mut pieces: Vec<(&Chosen, Vec<i64>)> = Vec::new();
+    for (w, run) in &runs {
+        let mut start = 0;
+        for i in 1..run.len() {
+            if splits(run[i]) {
+                let piece = run[start..=i].to_vec();
+                if piece[0] == piece[piece.len() - 1] {
+                    // A loop closing on itself (a turning loop, a ring with one exit): cut it in
+                    // two at its middle node so no segment starts and ends at the same node.
+                    let mid = piece.len() / 2;
+                    pieces.push((w, piece[..=mid].to_vec()));
+                    pieces.push((w, piece[mid..].to_vec()));
+                } else {
+                    pieces.push((w, piece));
+                }
+                start = i;
+            }
+        }
+    }
+
+    // Graph nodes, numbered in source id order.
+    let mut node_ids: BTreeMap<i64, NodeId> = BTreeMap::new();
+    for (_, piece) in &pieces {
+        node_ids.insert(piece[0], NodeId(0));
+        node_ids.insert(piece[piece.len() - 1], NodeId(0));
+    }
+    let mut nodes = Vec::with_capacity(node_ids.len());
+    for (i, (&sid, nid)) in node_ids.iter_mut().enumerate() {
+        *nid = NodeId(i as u32);
+        let source = b
+            .source
+            .node(sid)
+            .expect("positions exist only for present nodes");
+        nodes.push(Node {
+            id: *nid,
+            source_id: sid,
+            pos: pos[&sid],
+            traffic_signals: is_signal(&source.tags),
+            junction: roadgen_ir::JunctionId(0),
+        });
+    }
+
+    let mut segments = Vec::with_capacity(pieces.len());
+    let mut attrs_cache: HashMap<i64, roadgen_ir::RoadAttrs> = HashMap::new();
+    for (w, piece) in pieces {
+        let spec = b
+            .options
+            .typemap
+            .class(w.class)
+            .expect("selected ways have a class");
+        let attrs = attrs_cache
+            .entry(w.way.id)
+            .or_insert_with(|| {
+                tags::road_attrs(
+                    w.way.id,
+                    &w.way.tags,
+                    w.class,
+                    spec,
+                    &b.options.typemap,
+                    w.reversed,
+                    diag,
+                )
+            })
+            .clone();
+        let mut points: Vec<Point2> = Vec::with_capacity(piece.len());
+        let mut signals = Vec::new();
+        let last = piece.len() - 1;
+        let mut merged_at = None;
+        for (i, &sid) in piece.iter().enumerate() {
+            let p = pos[&sid];
+            if let Some(prev) = points.last()
+                && prev.distance(p) < SAME_POINT
+            {
+                merged_at.get_or_insert(sid);
+                if i == last {
+                    // Keep the end node's own position so the segment ends exactly on it.
+                    *points.last_mut().expect("nonempty") = p;
+                }
+                continue;
+            }
+            if i > 0 && i < last && b.source.node(sid).is_some_and(|n| is_signal(&n.tags)) {
+                signals.push(points.len() as u32);
+            }
+            points.push(p);
+        }
+        if points.len() < 2 {
+            diag.warn("zero-length segment (dropped)", || {
+                format!("way {} at node {}", w.way.id, piece[0])
+            });
+            continue;
+        }
+        if let Some(node) = merged_at {
+            diag.warn(
+                "way with consecutive nodes at the same place (one point kept)",
+                || format!("way {} at node {node}", w.way.id),
+            );
+        }
+        // turn:lanes describe the approach to the junction at the way's end (forward) or start
+        // (backward), not every junction along the way.
+        let mut attrs = attrs;
+        if piece[last] != *w.nodes.last().expect("two nodes") {
+            attrs.turn_lanes_forward = None;
+        }
+        if piece[0] != w.nodes[0] {
+            attrs.turn_lanes_backward = None;
+        }
+        segments.push(Segment {
+            id: SegmentId(segments.len() as u32),
+            way_id: w.way.id,
+            from: node_ids[&piece[0]],
+            to: node_ids[&piece[last]],
+            points,
+            signals,
+            attrs,
+            internal_to: None,
+        });
+    }
+
+    // Nodes left without segments (all theirs were zero-length) are dropped and renumbered.
+    let mut used = vec![false; nodes.len()];
+    for s in &segments {
+        used[s.from.0 as usize] = true;
+        used[s.to.0 as usize] = true;
+    }
+    if used.iter().any(|u| !u) {
+        let mut renumber = vec![NodeId(u32::MAX); nodes.len()];
+        let mut kept = Vec::new();
+        for (n, u) in nodes.into_iter().zip(&used) {
+            if *u {
+                renumber[n.id.0 as usize] = NodeId(kept.len() as u32);
+                kept.push(Node {
+                    id: NodeId(kept.len() as u32),
+                    ..n
+                });
+            }
+        }
+        for s in &mut segments {
+            s.from = renumber[s.from.0 as usize];
+            s.to = renumber[s.to.0 as usize];
+        }
+        nodes = kept;
+    }
+
+    Ok(RoadGraph {
+        georef,
+        nodes,
+        segments,
+        junctions: Vec::new(),
+    })
+}
+
+fn is_signal(tags: &roadgen_ir::Tags) -> bool {
+    tags.get("highway").is_some_and(|v| v == "traffic_signals")
+}
