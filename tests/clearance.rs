@@ -40,16 +40,16 @@ fn the_lesser_road_yields_and_keeps_its_axis() {
     // The primary road keeps its full surface; the service road's right Link (towards the
     // primary road) lost the strip under it, its left Link nothing.
     let full = |r: &roadgen_ir::Road| length(&r.seg_axis) * r.attrs.width / 2.0;
-    let road_of = |l: roadgen_ir::LinkId| &n.roads[n.links[l.0 as usize].road.0 as usize];
+    let road_of = |l: roadgen_ir::LinkId| &n.roads[n.links[l].road.index()];
     for l in [primary.left_link, primary.right_link, service.left_link] {
-        let a = area(&n.links[l.0 as usize].polygon);
+        let a = area(&n.links[l].polygon);
         assert!(
             (a - full(road_of(l))).abs() < 0.5,
             "{a} vs {}",
             full(road_of(l))
         );
     }
-    let right = &n.links[service.right_link.0 as usize];
+    let right = &n.links[service.right_link];
     // The gap in the local projection (the fixture's 1.8 m are in degrees of latitude).
     let gap = roadgen::geometry::polyline::distance_to(&primary.seg_axis, service.seg_axis[0]);
     let overlap =
@@ -82,7 +82,7 @@ fn roads_far_enough_apart_are_left_alone() {
         0
     );
     for l in &n.links {
-        let r = &n.roads[l.road.0 as usize];
+        let r = &n.roads[l.road];
         assert!((area(&l.polygon) - length(&r.seg_axis) * r.attrs.width / 2.0).abs() < 0.5);
     }
 }

@@ -90,8 +90,8 @@ fn links_alternate_plus_minus_clockwise() {
             .links
             .iter()
             .map(|(l, _)| {
-                let link = &n.links[l.0 as usize];
-                let r = &n.roads[link.road.0 as usize];
+                let link = &n.links[*l];
+                let r = &n.roads[link.road];
                 let (p, q) = if r.end == Some(inter.id) {
                     (*link.boundary.last().unwrap(), *r.seg_axis.last().unwrap())
                 } else {
@@ -108,9 +108,10 @@ fn links_alternate_plus_minus_clockwise() {
             })
             .count();
         assert_eq!(
-            clockwise_steps, k,
+            clockwise_steps,
+            k,
             "intersection {}: {angles:?}",
-            inter.id.0
+            inter.id.index()
         );
     }
 }
@@ -122,14 +123,14 @@ fn roundabout_entries_give_way_to_the_ring() {
     let ring_inters: Vec<_> = n.intersections.iter().filter(|i| i.roundabout).collect();
     assert_eq!(ring_inters.len(), 4);
     let from_ring = |id: roadgen_ir::ILaneId| {
-        n.roads[n.lanes[n.ilanes[id.0 as usize].from.0 as usize].road.0 as usize]
+        n.roads[n.lanes[n.ilanes[id].from.index()].road.index()]
             .attrs
             .roundabout
     };
     let mut checked = 0;
     for c in &n.conflicts {
-        let inter = n.ilanes[c.a.0 as usize].intersection;
-        if !n.intersections[inter.0 as usize].roundabout || c.kind != ConflictKind::Merging {
+        let inter = n.ilanes[c.a].intersection;
+        if !n.intersections[inter].roundabout || c.kind != ConflictKind::Merging {
             continue;
         }
         if from_ring(c.a) != from_ring(c.b) {
@@ -242,7 +243,7 @@ fn carriageways_drawn_closer_than_their_width_are_narrowed() {
     let lane = n
         .lanes
         .iter()
-        .find(|l| n.roads[l.road.0 as usize].way_id == 1)
+        .find(|l| n.roads[l.road].way_id == 1)
         .unwrap();
     assert!((lane.width - widths[0] / 2.0).abs() < 1e-9);
 }

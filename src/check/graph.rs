@@ -10,33 +10,34 @@ pub fn check(g: &RoadGraph) -> Violations {
     let (n_nodes, n_junctions) = (g.nodes.len(), g.junctions.len());
     let mut incident = vec![0u32; n_nodes];
     for (i, n) in g.nodes.iter().enumerate() {
-        if n.id.0 as usize != i {
-            v.add(|| format!("node #{i} has id {}", n.id.0));
+        if n.id.index() != i {
+            v.add(|| format!("node #{i} has id {}", n.id.index()));
         }
         if !(n.pos.x.is_finite() && n.pos.y.is_finite()) {
             v.add(|| format!("node {} has a non-finite position", n.source_id));
         }
-        match g.junctions.get(n.junction.0 as usize) {
+        match g.junctions.get(n.junction.index()) {
             Some(j) if j.nodes.binary_search(&n.id).is_ok() => {}
             _ => v.add(|| {
                 format!(
                     "node {} is not in its junction {}",
-                    n.source_id, n.junction.0
+                    n.source_id,
+                    n.junction.index()
                 )
             }),
         }
     }
     for (i, s) in g.segments.iter().enumerate() {
-        let name = || format!("segment {} (way {})", s.id.0, s.way_id);
-        if s.id.0 as usize != i {
+        let name = || format!("segment {} (way {})", s.id.index(), s.way_id);
+        if s.id.index() != i {
             v.add(|| format!("{}: stored at #{i}", name()));
         }
-        if s.from.0 as usize >= n_nodes || s.to.0 as usize >= n_nodes {
+        if s.from.index() >= n_nodes || s.to.index() >= n_nodes {
             v.add(|| format!("{}: end node out of range", name()));
             continue;
         }
-        incident[s.from.0 as usize] += 1;
-        incident[s.to.0 as usize] += 1;
+        incident[s.from.index()] += 1;
+        incident[s.to.index()] += 1;
         if s.from == s.to {
             v.add(|| format!("{}: starts and ends at the same node", name()));
         }
@@ -80,19 +81,19 @@ pub fn check(g: &RoadGraph) -> Violations {
                 format!(
                     "{}: internal to junction {} but an end lies outside it",
                     name(),
-                    j.0
+                    j.index()
                 )
             });
         }
     }
     for n in &g.nodes {
-        if incident[n.id.0 as usize] == 0 {
+        if incident[n.id.index()] == 0 {
             v.add(|| format!("node {} has no segment", n.source_id));
         }
     }
     let mut leg_seen = vec![[false; 2]; g.segments.len()];
     for (i, j) in g.junctions.iter().enumerate() {
-        if j.id.0 as usize != i || j.nodes.is_empty() || !j.nodes.windows(2).all(|w| w[0] < w[1]) {
+        if j.id.index() != i || j.nodes.is_empty() || !j.nodes.windows(2).all(|w| w[0] < w[1]) {
             v.add(|| format!("junction #{i}: bad id or node list"));
         }
         let expected = match j.legs.len() {
@@ -104,19 +105,31 @@ pub fn check(g: &RoadGraph) -> Violations {
             v.add(|| format!("junction {i}: kind {:?} with {} legs", j.kind, j.legs.len()));
         }
         for leg in &j.legs {
-            let Some(seen) = leg_seen.get_mut(leg.segment.0 as usize) else {
-                v.add(|| format!("junction {i}: leg of unknown segment {}", leg.segment.0));
+            let Some(seen) = leg_seen.get_mut(leg.segment.index()) else {
+                v.add(|| {
+                    format!(
+                        "junction {i}: leg of unknown segment {}",
+                        leg.segment.index()
+                    )
+                });
                 continue;
             };
             let slot = usize::from(leg.end == End::End);
             if std::mem::replace(&mut seen[slot], true) {
-                v.add(|| format!("segment {} end {:?} is a leg twice", leg.segment.0, leg.end));
+                v.add(|| {
+                    format!(
+                        "segment {} end {:?} is a leg twice",
+                        leg.segment.index(),
+                        leg.end
+                    )
+                });
             }
-            if g.junction_at(*leg).0 as usize != i {
+            if g.junction_at(*leg).index() != i {
                 v.add(|| {
                     format!(
                         "junction {i}: leg {} {:?} is at another junction",
-                        leg.segment.0, leg.end
+                        leg.segment.index(),
+                        leg.end
                     )
                 });
             }
@@ -125,10 +138,15 @@ pub fn check(g: &RoadGraph) -> Violations {
     if n_junctions > 0 {
         for (s, seen) in g.segments.iter().zip(&leg_seen) {
             if s.internal_to.is_none() && !(seen[0] && seen[1]) {
-                v.add(|| format!("segment {}: an end is not a leg of its junction", s.id.0));
+                v.add(|| {
+                    format!(
+                        "segment {}: an end is not a leg of its junction",
+                        s.id.index()
+                    )
+                });
             }
             if s.internal_to.is_some() && (seen[0] || seen[1]) {
-                v.add(|| format!("segment {}: internal but also a leg", s.id.0));
+                v.add(|| format!("segment {}: internal but also a leg", s.id.index()));
             }
         }
     }

@@ -15,7 +15,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
     use crate::geometry::{sub, unit};
     let mut v = Violations::default();
     for (i, r) in net.roads.iter().enumerate() {
-        if r.id.0 as usize != i || r.seg_axis.len() < 2 || r.cut_start >= r.cut_end {
+        if r.id.index() != i || r.seg_axis.len() < 2 || r.cut_start >= r.cut_end {
             v.add(|| {
                 format!(
                     "road {i} (way {}): bad id, Seg_Axis or cuts {}..{}",
@@ -32,7 +32,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
                     if !expect
                         || net
                             .intersections
-                            .get(id.0 as usize)
+                            .get(id.index())
                             .is_none_or(|x| x.junction != j.id) =>
                 {
                     v.add(|| format!("road {i}: end at the wrong Intersection"))
@@ -45,7 +45,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
         if after >= PassId::Links {
             for (id, side) in [(r.left_link, Side::Left), (r.right_link, Side::Right)] {
-                match net.links.get(id.0 as usize) {
+                match net.links.get(id.index()) {
                     Some(l) if l.road == r.id && l.side == side && l.polygon.len() >= 3 => {}
                     _ => v.add(|| format!("road {i}: its {side:?} Link is missing or wrong")),
                 }
@@ -59,7 +59,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
                 v.add(|| {
                     format!(
                         "intersection {}: {} Links for {legs} legs",
-                        inter.id.0,
+                        inter.id.index(),
                         inter.links.len()
                     )
                 });
@@ -67,13 +67,13 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
     }
     for (i, l) in net.lanes.iter().enumerate() {
-        let r = &net.roads[l.road.0 as usize];
+        let r = &net.roads[l.road];
         let (from, to) = if l.forward {
             (r.start, r.end)
         } else {
             (r.end, r.start)
         };
-        if l.id.0 as usize != i
+        if l.id.index() != i
             || l.centre.len() < 2
             || (from, to) != (l.from, l.to)
             || ![r.left_link, r.right_link].contains(&l.link)
@@ -87,7 +87,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
     }
     for (i, il) in net.ilanes.iter().enumerate() {
-        let (f, t) = (&net.lanes[il.from.0 as usize], &net.lanes[il.to.0 as usize]);
+        let (f, t) = (&net.lanes[il.from], &net.lanes[il.to]);
         if f.to != Some(il.intersection) || t.from != Some(il.intersection) {
             v.add(|| format!("I_Lane {i}: its lanes do not meet at its Intersection"));
             continue;
@@ -119,42 +119,46 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         let mut exits = vec![0u32; net.lanes.len()];
         let mut entries = vec![0u32; net.lanes.len()];
         for il in &net.ilanes {
-            exits[il.from.0 as usize] += 1;
-            entries[il.to.0 as usize] += 1;
+            exits[il.from.index()] += 1;
+            entries[il.to.index()] += 1;
         }
         // Per Intersection, the roads that lanes leave it on and arrive on.
         let mut leaving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
         let mut arriving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
         for l in &net.lanes {
             if let Some(i) = l.from {
-                leaving[i.0 as usize].push(l.road);
+                leaving[i.index()].push(l.road);
             }
             if let Some(i) = l.to {
-                arriving[i.0 as usize].push(l.road);
+                arriving[i.index()].push(l.road);
             }
         }
         for l in &net.lanes {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
             // Intersection on another road), and likewise for entries.
             if let Some(i) = l.to
-                && exits[l.id.0 as usize] == 0
-                && leaving[i.0 as usize].iter().any(|r| *r != l.road)
+                && exits[l.id.index()] == 0
+                && leaving[i.index()].iter().any(|r| *r != l.road)
             {
                 v.add(|| {
                     format!(
                         "lane {} (way {}) has no I_Lane out of intersection {}",
-                        l.id.0, net.roads[l.road.0 as usize].way_id, i.0
+                        l.id.index(),
+                        net.roads[l.road].way_id,
+                        i.index()
                     )
                 });
             }
             if let Some(i) = l.from
-                && entries[l.id.0 as usize] == 0
-                && arriving[i.0 as usize].iter().any(|r| *r != l.road)
+                && entries[l.id.index()] == 0
+                && arriving[i.index()].iter().any(|r| *r != l.road)
             {
                 v.add(|| {
                     format!(
                         "lane {} (way {}) is reached by no I_Lane in intersection {}",
-                        l.id.0, net.roads[l.road.0 as usize].way_id, i.0
+                        l.id.index(),
+                        net.roads[l.road].way_id,
+                        i.index()
                     )
                 });
             }

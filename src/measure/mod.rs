@@ -47,7 +47,7 @@ fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
 
 /// Where an Intersection is, for people: the OSM id of its (first) junction node.
 fn node_of(net: &Network, graph: &RoadGraph, i: IntersectionId) -> i64 {
-    graph.junction_node_id(net.intersections[i.0 as usize].junction)
+    graph.junction_node_id(net.intersections[i].junction)
 }
 
 /// Every measure. The costly ones (simplicity, polygon overlaps) run in parallel; the counters and

@@ -44,7 +44,7 @@ pub(super) fn between_links(
     let link_tree = RTree::bulk_load(
         net.links
             .iter()
-            .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id.0 as usize))
+            .map(|l| GeomWithData::new(Rectangle::from_aabb(envelope(&l.polygon)), l.id.index()))
             .collect(),
     );
     let link_overlaps: Vec<Vec<(usize, f64)>> = net
@@ -52,12 +52,12 @@ pub(super) fn between_links(
         .par_iter()
         .enumerate()
         .map(|(a, link)| {
-            let ra = &net.roads[link.road.0 as usize];
+            let ra = &net.roads[link.road];
             link_tree
                 .locate_in_envelope_intersecting(envelope(&link.polygon))
                 .filter_map(|hit| {
                     let b = hit.data;
-                    let rb = &net.roads[net.links[b].road.0 as usize];
+                    let rb = &net.roads[net.links[b].road];
                     if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
                         return None;
                     }
@@ -68,9 +68,9 @@ pub(super) fn between_links(
         })
         .collect();
     for (a, hits) in link_overlaps.into_iter().enumerate() {
-        let ra = &net.roads[net.links[a].road.0 as usize];
+        let ra = &net.roads[net.links[a].road];
         for (b, o) in hits {
-            let rb = &net.roads[net.links[b].road.0 as usize];
+            let rb = &net.roads[net.links[b].road];
             q.overlapping_links += 1;
             q.max_link_overlap = q.max_link_overlap.max(o);
             let shared = [ra.start, ra.end]
@@ -103,7 +103,7 @@ pub(super) fn links_over_foreign_intersections(
         .par_iter()
         .enumerate()
         .map(|(li, link)| {
-            let r = &net.roads[link.road.0 as usize];
+            let r = &net.roads[link.road];
             tree.0
                 .locate_in_envelope_intersecting(envelope(&link.polygon))
                 .filter_map(|hit| {
@@ -111,12 +111,9 @@ pub(super) fn links_over_foreign_intersections(
                     if r.start == Some(id) || r.end == Some(id) {
                         return None;
                     }
-                    let inter = &net.intersections[id.0 as usize];
+                    let inter = &net.intersections[id];
                     let same_level = inter.links.iter().any(|(l, _)| {
-                        net.roads[net.links[l.0 as usize].road.0 as usize]
-                            .attrs
-                            .level()
-                            == r.attrs.level()
+                        net.roads[net.links[*l].road.index()].attrs.level() == r.attrs.level()
                     });
                     if !same_level {
                         return None;
@@ -128,7 +125,7 @@ pub(super) fn links_over_foreign_intersections(
         })
         .collect();
     for (li, hits) in foreign.into_iter().enumerate() {
-        let r = &net.roads[net.links[li].road.0 as usize];
+        let r = &net.roads[net.links[li].road];
         for (id, o) in hits {
             q.links_overlapping_foreign_intersections += 1;
             q.max_foreign_overlap = q.max_foreign_overlap.max(o);
@@ -158,16 +155,12 @@ pub(super) fn between_intersections(
     let levels = |x: &roadgen_ir::Intersection| {
         x.links
             .iter()
-            .map(|(l, _)| {
-                net.roads[net.links[l.0 as usize].road.0 as usize]
-                    .attrs
-                    .level()
-            })
+            .map(|(l, _)| net.roads[net.links[*l].road.index()].attrs.level())
             .collect::<std::collections::BTreeSet<_>>()
     };
     for (a, x) in net.intersections.iter().enumerate() {
         for hit in tree.0.locate_in_envelope_intersecting(envelope(&x.polygon)) {
-            let b = hit.data.0 as usize;
+            let b = hit.data.index();
             if b <= a || levels(x).is_disjoint(&levels(&net.intersections[b])) {
                 continue;
             }

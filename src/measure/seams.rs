@@ -7,11 +7,11 @@ use roadgen_ir::{Network, RoadGraph};
 
 pub(super) fn count_gaps(net: &Network, graph: &RoadGraph, q: &mut Quality) {
     for inter in &net.intersections {
-        let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.0 as usize).collect();
+        let ids: Vec<usize> = inter.links.iter().map(|(l, _)| l.index()).collect();
         // Seams: every Link's two cut points at this Intersection are polygon vertices.
         for &l in &ids {
             let link = &net.links[l];
-            let r = &net.roads[link.road.0 as usize];
+            let r = &net.roads[link.road];
             let at_end = r.end == Some(inter.id);
             let (_, right, left) = cut_points(r, at_end);
             for p in [right, left] {

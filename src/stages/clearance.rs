@@ -131,7 +131,7 @@ fn ring(net: &Network, s: Surface) -> &[Point2] {
 }
 
 fn road_of(net: &Network, link: usize) -> &Road {
-    &net.roads[net.links[link].road.0 as usize]
+    &net.roads[net.links[link].road]
 }
 
 /// Whether two surfaces should not share any area: Links of different roads on one level, an
@@ -142,7 +142,7 @@ fn apart(net: &Network, a: Surface, b: Surface) -> bool {
         net.intersections[i]
             .links
             .iter()
-            .map(|(l, _)| road_of(net, l.0 as usize).attrs.level())
+            .map(|(l, _)| road_of(net, l.index()).attrs.level())
             .collect::<std::collections::BTreeSet<_>>()
     };
     match (a, b) {
@@ -217,7 +217,7 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
             .links
             .iter()
             .flat_map(|(m, _)| {
-                let r = road_of(net, m.0 as usize);
+                let r = road_of(net, m.index());
                 let (_, right, left) = cut_points(r, r.end == Some(net.intersections[i].id));
                 [right, left]
             })

@@ -36,11 +36,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             continue;
         }
         let main = main_road(net, inter);
-        let ils: Vec<&ILane> = inter
-            .ilanes
-            .iter()
-            .map(|id| &net.ilanes[id.0 as usize])
-            .collect();
+        let ils: Vec<&ILane> = inter.ilanes.iter().map(|id| &net.ilanes[*id]).collect();
         for (x, a) in ils.iter().enumerate() {
             for c in &ils[x + 1..] {
                 let kind = if a.from == c.from {
@@ -87,7 +83,7 @@ type LegKey = (RoadId, bool);
 
 /// The leg an I_Lane comes from: its lane arrives at the road's end when it runs forward.
 fn approach(net: &Network, il: &ILane) -> LegKey {
-    let lane = &net.lanes[il.from.0 as usize];
+    let lane = &net.lanes[il.from];
     (lane.road, lane.forward)
 }
 
@@ -100,11 +96,11 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
     let mut roads: Vec<RoadId> = inter
         .links
         .iter()
-        .map(|(l, _)| net.links[l.0 as usize].road)
+        .map(|(l, _)| net.links[*l].road)
         .collect();
     roads.sort_unstable();
     roads.dedup();
-    for r in roads.iter().map(|id| &net.roads[id.0 as usize]) {
+    for r in roads.iter().map(|id| &net.roads[*id]) {
         for at_end in [false, true] {
             let here = if at_end { r.end } else { r.start };
             if here != Some(inter.id) {
@@ -148,7 +144,7 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
 /// main road above side roads.
 fn rank(net: &Network, main: &[LegKey], il: &ILane) -> i32 {
     let leg = approach(net, il);
-    let road = &net.roads[leg.0.0 as usize];
+    let road = &net.roads[leg.0];
     4 * road.attrs.priority
         + if road.attrs.roundabout { 1000 } else { 0 }
         + if main.contains(&leg) { 1 } else { 0 }

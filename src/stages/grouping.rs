@@ -46,7 +46,7 @@ pub fn split_legless(graph: &RoadGraph, group: &mut [u32]) {
         size[g as usize] += 1;
     }
     for s in &graph.segments {
-        let (a, b) = (group[s.from.0 as usize], group[s.to.0 as usize]);
+        let (a, b) = (group[s.from.index()], group[s.to.index()]);
         if a != b {
             out[a as usize] += 1;
             out[b as usize] += 1;
@@ -73,24 +73,21 @@ pub fn regroup(graph: &mut RoadGraph, group: Option<Vec<u32>>) {
             members.push(Vec::new());
         }
         let j = junction_of_group[g as usize];
-        members[j as usize].push(NodeId(i as u32));
-        graph.nodes[i].junction = JunctionId(j);
+        members[j as usize].push(NodeId::new(i));
+        graph.nodes[i].junction = JunctionId::new(j as usize);
     }
     let mut legs: Vec<Vec<Leg>> = vec![Vec::new(); members.len()];
     for s in &mut graph.segments {
-        let (jf, jt) = (
-            graph.nodes[s.from.0 as usize].junction,
-            graph.nodes[s.to.0 as usize].junction,
-        );
-        if jf == jt && members[jf.0 as usize].len() > 1 {
+        let (jf, jt) = (graph.nodes[s.from].junction, graph.nodes[s.to].junction);
+        if jf == jt && members[jf.index()].len() > 1 {
             s.internal_to = Some(jf);
         } else {
             s.internal_to = None;
-            legs[jf.0 as usize].push(Leg {
+            legs[jf.index()].push(Leg {
                 segment: s.id,
                 end: End::Start,
             });
-            legs[jt.0 as usize].push(Leg {
+            legs[jt.index()].push(Leg {
                 segment: s.id,
                 end: End::End,
             });
@@ -101,15 +98,10 @@ pub fn regroup(graph: &mut RoadGraph, group: Option<Vec<u32>>) {
         .zip(legs)
         .enumerate()
         .map(|(j, (nodes, mut legs))| {
-            let centre = mean(nodes.iter().map(|n| graph.nodes[n.0 as usize].pos));
+            let centre = mean(nodes.iter().map(|n| graph.nodes[*n].pos));
             let mut keyed: Vec<(f64, Leg)> = legs
                 .drain(..)
-                .map(|l| {
-                    (
-                        leg_angle(&graph.segments[l.segment.0 as usize], l.end, centre),
-                        l,
-                    )
-                })
+                .map(|l| (leg_angle(&graph.segments[l.segment], l.end, centre), l))
                 .collect();
             keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.segment.cmp(&b.1.segment)));
             let legs: Vec<Leg> = keyed.into_iter().map(|(_, l)| l).collect();
@@ -120,14 +112,12 @@ pub fn regroup(graph: &mut RoadGraph, group: Option<Vec<u32>>) {
             };
             let signalled_legs = legs
                 .iter()
-                .filter(|l| signal_near(&graph.segments[l.segment.0 as usize], l.end))
+                .filter(|l| signal_near(&graph.segments[l.segment], l.end))
                 .count();
-            let traffic_signals = nodes
-                .iter()
-                .any(|n| graph.nodes[n.0 as usize].traffic_signals)
+            let traffic_signals = nodes.iter().any(|n| graph.nodes[*n].traffic_signals)
                 || (kind == JunctionKind::Junction && signalled_legs >= SIGNALLED_LEGS);
             Junction {
-                id: JunctionId(j as u32),
+                id: JunctionId::new(j),
                 nodes,
                 centre,
                 legs,

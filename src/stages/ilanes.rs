@@ -62,14 +62,14 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let mut outgoing: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
     for l in &net.lanes {
         if let Some(i) = l.to {
-            incoming[i.0 as usize].push(l.id);
+            incoming[i.index()].push(l.id);
         }
         if let Some(i) = l.from {
-            outgoing[i.0 as usize].push(l.id);
+            outgoing[i.index()].push(l.id);
         }
     }
     for inter in 0..net.intersections.len() {
-        let lane = |id: LaneId| &net.lanes[id.0 as usize];
+        let lane = |id: LaneId| &net.lanes[id];
         // Group by road (a leg), lanes ordered from the right.
         let group = |ids: &[LaneId]| -> BTreeMap<RoadId, Vec<LaneId>> {
             let mut g: BTreeMap<RoadId, Vec<LaneId>> = BTreeMap::new();
@@ -183,11 +183,11 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             let control = controls(lf, lt, turn);
             let centre = bezier::sample(&control, 1.0);
             let length = polyline::length(&centre);
-            let id = ILaneId(ilanes.len() as u32);
+            let id = ILaneId::new(ilanes.len());
             connectors.insert((inter, lf.link, lt.link));
             ilanes.push(ILane {
                 id,
-                intersection: roadgen_ir::IntersectionId(inter as u32),
+                intersection: roadgen_ir::IntersectionId::new(inter),
                 from: f,
                 to: t,
                 turn,
@@ -198,14 +198,12 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         }
     }
     for il in &ilanes {
-        net.intersections[il.intersection.0 as usize]
-            .ilanes
-            .push(il.id);
+        net.intersections[il.intersection].ilanes.push(il.id);
     }
     net.connectors = connectors
         .into_iter()
         .map(|(i, from, to)| Connector {
-            intersection: roadgen_ir::IntersectionId(i as u32),
+            intersection: roadgen_ir::IntersectionId::new(i),
             from,
             to,
         })

@@ -23,8 +23,8 @@ pub fn run(cx: &mut Context, graph: &mut RoadGraph) -> Result<(), BuildError> {
 fn degree(graph: &RoadGraph) -> Vec<u32> {
     let mut d = vec![0u32; graph.nodes.len()];
     for s in &graph.segments {
-        d[s.from.0 as usize] += 1;
-        d[s.to.0 as usize] += 1;
+        d[s.from.index()] += 1;
+        d[s.to.index()] += 1;
     }
     d
 }
@@ -55,7 +55,10 @@ fn join_groups(graph: &RoadGraph, distance: f64) -> Vec<u32> {
     candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     for (_, id) in candidates {
         let s = graph.segment(id);
-        let (a, b) = (find(&mut parent, s.from.0), find(&mut parent, s.to.0));
+        let (a, b) = (
+            find(&mut parent, s.from.index() as u32),
+            find(&mut parent, s.to.index() as u32),
+        );
         if a == b {
             continue;
         }
@@ -76,7 +79,7 @@ fn joins(s: &Segment, degree: &[u32], distance: f64) -> bool {
     !s.attrs.roundabout
         && !s.attrs.bridge
         && !s.attrs.tunnel
-        && degree[s.from.0 as usize] >= 3
-        && degree[s.to.0 as usize] >= 3
+        && degree[s.from.index()] >= 3
+        && degree[s.to.index()] >= 3
         && roadgen_ir::polyline_length(&s.points) < distance
 }

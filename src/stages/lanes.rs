@@ -64,7 +64,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 } else {
                     r.right_link
                 };
-                let id = LaneId(lanes.len() as u32);
+                let id = LaneId::new(lanes.len());
                 lanes.push(Lane {
                     id,
                     road: r.id,
@@ -79,7 +79,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     turns: turn_list[k as usize].clone(),
                     heights: None,
                 });
-                net.links[link.0 as usize].lanes.push(id);
+                net.links[link].lanes.push(id);
             }
         }
     }

@@ -25,7 +25,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             } else {
                 r.right_link
             };
-            debug_assert_eq!(id.0 as usize, links.len());
+            debug_assert_eq!(id.index(), links.len());
             let boundary = simplify::douglas_peucker(&boundary(r, side), tolerance);
             let mut ring: Vec<Point2> = match side {
                 // Seg_Axis forward, boundary backward: counter-clockwise.
@@ -79,8 +79,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             } else {
                 (r.left_link, r.right_link)
             };
-            per[inter.id.0 as usize].push((plus, Sign::Plus));
-            per[inter.id.0 as usize].push((minus, Sign::Minus));
+            per[inter.id.index()].push((plus, Sign::Plus));
+            per[inter.id.index()].push((minus, Sign::Minus));
         }
     }
     for (inter, list) in net.intersections.iter_mut().zip(per) {

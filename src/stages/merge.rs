@@ -57,7 +57,7 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     let mut merged = 0;
     for r in roads {
         let a = &r.attrs;
-        if ws[r.id.0 as usize] + we[r.id.0 as usize] <= room(r)
+        if ws[r.id.index()] + we[r.id.index()] <= room(r)
             || (a.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
         {
             continue;
@@ -81,7 +81,10 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
         if la.max(lb) < 2 {
             continue;
         }
-        let (x, y) = (find(&mut parent, ja.0), find(&mut parent, jb.0));
+        let (x, y) = (
+            find(&mut parent, ja.index() as u32),
+            find(&mut parent, jb.index() as u32),
+        );
         let both = extent[x as usize].union(extent[y as usize]);
         let legs_after = (legs[x as usize] + legs[y as usize]).saturating_sub(2);
         if x == y || both.diagonal() > MAX_MERGED_EXTENT || legs_after < 2 {
@@ -99,7 +102,7 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     let group = graph
         .nodes
         .iter()
-        .map(|n| find(&mut parent, n.junction.0))
+        .map(|n| find(&mut parent, n.junction.index() as u32))
         .collect::<Vec<_>>();
     // `rebuild` wants a node id as each group's representative.
     let mut first_node = vec![u32::MAX; graph.junctions.len()];

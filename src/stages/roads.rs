@@ -18,7 +18,7 @@ pub struct Axes(Vec<Vec<Point2>>);
 impl std::ops::Index<SegmentId> for Axes {
     type Output = Vec<Point2>;
     fn index(&self, id: SegmentId) -> &Vec<Point2> {
-        &self.0[id.0 as usize]
+        &self.0[id.index()]
     }
 }
 
@@ -141,7 +141,7 @@ pub fn roads_of(graph: &RoadGraph, axes: &Axes) -> Vec<Road> {
     let mut roads = Vec::new();
     for s in graph.segments.iter().filter(|s| s.internal_to.is_none()) {
         let axis = axes[s.id].clone();
-        let id = RoadId(roads.len() as u32);
+        let id = RoadId::new(roads.len());
         roads.push(Road {
             id,
             segment: s.id,
@@ -155,8 +155,8 @@ pub fn roads_of(graph: &RoadGraph, axes: &Axes) -> Vec<Road> {
             axis,
             start: None,
             end: None,
-            left_link: LinkId(2 * id.0),
-            right_link: LinkId(2 * id.0 + 1),
+            left_link: LinkId::new(2 * id.index()),
+            right_link: LinkId::new(2 * id.index() + 1),
             profile: None,
         });
     }

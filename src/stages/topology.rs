@@ -293,12 +293,12 @@ fn split(
     // Graph nodes, numbered in source id order.
     let mut node_ids: BTreeMap<i64, NodeId> = BTreeMap::new();
     for (_, piece) in &pieces {
-        node_ids.insert(piece[0], NodeId(0));
-        node_ids.insert(piece[piece.len() - 1], NodeId(0));
+        node_ids.insert(piece[0], NodeId::new(0));
+        node_ids.insert(piece[piece.len() - 1], NodeId::new(0));
     }
     let mut nodes = Vec::with_capacity(node_ids.len());
     for (i, (&sid, nid)) in node_ids.iter_mut().enumerate() {
-        *nid = NodeId(i as u32);
+        *nid = NodeId::new(i);
         let source = b
             .source
             .node(sid)
@@ -308,7 +308,7 @@ fn split(
             source_id: sid,
             pos: pos[&sid],
             traffic_signals: is_signal(&source.tags),
-            junction: roadgen_ir::JunctionId(0),
+            junction: roadgen_ir::JunctionId::new(0),
         });
     }
 
@@ -377,7 +377,7 @@ fn split(
             attrs.turn_lanes_backward = None;
         }
         segments.push(Segment {
-            id: SegmentId(segments.len() as u32),
+            id: SegmentId::new(segments.len()),
             way_id: w.way.id,
             from: node_ids[&piece[0]],
             to: node_ids[&piece[last]],
@@ -391,24 +391,23 @@ fn split(
     // Nodes left without segments (all theirs were zero-length) are dropped and renumbered.
     let mut used = vec![false; nodes.len()];
     for s in &segments {
-        used[s.from.0 as usize] = true;
-        used[s.to.0 as usize] = true;
+        used[s.from.index()] = true;
+        used[s.to.index()] = true;
     }
     if used.iter().any(|u| !u) {
-        let mut renumber = vec![NodeId(u32::MAX); nodes.len()];
+        let mut renumber: Vec<Option<NodeId>> = vec![None; nodes.len()];
         let mut kept = Vec::new();
         for (n, u) in nodes.into_iter().zip(&used) {
             if *u {
-                renumber[n.id.0 as usize] = NodeId(kept.len() as u32);
-                kept.push(Node {
-                    id: NodeId(kept.len() as u32),
-                    ..n
-                });
+                let id = NodeId::new(kept.len());
+                renumber[n.id.index()] = Some(id);
+                kept.push(Node { id, ..n });
             }
         }
+        let new = |id: NodeId| renumber[id.index()].expect("a segment's nodes are used");
         for s in &mut segments {
-            s.from = renumber[s.from.0 as usize];
-            s.to = renumber[s.to.0 as usize];
+            s.from = new(s.from);
+            s.to = new(s.to);
         }
         nodes = kept;
     }

@@ -127,10 +127,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let narrowed = limit[i].max(lanes * MIN_LANE_WIDTH);
         if narrowed < r.attrs.width - 1e-6 {
             let before = r.attrs.width;
-            for attrs in [
-                &mut r.attrs,
-                &mut graph.segments[r.segment.0 as usize].attrs,
-            ] {
+            for attrs in [&mut r.attrs, &mut graph.segments[r.segment].attrs] {
                 attrs.width = narrowed;
                 attrs.lane_width = narrowed / lanes;
             }

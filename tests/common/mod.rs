@@ -162,10 +162,10 @@ pub fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
             let p = roadgen_ir::Point2::new(x, y);
             let want = match s {
                 Surface::Terrain => continue,
-                Surface::Link(l) => net.roads[net.links[l.0 as usize].road.0 as usize]
+                Surface::Link(l) => net.roads[net.links[*l].road.index()]
                     .surface_height(p)
                     .unwrap(),
-                Surface::Intersection(i) => net.intersections[i.0 as usize].height.unwrap(),
+                Surface::Intersection(i) => net.intersections[*i].height.unwrap(),
             };
             let d = (h - want).abs();
             n += 1;

@@ -85,7 +85,7 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
         let d = hausdorff(&line, &road.seg_axis);
         f.reference_line = f.reference_line.max(d);
         for (link, right) in [(road.right_link, true), (road.left_link, false)] {
-            let link = &net.links[link.0 as usize];
+            let link = &net.links[link];
             let half = road.attrs.width / 2.0;
             let exact: Vec<Point2> =
                 offset::offset(&road.seg_axis, if right { -half } else { half })
@@ -145,8 +145,8 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
         f.connecting_roads += 1;
         let c = by_id(net.roads.len() + k);
         for (lane, at_start) in [(il.from, true), (il.to, false)] {
-            let l = &net.lanes[lane.0 as usize];
-            let r = by_id(l.road.0 as usize);
+            let l = &net.lanes[lane];
+            let r = by_id(l.road.index());
             // The end of the lane at this junction, in the road's s.
             let leaves_at_end = l.forward == at_start;
             let s_road = if leaves_at_end { r.length } else { 0.0 };
@@ -165,7 +165,7 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
 /// that end, beside the outermost entering lane, valid for all of them.
 fn check_signals(net: &Network, road: &roadgen_ir::Road, x: &ReadRoad, f: &mut Fidelity) {
     let signalised = |i: Option<roadgen_ir::IntersectionId>| {
-        i.is_some_and(|i| net.intersections[i.0 as usize].traffic_signals)
+        i.is_some_and(|i| net.intersections[i].traffic_signals)
     };
     let lanes = |right: bool| x.widths.keys().filter(|id| (**id < 0) == right).count() as i32;
     let mut placed = 0;

@@ -11,11 +11,11 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::io::{self, Write};
 
 fn road_id(r: &Road) -> String {
-    format!("road-{}", r.id.0)
+    format!("road-{}", r.id.index())
 }
 
 fn intersection_id(i: &Intersection) -> String {
-    format!("intersection-{}", i.id.0)
+    format!("intersection-{}", i.id.index())
 }
 
 fn way_id(way: i64) -> String {
@@ -91,7 +91,7 @@ fn ways(net: &Network) -> (Vec<(String, CityObject)>, Vec<Vec<String>>) {
         let meeting: BTreeSet<i64> = i
             .links
             .iter()
-            .map(|(l, _)| net.roads[net.links[l.0 as usize].road.0 as usize].way_id)
+            .map(|(l, _)| net.roads[net.links[*l].road.index()].way_id)
             .collect();
         for w in &meeting {
             children.entry(*w).or_default().push(intersection_id(i));
@@ -139,7 +139,7 @@ fn intersection(
     } else if let Some(Some(flat)) = net
         .scene
         .as_ref()
-        .and_then(|s| s.intersections.get(i.id.0 as usize))
+        .and_then(|s| s.intersections.get(i.id.index()))
     {
         b.add(surface, mesh_triangles(flat));
     }
@@ -164,8 +164,8 @@ fn section(
             "lanes_backward": a.lanes_backward, "oneway": a.oneway, "width": a.width,
             "speed_kmh": a.speed_kmh, "layer": a.layer, "bridge": a.bridge, "tunnel": a.tunnel,
             "elevated": a.is_elevated(), "roundabout": a.roundabout,
-            "start": r.start.map(|i| format!("intersection-{}", i.0)),
-            "end": r.end.map(|i| format!("intersection-{}", i.0)),
+            "start": r.start.map(|i| format!("intersection-{}", i.index())),
+            "end": r.end.map(|i| format!("intersection-{}", i.index())),
         }),
     );
     o.parents = vec![way_id(r.way_id)];
@@ -178,12 +178,12 @@ fn section(
     let parts = net
         .scene
         .as_ref()
-        .and_then(|s| s.roads.get(r.id.0 as usize))
+        .and_then(|s| s.roads.get(r.id.index()))
         .map_or(&[][..], |p| p);
     let mut carriageways = parts.iter().filter(|p| p.kind == PartKind::Carriageway);
     let mut b = Builder::new(vertices);
     for (link, side) in links {
-        let surface = json!({ "type": "TrafficArea", "link": link.0, "side": side });
+        let surface = json!({ "type": "TrafficArea", "link": link.index(), "side": side });
         let ground = faces.get(&Surface::Link(link));
         let deck = carriageways.next();
         match (&net.ground, ground, deck) {
@@ -224,7 +224,7 @@ fn section(
             json!({ "road": id, "osm_id": r.way_id, "name": a.name, "layer": a.layer }),
         );
         s.geometry.push(g);
-        out.push((format!("{prefix}-{}", r.id.0), s));
+        out.push((format!("{prefix}-{}", r.id.index()), s));
     }
     out
 }

@@ -54,28 +54,28 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
         let links: Vec<String> = i
             .links
             .iter()
-            .map(|(l, s)| format!("{}{}", l.0, sign(*s)))
+            .map(|(l, s)| format!("{}{}", l.index(), sign(*s)))
             .collect();
         feature(
             out,
             polygon(f, &i.polygon),
             json!({
-                "layer": "intersections", "id": i.id.0, "junction": i.junction.0, "links": links,
+                "layer": "intersections", "id": i.id.index(), "junction": i.junction.index(), "links": links,
                 "clamped_corners": i.clamped_corners, "convex_fallback": i.convex_fallback,
                 "traffic_signals": i.traffic_signals, "roundabout": i.roundabout, "ilanes": i.ilanes.len(),
             }),
         )?;
     }
     for l in &net.links {
-        let r = &net.roads[l.road.0 as usize];
-        let lanes: Vec<u32> = l.lanes.iter().map(|x| x.0).collect();
+        let r = &net.roads[l.road];
+        let lanes: Vec<usize> = l.lanes.iter().map(|x| x.index()).collect();
         feature(
             out,
             polygon(f, &l.polygon),
             json!({
-                "layer": "links", "id": l.id.0, "road": r.id.0, "way_id": r.way_id, "side": format!("{:?}", l.side).to_lowercase(),
+                "layer": "links", "id": l.id.index(), "road": r.id.index(), "way_id": r.way_id, "side": format!("{:?}", l.side).to_lowercase(),
                 "class": r.attrs.class, "name": r.attrs.name, "lanes": lanes,
-                "start_intersection": r.start.map(|x| x.0), "end_intersection": r.end.map(|x| x.0),
+                "start_intersection": r.start.map(|x| x.index()), "end_intersection": r.end.map(|x| x.index()),
             }),
         )?;
     }
@@ -85,12 +85,12 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             out,
             line(f, &r.seg_axis),
             json!({
-                "layer": "seg_axes", "road": r.id.0, "way_id": r.way_id, "class": a.class, "name": a.name, "ref": a.reference,
+                "layer": "seg_axes", "road": r.id.index(), "way_id": r.way_id, "class": a.class, "name": a.name, "ref": a.reference,
                 "lanes_forward": a.lanes_forward, "lanes_backward": a.lanes_backward, "oneway": a.oneway,
                 "width": (a.width * 100.0).round() / 100.0, "speed_kmh": a.speed_kmh, "layer_index": a.layer,
                 "bridge": a.bridge, "tunnel": a.tunnel, "roundabout": a.roundabout,
-                "left_link": r.left_link.0, "right_link": r.right_link.0,
-                "start_intersection": r.start.map(|x| x.0), "end_intersection": r.end.map(|x| x.0),
+                "left_link": r.left_link.index(), "right_link": r.right_link.index(),
+                "start_intersection": r.start.map(|x| x.index()), "end_intersection": r.end.map(|x| x.index()),
             }),
         )?;
     }
@@ -99,9 +99,9 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             out,
             line(f, &l.centre),
             json!({
-                "layer": "lanes", "id": l.id.0, "road": l.road.0, "link": l.link.0, "forward": l.forward,
+                "layer": "lanes", "id": l.id.index(), "road": l.road.index(), "link": l.link.index(), "forward": l.forward,
                 "index": l.index_from_right, "width": (l.width * 100.0).round() / 100.0,
-                "from_intersection": l.from.map(|x| x.0), "to_intersection": l.to.map(|x| x.0), "turns": l.turns,
+                "from_intersection": l.from.map(|x| x.index()), "to_intersection": l.to.map(|x| x.index()), "turns": l.turns,
             }),
         )?;
     }
@@ -110,7 +110,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             out,
             line(f, &il.centre),
             json!({
-                "layer": "ilanes", "id": il.id.0, "intersection": il.intersection.0, "from_lane": il.from.0, "to_lane": il.to.0,
+                "layer": "ilanes", "id": il.id.index(), "intersection": il.intersection.index(), "from_lane": il.from.index(), "to_lane": il.to.index(),
                 "turn": format!("{:?}", il.turn).to_lowercase(), "length": (il.length * 100.0).round() / 100.0,
             }),
         )?;
@@ -118,8 +118,8 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
     for c in &net.connectors {
         // Drawn from the middle of one Link's cut line to the other's, across the Intersection.
         let at = |link: roadgen_ir::LinkId| -> Point2 {
-            let l = &net.links[link.0 as usize];
-            let r = &net.roads[l.road.0 as usize];
+            let l = &net.links[link];
+            let r = &net.roads[l.road];
             let p = if r.end == Some(c.intersection) {
                 *l.boundary.last().expect("boundary")
             } else {
@@ -136,7 +136,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             out,
             line(f, &[at(c.from), at(c.to)]),
             json!({
-                "layer": "connectors", "intersection": c.intersection.0, "from_link": c.from.0, "to_link": c.to.0,
+                "layer": "connectors", "intersection": c.intersection.index(), "from_link": c.from.index(), "to_link": c.to.index(),
             }),
         )?;
     }

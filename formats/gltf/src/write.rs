@@ -93,7 +93,7 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             .map(|(m, k)| (m, *k_of(&mats, *k)))
             .collect();
         let extras = serde_json::json!({
-            "road": r.id.0, "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
+            "road": r.id.index(), "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
             "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel, "elevated": r.attrs.is_elevated(),
             // The surface is cut out of the terrain (shares its seam).
             "ground": on_ground,
@@ -102,7 +102,7 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             &mut root,
             &mut bin,
             &parts,
-            format!("road {}", r.id.0),
+            format!("road {}", r.id.index()),
             extras,
         ));
     }
@@ -111,9 +111,8 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             continue;
         };
         let on_ground = faces.contains_key(&Surface::Intersection(i.id));
-        let extras =
-            serde_json::json!({ "intersection": i.id.0, "nodes": i.nodes, "ground": on_ground });
-        let name = format!("intersection {}", i.id.0);
+        let extras = serde_json::json!({ "intersection": i.id.index(), "nodes": i.nodes, "ground": on_ground });
+        let name = format!("intersection {}", i.id.index());
         nodes.extend(node(
             &mut root,
             &mut bin,
@@ -209,7 +208,7 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
     let scene: &[Part] = net
         .scene
         .as_ref()
-        .and_then(|s| s.roads.get(r.id.0 as usize))
+        .and_then(|s| s.roads.get(r.id.index()))
         .map_or(&[], |p| p);
     for part in scene {
         let kind = match part.kind {
@@ -244,7 +243,7 @@ fn intersection_surface(
         .scene
         .as_ref()?
         .intersections
-        .get(i.id.0 as usize)?
+        .get(i.id.index())?
         .as_ref()?;
     let mut m = Mesh::default();
     m.append(flat);

@@ -1,16 +1,11 @@
 //! The road graph: the paper's input, road centre axes split into segments between junctions.
 
-use crate::{Georef, Point2};
+use crate::{Georef, Id, Point2};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct NodeId(pub u32);
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct SegmentId(pub u32);
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct JunctionId(pub u32);
+pub type NodeId = Id<Node>;
+pub type SegmentId = Id<Segment>;
+pub type JunctionId = Id<Junction>;
 
 /// Which end of a segment.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -138,15 +133,15 @@ pub struct RoadGraph {
 
 impl RoadGraph {
     pub fn node(&self, id: NodeId) -> &Node {
-        &self.nodes[id.0 as usize]
+        &self.nodes[id]
     }
 
     pub fn segment(&self, id: SegmentId) -> &Segment {
-        &self.segments[id.0 as usize]
+        &self.segments[id]
     }
 
     pub fn junction(&self, id: JunctionId) -> &Junction {
-        &self.junctions[id.0 as usize]
+        &self.junctions[id]
     }
 
     /// The input id of a junction's first node: how messages name the junction.

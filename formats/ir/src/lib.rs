@@ -16,6 +16,7 @@ mod geom;
 mod georef;
 mod graph;
 mod ground;
+mod id;
 mod raster;
 mod scene;
 mod semantic;
@@ -31,6 +32,7 @@ pub use graph::{
     SegmentId,
 };
 pub use ground::{GroundMesh, Ortho, Surface};
+pub use id::{Id, ids};
 pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{

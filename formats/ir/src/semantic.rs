@@ -4,19 +4,14 @@
 //!
 //! All geometry is in the local metric CRS of the network's [`Georef`].
 
-use crate::{Georef, JunctionId, Point2, RoadAttrs, SegmentId};
+use crate::{Georef, Id, JunctionId, Point2, RoadAttrs, SegmentId};
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct RoadId(pub u32);
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct LinkId(pub u32);
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct IntersectionId(pub u32);
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct LaneId(pub u32);
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
-pub struct ILaneId(pub u32);
+pub type RoadId = Id<Road>;
+pub type LinkId = Id<Link>;
+pub type IntersectionId = Id<Intersection>;
+pub type LaneId = Id<Lane>;
+pub type ILaneId = Id<ILane>;
 
 /// Which half of a road, looking along its axis (start to end).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

@@ -46,15 +46,15 @@ pub(crate) fn junctions<'a>(
     for c in &net.conflicts {
         if let Some(y) = c.yields {
             let other = if y == c.a { c.b } else { c.a };
-            let junction = net.ilanes[y.0 as usize].intersection.0 as usize;
-            priorities[junction].insert((first + other.0 as usize, first + y.0 as usize));
+            let junction = net.ilanes[y].intersection.index();
+            priorities[junction].insert((first + other.index(), first + y.index()));
         }
     }
     net.intersections
         .iter()
         .zip(priorities)
         .map(|(i, priorities)| {
-            let conn: Vec<usize> = i.ilanes.iter().map(|il| il.0 as usize).collect();
+            let conn: Vec<usize> = i.ilanes.iter().map(|il| il.index()).collect();
             OdrJunction {
                 intersection: i,
                 boundary: boundary(net, i, roads, connecting, &conn),
@@ -78,7 +78,7 @@ fn boundary(
     // Legs counter-clockwise: the Links are listed clockwise, a road's two Links side by side.
     let mut legs: Vec<usize> = Vec::new();
     for (link, _) in i.links.iter().rev() {
-        let road = net.links[link.0 as usize].road.0 as usize;
+        let road = net.links[*link].road.index();
         if legs.last() != Some(&road) {
             legs.push(road);
         }
@@ -152,7 +152,7 @@ pub(crate) fn roundabouts(net: &Network) -> Vec<Vec<usize>> {
     }
     for r in net.roads.iter().filter(|r| r.attrs.roundabout) {
         if let (Some(a), Some(b)) = (r.start, r.end) {
-            let (a, b) = (a.0 as usize, b.0 as usize);
+            let (a, b) = (a.index(), b.index());
             if net.intersections[a].roundabout && net.intersections[b].roundabout {
                 let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
                 parent[ra.max(rb)] = ra.min(rb);

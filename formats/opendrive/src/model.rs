@@ -83,10 +83,10 @@ impl<'a> OdrNet<'a> {
         let mut lane_place = vec![(0usize, 0i32); net.lanes.len()];
         for (i, r) in roads.iter().enumerate() {
             for (k, l) in r.right.iter().enumerate() {
-                lane_place[l.id.0 as usize] = (i, -(k as i32 + 1));
+                lane_place[l.id.index()] = (i, -(k as i32 + 1));
             }
             for (k, l) in r.left.iter().enumerate() {
-                lane_place[l.id.0 as usize] = (i, k as i32 + 1);
+                lane_place[l.id.index()] = (i, k as i32 + 1);
             }
         }
         let connecting: Vec<Connecting> = net
@@ -113,8 +113,8 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     let line = ReferenceLine::fit(&r.seg_axis, REFERENCE_LINE_TOLERANCE, cut_tangents(net, r));
     let lanes: Vec<&Lane> = [r.left_link, r.right_link]
         .iter()
-        .flat_map(|l| net.links[l.0 as usize].lanes.iter())
-        .map(|id| &net.lanes[id.0 as usize])
+        .flat_map(|l| net.links[*l].lanes.iter())
+        .map(|id| &net.lanes[*id])
         .collect();
     // Right lanes from the centre out: the forward lane furthest left first.
     let mut right: Vec<&Lane> = lanes.iter().copied().filter(|l| l.forward).collect();
@@ -122,11 +122,7 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     let mut left: Vec<&Lane> = lanes.iter().copied().filter(|l| !l.forward).collect();
     left.sort_by(|a, b| a.offset.total_cmp(&b.offset));
     let boundary = |link: roadgen_ir::LinkId| {
-        borders::road_coordinates(
-            &line,
-            &net.links[link.0 as usize].boundary,
-            r.attrs.width / 2.0,
-        )
+        borders::road_coordinates(&line, &net.links[link].boundary, r.attrs.width / 2.0)
     };
     let (right_b, left_b) = (boundary(r.right_link), boundary(r.left_link));
     let min = borders::MIN_WIDTH;
@@ -196,8 +192,8 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
 /// Intersections share), so lane borders end on the cut lines.
 fn cut_tangents(net: &Network, r: &Road) -> Option<(Point2, Point2)> {
     let (left, right) = (
-        &net.links[r.left_link.0 as usize].boundary,
-        &net.links[r.right_link.0 as usize].boundary,
+        &net.links[r.left_link].boundary,
+        &net.links[r.right_link].boundary,
     );
     let square = |l: Point2, rt: Point2| {
         let (dx, dy) = (l.x - rt.x, l.y - rt.y);
@@ -291,9 +287,9 @@ fn connecting_road<'a>(
     id: usize,
     il: &'a ILane,
 ) -> Connecting<'a> {
-    let (lf, lt) = (&net.lanes[il.from.0 as usize], &net.lanes[il.to.0 as usize]);
-    let (rf, nf) = lane_place[il.from.0 as usize];
-    let (rt, nt) = lane_place[il.to.0 as usize];
+    let (lf, lt) = (&net.lanes[il.from], &net.lanes[il.to]);
+    let (rf, nf) = lane_place[il.from.index()];
+    let (rt, nt) = lane_place[il.to.index()];
     // A forward lane leaves its road at the road's end and enters one at its start.
     let from = Contact {
         road: rf,
@@ -319,12 +315,12 @@ fn connecting_road<'a>(
         p3,
     ];
     let record: ParamPoly3 = geometry::bezier(0.0, &control);
-    let intersection = &net.intersections[il.intersection.0 as usize];
-    let speed = |l: &Lane| net.roads[l.road.0 as usize].attrs.speed_kmh;
+    let intersection = &net.intersections[il.intersection];
+    let speed = |l: &Lane| net.roads[l.road].attrs.speed_kmh;
     Connecting {
         id,
         ilane: il,
-        junction: intersection.id.0 as usize,
+        junction: intersection.id.index(),
         line: ReferenceLine::single(record),
         width: (
             roads[rf].lane_width_at(nf, roads[rf].end_s(from.at_end)),

@@ -41,9 +41,8 @@ pub struct Controller {
 /// The signals of all roads, in road order, and a controller per signalised junction in
 /// junction order.
 pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller>) {
-    let signalised = |i: Option<roadgen_ir::IntersectionId>| {
-        i.filter(|i| net.intersections[i.0 as usize].traffic_signals)
-    };
+    let signalised =
+        |i: Option<roadgen_ir::IntersectionId>| i.filter(|i| net.intersections[*i].traffic_signals);
     let mut out = Vec::new();
     let mut per_junction: Vec<Vec<usize>> = vec![Vec::new(); net.intersections.len()];
     for (k, r) in roads.iter().enumerate() {
@@ -67,7 +66,7 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
             } else {
                 (offset + borders::at(&r.left_width, s), (1, lanes as i32))
             };
-            per_junction[j.0 as usize].push(out.len());
+            per_junction[j.index()].push(out.len());
             out.push(Signal {
                 id: format!("light_{k}_{}", if at_end { "end" } else { "start" }),
                 road: k,

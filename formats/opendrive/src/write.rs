@@ -112,7 +112,7 @@ fn controller_id(junction: usize) -> String {
 
 fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Result<()> {
     let a = &r.road.attrs;
-    let id = r.road.id.0.to_string();
+    let id = r.road.id.index().to_string();
     let len = num(r.line.length);
     let mut attrs = vec![("id", id.as_str()), ("length", &len), ("junction", "-1")];
     attrs.push(("rule", "RHT"));
@@ -125,7 +125,7 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
         open(w, "link", &[])?;
         for (tag, end) in ends {
             if let Some(j) = end {
-                let j = j.0.to_string();
+                let j = j.index().to_string();
                 empty(w, tag, &[("elementType", "junction"), ("elementId", &j)])?;
             }
         }
@@ -216,7 +216,7 @@ fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
     let id = format!(
         "{}_{}",
         if a.bridge { "bridge" } else { "tunnel" },
-        r.road.id.0
+        r.road.id.index()
     );
     open(w, "objects", &[])?;
     if a.bridge {

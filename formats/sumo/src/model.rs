@@ -85,7 +85,7 @@ const TURNAROUND_MIN_RADIUS: f64 = 1.5;
 impl SumoNet<'_> {
     /// SUMO's id of an L_Lane: `EDGE_INDEX`.
     pub fn lane_id(&self, lane: LaneId) -> String {
-        let (e, i) = self.lane_place[lane.0 as usize];
+        let (e, i) = self.lane_place[lane.index()];
         format!("{}_{i}", self.edges[e].id)
     }
 
@@ -95,7 +95,7 @@ impl SumoNet<'_> {
     }
 
     pub fn edge_of(&self, lane: LaneId) -> &Edge {
-        &self.edges[self.lane_place[lane.0 as usize].0]
+        &self.edges[self.lane_place[lane.index()].0]
     }
 }
 
@@ -202,8 +202,8 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     for r in &net.roads {
         let half = r.attrs.width / 2.0;
         let (a, z) = (r.seg_axis[0], *r.seg_axis.last().expect("axis"));
-        start_junction[r.id.0 as usize] = match r.start {
-            Some(i) => i.0 as usize,
+        start_junction[r.id.index()] = match r.start {
+            Some(i) => i.index(),
             None => {
                 let z = r.profile.as_ref().map(|p| p.height_at(r.cut_start));
                 junctions.push(dead_end(
@@ -216,8 +216,8 @@ pub fn build(net: &Network) -> SumoNet<'_> {
                 junctions.len() - 1
             }
         };
-        end_junction[r.id.0 as usize] = match r.end {
-            Some(i) => i.0 as usize,
+        end_junction[r.id.index()] = match r.end {
+            Some(i) => i.index(),
             None => {
                 let before = r.seg_axis[r.seg_axis.len() - 2];
                 let h = r.profile.as_ref().map(|p| p.height_at(r.cut_end));
@@ -231,7 +231,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     let mut lane_place = vec![(usize::MAX, 0u8); net.lanes.len()];
     let mut lanes_of: Vec<[Vec<LaneId>; 2]> = vec![[Vec::new(), Vec::new()]; net.roads.len()];
     for l in &net.lanes {
-        lanes_of[l.road.0 as usize][usize::from(!l.forward)].push(l.id);
+        lanes_of[l.road.index()][usize::from(!l.forward)].push(l.id);
     }
     let mut piece_of_way = std::collections::HashMap::<i64, u32>::new();
     for r in &net.roads {
@@ -239,18 +239,15 @@ pub fn build(net: &Network) -> SumoNet<'_> {
         let name = format!("{}#{}", r.way_id, *piece);
         *piece += 1;
         for forward in [true, false] {
-            let mut lanes = lanes_of[r.id.0 as usize][usize::from(!forward)].clone();
+            let mut lanes = lanes_of[r.id.index()][usize::from(!forward)].clone();
             if lanes.is_empty() {
                 continue;
             }
-            lanes.sort_by_key(|l| net.lanes[l.0 as usize].index_from_right);
-            let (s, e) = (
-                start_junction[r.id.0 as usize],
-                end_junction[r.id.0 as usize],
-            );
+            lanes.sort_by_key(|l| net.lanes[*l].index_from_right);
+            let (s, e) = (start_junction[r.id.index()], end_junction[r.id.index()]);
             let (from, to) = if forward { (s, e) } else { (e, s) };
             for (i, l) in lanes.iter().enumerate() {
-                lane_place[l.0 as usize] = (edges.len(), i as u8);
+                lane_place[l.index()] = (edges.len(), i as u8);
             }
             edges.push(Edge {
                 id: if forward {
@@ -270,7 +267,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     // to left; at dead ends, in edge order.
     let mut ilanes_from: Vec<Vec<ILaneId>> = vec![Vec::new(); net.lanes.len()];
     for il in &net.ilanes {
-        ilanes_from[il.from.0 as usize].push(il.id);
+        ilanes_from[il.from.index()].push(il.id);
     }
     for e in &edges {
         let j = &mut junctions[e.to];
@@ -278,13 +275,9 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     }
     for j in &mut junctions {
         if let Some(i) = j.intersection {
-            let order: Vec<_> = net.intersections[i.0 as usize]
-                .links
-                .iter()
-                .map(|(l, _)| *l)
-                .collect();
+            let order: Vec<_> = net.intersections[i].links.iter().map(|(l, _)| *l).collect();
             j.inc_lanes.sort_by_key(|l| {
-                let lane = &net.lanes[l.0 as usize];
+                let lane = &net.lanes[*l];
                 let at = order
                     .iter()
                     .position(|x| *x == lane.link)
@@ -298,18 +291,15 @@ pub fn build(net: &Network) -> SumoNet<'_> {
     for (ji, j) in junctions.iter_mut().enumerate() {
         let dead_end = j.kind == JunctionKind::DeadEnd;
         for l in &j.inc_lanes {
-            let mut out = ilanes_from[l.0 as usize].clone();
+            let mut out = ilanes_from[l.index()].clone();
             out.sort_by_key(|il| {
-                let il = &net.ilanes[il.0 as usize];
-                (
-                    turn_rank(il.turn),
-                    net.lanes[il.to.0 as usize].index_from_right,
-                )
+                let il = &net.ilanes[*il];
+                (turn_rank(il.turn), net.lanes[il.to].index_from_right)
             });
             for il in out {
-                link_place[il.0 as usize] = (ji, j.links.len());
-                let il = &net.ilanes[il.0 as usize];
-                let z = net.intersections[il.intersection.0 as usize].height;
+                link_place[il.index()] = (ji, j.links.len());
+                let il = &net.ilanes[il];
+                let z = net.intersections[il.intersection].height;
                 j.links.push(Link {
                     from: il.from,
                     to: il.to,
@@ -343,7 +333,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
         if c.kind == ConflictKind::Diverging {
             continue;
         }
-        let ((ja, a), (jb, b)) = (link_place[c.a.0 as usize], link_place[c.b.0 as usize]);
+        let ((ja, a), (jb, b)) = (link_place[c.a.index()], link_place[c.b.index()]);
         debug_assert_eq!(ja, jb, "conflicts are within one Intersection");
         let j = &mut junctions[ja];
         j.foes[a][b] = true;
@@ -384,16 +374,13 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
     let &arriving = j
         .inc_lanes
         .iter()
-        .max_by_key(|l| net.lanes[l.0 as usize].index_from_right)?;
-    let road = net.lanes[arriving.0 as usize].road;
+        .max_by_key(|l| net.lanes[**l].index_from_right)?;
+    let road = net.lanes[arriving].road;
     let back = edges
         .iter()
         .find(|e| e.road == road && !e.lanes.contains(&arriving))?;
     let leaving = *back.lanes.last()?;
-    let (a, b) = (
-        &net.lanes[arriving.0 as usize].centre,
-        &net.lanes[leaving.0 as usize].centre,
-    );
+    let (a, b) = (&net.lanes[arriving].centre, &net.lanes[leaving].centre);
     let (start, end) = (*a.last()?, b[0]);
     let outward = unit(sub(start, a[a.len() - 2]));
     let across = sub(end, start);
@@ -409,7 +396,7 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
         })
         .collect();
     let length = centre.windows(2).map(|w| w[0].distance(w[1])).sum();
-    let z = net.lanes[arriving.0 as usize]
+    let z = net.lanes[arriving]
         .heights
         .as_ref()
         .and_then(|h| h.last().copied());

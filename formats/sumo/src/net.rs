@@ -117,14 +117,10 @@ fn turn_speed(link: &Link, limit: f64) -> f64 {
 fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
-            let (from, to) = (
-                &m.net.lanes[link.from.0 as usize],
-                &m.net.lanes[link.to.0 as usize],
-            );
-            let class = &m.net.roads[from.road.0 as usize].attrs.class;
-            let limit =
-                mps(m.net.roads[from.road.0 as usize].attrs.speed_kmh)
-                    .min(mps(m.net.roads[to.road.0 as usize].attrs.speed_kmh));
+            let (from, to) = (&m.net.lanes[link.from], &m.net.lanes[link.to]);
+            let class = &m.net.roads[from.road].attrs.class;
+            let limit = mps(m.net.roads[from.road].attrs.speed_kmh)
+                .min(mps(m.net.roads[to.road].attrs.speed_kmh));
             let id = m.internal_edge_id(ji, k);
             w.create_element("edge")
                 .with_attributes([("id", id.as_str()), ("function", "internal")])
@@ -150,7 +146,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 
 fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for e in &m.edges {
-        let r = &m.net.roads[e.road.0 as usize];
+        let r = &m.net.roads[e.road];
         let (from, to) = (&m.junctions[e.from].id, &m.junctions[e.to].id);
         let priority = r.attrs.priority.to_string();
         let kind = type_id(&r.attrs.class);
@@ -170,7 +166,7 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             .with_attributes(attrs)
             .write_inner_content(|w| {
                 for (i, l) in e.lanes.iter().enumerate() {
-                    let lane = &m.net.lanes[l.0 as usize];
+                    let lane = &m.net.lanes[*l];
                     empty(
                         w,
                         "lane",
@@ -280,17 +276,17 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     let mut by_lane: Vec<Vec<(usize, usize)>> = vec![Vec::new(); m.net.lanes.len()];
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
-            by_lane[link.from.0 as usize].push((ji, k));
+            by_lane[link.from.index()].push((ji, k));
         }
     }
     for e in &m.edges {
         for l in &e.lanes {
-            for &(ji, k) in &by_lane[l.0 as usize] {
+            for &(ji, k) in &by_lane[l.index()] {
                 let j = &m.junctions[ji];
                 let link = &j.links[k];
                 let to = m.edge_of(link.to);
-                let from_lane = m.lane_place[link.from.0 as usize].1.to_string();
-                let to_lane = m.lane_place[link.to.0 as usize].1.to_string();
+                let from_lane = m.lane_place[link.from.index()].1.to_string();
+                let to_lane = m.lane_place[link.to.index()].1.to_string();
                 let via = format!("{}_0", m.internal_edge_id(ji, k));
                 let index = k.to_string();
                 let mut attrs = vec![
@@ -319,7 +315,7 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
             let to = m.edge_of(link.to);
-            let to_lane = m.lane_place[link.to.0 as usize].1.to_string();
+            let to_lane = m.lane_place[link.to.index()].1.to_string();
             empty(
                 w,
                 "connection",

@@ -87,10 +87,10 @@ fn nodes<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 
 fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for e in &m.edges {
-        let r = &m.net.roads[e.road.0 as usize];
+        let r = &m.net.roads[e.road];
         // Every lane carries our shape (netconvert keeps custom lane shapes); the edge's own shape
         // is its middle lane's, for tools that only read edges.
-        let axis = m.net.lanes[e.lanes[e.lanes.len() / 2].0 as usize]
+        let axis = m.net.lanes[e.lanes[e.lanes.len() / 2].index()]
             .centre
             .clone();
         let mut attrs = vec![
@@ -113,7 +113,7 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             .with_attributes(attrs)
             .write_inner_content(|w| {
                 for (i, l) in e.lanes.iter().enumerate() {
-                    let lane = &m.net.lanes[l.0 as usize];
+                    let lane = &m.net.lanes[*l];
                     empty(
                         w,
                         "lane",
@@ -135,8 +135,8 @@ fn ends(m: &SumoNet, link: &Link) -> [(&'static str, String); 4] {
     [
         ("from", m.edge_of(link.from).id.clone()),
         ("to", m.edge_of(link.to).id.clone()),
-        ("fromLane", m.lane_place[link.from.0 as usize].1.to_string()),
-        ("toLane", m.lane_place[link.to.0 as usize].1.to_string()),
+        ("fromLane", m.lane_place[link.from.index()].1.to_string()),
+        ("toLane", m.lane_place[link.to.index()].1.to_string()),
     ]
 }
 

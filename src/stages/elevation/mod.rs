@@ -154,7 +154,7 @@ fn intersection_heights(
     let mut by_intersection: Vec<Vec<usize>> = vec![Vec::new(); net.intersections.len()];
     for (k, r) in net.roads.iter().enumerate() {
         for i in [r.start, r.end].into_iter().flatten() {
-            by_intersection[i.0 as usize].push(k);
+            by_intersection[i.index()].push(k);
         }
     }
     // The paper's rule: the mean ground height of the outline's vertices.
@@ -189,12 +189,12 @@ fn intersection_heights(
                 .iter()
                 .filter_map(|&k| {
                     let r = &net.roads[k];
-                    let other = if r.start == Some(IntersectionId(x as u32)) {
+                    let other = if r.start == Some(IntersectionId::new(x)) {
                         r.end
                     } else {
                         r.start
                     };
-                    other.and_then(|o| heights[o.0 as usize])
+                    other.and_then(|o| heights[o.index()])
                 })
                 .collect();
             if !near.is_empty() {
@@ -231,7 +231,7 @@ fn relax(net: &Network, heights: &mut [f64]) {
             let (Some(a), Some(b)) = (r.start, r.end) else {
                 continue;
             };
-            let (a, b) = (a.0 as usize, b.0 as usize);
+            let (a, b) = (a.index(), b.index());
             if a == b {
                 continue;
             }
@@ -280,7 +280,7 @@ fn fit(
             g
         });
     }
-    let pin = |i: Option<IntersectionId>| i.and_then(|i| net.intersections[i.0 as usize].height);
+    let pin = |i: Option<IntersectionId>| i.and_then(|i| net.intersections[i].height);
     let (a, z) = (pin(r.start), pin(r.end));
     if let Some(h) = a {
         data[0] = h;
@@ -403,7 +403,7 @@ fn clear_crossings(net: &mut Network) -> Vec<(i64, i64, f64)> {
 /// Heights of every lane point from its road's profile (station of the nearest axis point).
 fn lane_heights(net: &mut Network) {
     for lane in &mut net.lanes {
-        let r = &net.roads[lane.road.0 as usize];
+        let r = &net.roads[lane.road];
         let profile = r.profile.as_ref().expect("every road has a profile");
         // Backward lanes run against the axis: project them in the axis' direction.
         let mut along: Vec<Point2> = lane.centre.clone();

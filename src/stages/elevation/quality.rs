@@ -138,7 +138,7 @@ pub fn measure(net: &Network, terrain: &Dems, limits: &[Limits], forced: u64) ->
     for r in &net.roads {
         let Some(p) = &r.profile else { continue };
         for (inter, s) in [(r.start, r.cut_start), (r.end, r.cut_end)] {
-            if let Some(h) = inter.and_then(|i| net.intersections[i.0 as usize].height) {
+            if let Some(h) = inter.and_then(|i| net.intersections[i].height) {
                 seam = seam.max((p.height_at(s) - h).abs());
             }
         }

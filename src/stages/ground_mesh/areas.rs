@@ -50,10 +50,10 @@ impl Areas {
             let Some(level) = level else { continue };
             for link in [r.left_link, r.right_link] {
                 list.push(Area {
-                    ring: net.links[link.0 as usize].polygon.clone(),
+                    ring: net.links[link].polygon.clone(),
                     surface: Surface::Link(link),
                     level,
-                    height: Height::Road(r.id.0 as usize),
+                    height: Height::Road(r.id.index()),
                 });
             }
         }
@@ -61,7 +61,7 @@ impl Areas {
             let roads = i
                 .links
                 .iter()
-                .map(|(l, _)| &net.roads[net.links[l.0 as usize].road.0 as usize]);
+                .map(|(l, _)| &net.roads[net.links[*l].road.index()]);
             let (mut ground, mut bridge) = (false, false);
             for r in roads {
                 ground |= !r.attrs.tunnel && !r.attrs.is_elevated();

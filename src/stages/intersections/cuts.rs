@@ -31,7 +31,7 @@ type Want = (RoadId, bool, f64);
 pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
     let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
     for r in roads {
-        road_of_segment[r.segment.0 as usize] = Some(r.id);
+        road_of_segment[r.segment.index()] = Some(r.id);
     }
     // Each junction on its own (in parallel), then gathered in junction order: a road's cut is
     // the largest any of its junctions wants, which does not depend on the order.
@@ -87,7 +87,7 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
             } else {
                 &mut want_start
             };
-            slot[road.0 as usize] = slot[road.0 as usize].max(want);
+            slot[road.index()] = slot[road.index()].max(want);
         }
         works.push(work);
     }

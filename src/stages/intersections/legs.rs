@@ -85,8 +85,8 @@ pub(super) fn legs_of(
         .iter()
         .enumerate()
         .map(|(k, l)| {
-            let road = road_of_segment[l.segment.0 as usize].expect("legs are roads");
-            let r = &roads[road.0 as usize];
+            let road = road_of_segment[l.segment.index()].expect("legs are roads");
+            let r = &roads[road];
             let at_end = l.end == End::End;
             let axis = outward_axis(r, at_end);
             let d = geometry::sub(axis[2.min(axis.len() - 1)], j.centre);

@@ -50,7 +50,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
     // Phase 2: reconcile the two cuts of each road.
     for r in &mut net.roads {
         let len = polyline::length(&r.axis);
-        let (a, z) = (want_start[r.id.0 as usize], want_end[r.id.0 as usize]);
+        let (a, z) = (want_start[r.id.index()], want_end[r.id.index()]);
         // What the cuts leave of a road: 1 m, or half of a short one, and never under 0.8 m
         // unless the road itself is shorter (OpenDRIVE readers sample roads every half metre;
         // pyxodr fails on a road with fewer than two samples).
@@ -95,19 +95,16 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
     let mut intersections = Vec::with_capacity(works.len());
     for (w, (polygon, clamped, fallback)) in works.into_iter().zip(polygons) {
         let j = &graph.junctions[w.junction];
-        let id = IntersectionId(intersections.len() as u32);
+        let id = IntersectionId::new(intersections.len());
         for leg in &w.legs {
-            let r = &mut net.roads[leg.road.0 as usize];
+            let r = &mut net.roads[leg.road];
             if leg.at_end {
                 r.end = Some(id)
             } else {
                 r.start = Some(id)
             }
         }
-        let roundabout = w
-            .legs
-            .iter()
-            .any(|l| net.roads[l.road.0 as usize].attrs.roundabout);
+        let roundabout = w.legs.iter().any(|l| net.roads[l.road].attrs.roundabout);
         intersections.push(Intersection {
             id,
             junction: j.id,

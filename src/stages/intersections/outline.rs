@@ -65,7 +65,7 @@ pub(super) fn polygon_of(
     let k = legs.len();
     let cuts: Vec<(f64, Point2, Point2)> = legs
         .iter()
-        .map(|l| cut_points(&roads[l.road.0 as usize], l.at_end))
+        .map(|l| cut_points(&roads[l.road], l.at_end))
         .collect();
     let mut ring: Vec<Point2> = Vec::new();
     let mut clamped = 0;

@@ -84,11 +84,10 @@ fn intersection_surface(
     if in_ground.contains(&Surface::Intersection(i.id)) {
         return None;
     }
-    let underground = i.links.iter().all(|(l, _)| {
-        net.roads[net.links[l.0 as usize].road.0 as usize]
-            .attrs
-            .tunnel
-    });
+    let underground = i
+        .links
+        .iter()
+        .all(|(l, _)| net.roads[net.links[*l].road.index()].attrs.tunnel);
     if underground && net.ground.is_some() {
         return None;
     }

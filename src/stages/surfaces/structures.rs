@@ -21,14 +21,14 @@ fn height(road: &Road, p: Point2) -> f64 {
 /// A Link's surface at its road's profile heights.
 pub fn deck(net: &Network, road: &Road, link: LinkId) -> TriMesh {
     let mut m = TriMesh::default();
-    let l = &net.links[link.0 as usize];
+    let l = &net.links[link];
     add_polygon(&mut m, &l.polygon, |p| height(road, p), true);
     m
 }
 
 /// Under one Link of a bridge deck: its underside, and its outer side with the parapet.
 pub fn deck_structure(net: &Network, road: &Road, link: LinkId) -> (TriMesh, TriMesh) {
-    let l = &net.links[link.0 as usize];
+    let l = &net.links[link];
     let mut underside = TriMesh::default();
     let mut sides = TriMesh::default();
     add_polygon(
@@ -59,19 +59,18 @@ pub fn portals(net: &Network, road: &Road) -> (TriMesh, TriMesh) {
     let mut wall = TriMesh::default();
     let mut mouth = TriMesh::default();
     let (left, right) = (
-        &net.links[road.left_link.0 as usize].boundary,
-        &net.links[road.right_link.0 as usize].boundary,
+        &net.links[road.left_link].boundary,
+        &net.links[road.right_link].boundary,
     );
     let (Some(profile), false, false) = (&road.profile, left.is_empty(), right.is_empty()) else {
         return (wall, mouth);
     };
     for (end, at_start) in [(road.start, true), (road.end, false)] {
         let comes_out = end.is_none_or(|i| {
-            net.intersections[i.0 as usize].links.iter().any(|(l, _)| {
-                !net.roads[net.links[l.0 as usize].road.0 as usize]
-                    .attrs
-                    .tunnel
-            })
+            net.intersections[i]
+                .links
+                .iter()
+                .any(|(l, _)| !net.roads[net.links[*l].road.index()].attrs.tunnel)
         });
         if !comes_out {
             continue;
