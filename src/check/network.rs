@@ -12,7 +12,6 @@ const POSITION_TOLERANCE: f64 = 1e-3;
 
 /// Structural invariants of the semantic network, of what the stages up to `after` have made.
 pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
-    use crate::geometry::{sub, unit};
     let mut v = Violations::default();
     for (i, r) in net.roads.iter().enumerate() {
         if r.id.index() != i || r.seg_axis.len() < 2 || r.cut_start >= r.cut_end {
@@ -107,10 +106,10 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             crate::geometry::signed_angle(a, b).abs()
         };
         let n = f.centre.len();
-        let f_dir = unit(sub(f.centre[n - 1], f.centre[n - 2]));
-        let t_dir = unit(sub(t.centre[1], t.centre[0]));
-        let i_start = unit(sub(il.control[1], il.control[0]));
-        let i_end = unit(sub(il.control[3], il.control[2]));
+        let f_dir = (f.centre[n - 1] - f.centre[n - 2]).unit();
+        let t_dir = (t.centre[1] - t.centre[0]).unit();
+        let i_start = (il.control[1] - il.control[0]).unit();
+        let i_end = (il.control[3] - il.control[2]).unit();
         if angle(f_dir, i_start) > HEADING_TOLERANCE || angle(t_dir, i_end) > HEADING_TOLERANCE {
             v.add(|| format!("I_Lane {i}: heading differs from its lanes by more than 0.5°"));
         }

@@ -6,7 +6,7 @@
 //!
 //! Written by hand: no crate fits a curvature-bounded curve into a polyline.
 
-use super::{add, bezier, cross, norm, polyline, scale, sub};
+use super::{bezier, polyline};
 use roadgen_ir::Point2;
 
 /// How far (metres) either side of a tight bend the replaced stretch may reach.
@@ -85,7 +85,7 @@ fn fillet_at(
         // The stretch replaced, taken once the first candidate is round enough to compare.
         let mut old: Option<Vec<Point2>> = None;
         for k in HANDLES.map(|h| h * chord) {
-            let c = [a, add(a, scale(ta, k)), sub(b, scale(tb, k)), b];
+            let c = [a, a + ta * k, b - tb * k, b];
             if min_bezier_radius(&c) < DESIGN_MARGIN * min_radius {
                 continue;
             }
@@ -126,25 +126,19 @@ fn fillet_at(
 
 /// The smallest radius of curvature of a cubic Bezier, sampled.
 fn min_bezier_radius(c: &[Point2; 4]) -> f64 {
-    let d1 = [sub(c[1], c[0]), sub(c[2], c[1]), sub(c[3], c[2])];
-    let d2 = [sub(d1[1], d1[0]), sub(d1[2], d1[1])];
+    let d1 = [c[1] - c[0], c[2] - c[1], c[3] - c[2]];
+    let d2 = [d1[1] - d1[0], d1[2] - d1[1]];
     (0..=RADIUS_SAMPLES)
         .map(|k| {
             let t = k as f64 / RADIUS_SAMPLES as f64;
             let u = 1.0 - t;
-            let v = scale(
-                add(
-                    add(scale(d1[0], u * u), scale(d1[1], 2.0 * u * t)),
-                    scale(d1[2], t * t),
-                ),
-                3.0,
-            );
-            let acc = scale(add(scale(d2[0], u), scale(d2[1], t)), 6.0);
-            let turn = cross(v, acc).abs();
+            let v = (d1[0] * (u * u) + d1[1] * (2.0 * u * t) + d1[2] * (t * t)) * 3.0;
+            let acc = (d2[0] * u + d2[1] * t) * 6.0;
+            let turn = v.cross(acc).abs();
             if turn < 1e-12 {
                 f64::INFINITY
             } else {
-                norm(v).powi(3) / turn
+                v.norm().powi(3) / turn
             }
         })
         .fold(f64::INFINITY, f64::min)

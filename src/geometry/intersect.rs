@@ -1,20 +1,19 @@
 //! Segment and polyline intersections.
 
-use super::{cross, sub};
 use roadgen_ir::Point2;
 
 /// Where segments `a0-a1` and `b0-b1` cross: the fractions along each, both in [0, 1].
 /// Parallel segments do not cross.
 pub fn segments(a0: Point2, a1: Point2, b0: Point2, b1: Point2) -> Option<(f64, f64)> {
-    let r = sub(a1, a0);
-    let s = sub(b1, b0);
-    let denom = cross(r, s);
+    let r = a1 - a0;
+    let s = b1 - b0;
+    let denom = r.cross(s);
     if denom.abs() < 1e-12 {
         return None;
     }
-    let qp = sub(b0, a0);
-    let t = cross(qp, s) / denom;
-    let u = cross(qp, r) / denom;
+    let qp = b0 - a0;
+    let t = qp.cross(s) / denom;
+    let u = qp.cross(r) / denom;
     ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then_some((t, u))
 }
 
@@ -50,7 +49,7 @@ pub fn polylines_cross(a: &[Point2], b: &[Point2], ignore: &[Point2], eps: f64) 
     for wa in a.windows(2) {
         for wb in b.windows(2) {
             if let Some((t, _)) = segments(wa[0], wa[1], wb[0], wb[1]) {
-                let p = super::lerp(wa[0], wa[1], t);
+                let p = wa[0].lerp(wa[1], t);
                 if !ignore.iter().any(|q| q.distance(p) < eps) {
                     return true;
                 }

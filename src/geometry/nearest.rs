@@ -35,14 +35,14 @@ impl PolylineIndex {
         };
         let i = piece.data;
         let (a, b) = (self.points[i], self.points[i + 1]);
-        let d = super::sub(b, a);
-        let len2 = super::dot(d, d);
+        let d = b - a;
+        let len2 = d.dot(d);
         let t = if len2 > 0.0 {
-            (super::dot(super::sub(p, a), d) / len2).clamp(0.0, 1.0)
+            ((p - a).dot(d) / len2).clamp(0.0, 1.0)
         } else {
             0.0
         };
-        let q = super::lerp(a, b, t);
+        let q = a.lerp(b, t);
         (self.stations[i] + t * len2.sqrt(), q.distance(p))
     }
 }

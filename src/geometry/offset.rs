@@ -1,7 +1,6 @@
 //! One-sided offset of an open polyline (what `geo` does not have): each vertex moves along its
 //! mitred normal, then the loops that appear on the inside of tight bends are cut out.
 
-use super::{add, dot, left, scale, sub, unit};
 use roadgen_ir::Point2;
 
 /// Mitres longer than this many offset distances are cut back (very sharp corners).
@@ -22,17 +21,17 @@ pub struct OffsetPoint {
 /// the offset keeps its distance from both pieces (a mitre).
 fn mitres(points: &[Point2]) -> Vec<Point2> {
     let n = points.len();
-    let dirs: Vec<Point2> = points.windows(2).map(|w| unit(sub(w[1], w[0]))).collect();
+    let dirs: Vec<Point2> = points.windows(2).map(|w| (w[1] - w[0]).unit()).collect();
     (0..n)
         .map(|i| {
             let (a, b) = (dirs[i.saturating_sub(1)], dirs[i.min(n - 2)]);
-            let na = left(a);
-            let m = unit(add(na, left(b)));
-            let c = dot(m, na);
+            let na = a.left();
+            let m = (na + b.left()).unit();
+            let c = m.dot(na);
             if c.abs() < 1e-9 {
                 na
             } else {
-                scale(m, (1.0 / c).min(MITRE_LIMIT))
+                m * (1.0 / c).min(MITRE_LIMIT)
             }
         })
         .collect()
@@ -46,7 +45,7 @@ pub fn offset(points: &[Point2], distance: f64) -> Vec<OffsetPoint> {
         .zip(mitres(points))
         .zip(&st)
         .map(|((p, m), s)| OffsetPoint {
-            p: add(*p, scale(m, distance)),
+            p: *p + m * distance,
             s: *s,
         })
         .collect();
@@ -58,7 +57,7 @@ pub fn offset(points: &[Point2], distance: f64) -> Vec<OffsetPoint> {
 pub fn point_at(points: &[Point2], s: f64, distance: f64) -> Point2 {
     let p = super::polyline::point_at(points, s);
     let t = super::polyline::tangent_at(points, s);
-    add(p, scale(left(t), distance))
+    p + (t.left() * distance)
 }
 
 /// Cuts out the loops of an offset line: where piece i crosses a later piece j, the vertices in
@@ -75,7 +74,7 @@ fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
             if let Some((t, u)) =
                 super::intersect::segments(pts[i].p, pts[i + 1].p, pts[j].p, pts[j + 1].p)
             {
-                let p = super::lerp(pts[i].p, pts[i + 1].p, t);
+                let p = pts[i].p.lerp(pts[i + 1].p, t);
                 let s = pts[j].s + u * (pts[j + 1].s - pts[j].s);
                 cut = Some((j, OffsetPoint { p, s }));
                 break;

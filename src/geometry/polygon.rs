@@ -1,12 +1,11 @@
 //! Simple polygon checks on closed rings (first point not repeated).
 
-use super::{cross, sub};
 use roadgen_ir::Point2;
 
 /// Twice the signed area: positive for counter-clockwise rings.
 pub fn signed_area2(ring: &[Point2]) -> f64 {
     let n = ring.len();
-    (0..n).map(|i| cross(ring[i], ring[(i + 1) % n])).sum()
+    (0..n).map(|i| ring[i].cross(ring[(i + 1) % n])).sum()
 }
 
 pub fn area(ring: &[Point2]) -> f64 {
@@ -85,7 +84,7 @@ pub fn contains(ring: &[Point2], p: Point2) -> bool {
 pub fn segment_touches_ring(a: Point2, b: Point2, ring: &[Point2]) -> bool {
     let n = ring.len();
     (0..n).any(|i| super::intersect::segments(a, b, ring[i], ring[(i + 1) % n]).is_some())
-        || contains(ring, super::lerp(a, b, 0.5))
+        || contains(ring, a.lerp(b, 0.5))
 }
 
 /// Whether a vertex of either ring lies inside the other: a cheap test before an exact overlay
@@ -112,10 +111,8 @@ pub fn convex_hull(points: &[Point2]) -> Vec<Point2> {
         };
         for &p in iter {
             while hull.len() >= start + 2
-                && cross(
-                    sub(hull[hull.len() - 1], hull[hull.len() - 2]),
-                    sub(p, hull[hull.len() - 2]),
-                ) <= 0.0
+                && (hull[hull.len() - 1] - hull[hull.len() - 2]).cross(p - hull[hull.len() - 2])
+                    <= 0.0
             {
                 hull.pop();
             }

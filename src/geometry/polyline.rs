@@ -1,6 +1,5 @@
 //! Arc-length queries on polylines.
 
-use super::{lerp, sub, unit};
 use roadgen_ir::Point2;
 
 /// Cumulative arc length at each vertex.
@@ -47,7 +46,7 @@ pub fn point_at(points: &[Point2], s: f64) -> Point2 {
 /// [`point_at`] with the polyline's stations given, for many queries on one polyline.
 pub fn point_at_stations(points: &[Point2], st: &[f64], s: f64) -> Point2 {
     let (i, t) = locate(points, st, s);
-    lerp(points[i], points[i + 1], t)
+    points[i].lerp(points[i + 1], t)
 }
 
 /// The points at many arc lengths, computing the stations once (`point_at` per call is O(n)).
@@ -56,7 +55,7 @@ pub fn points_at(points: &[Point2], at: impl IntoIterator<Item = f64>) -> Vec<Po
     at.into_iter()
         .map(|s| {
             let (i, t) = locate(points, &st, s);
-            lerp(points[i], points[i + 1], t)
+            points[i].lerp(points[i + 1], t)
         })
         .collect()
 }
@@ -77,14 +76,14 @@ pub fn project_along(points: &[Point2], queries: &[Point2]) -> Vec<f64> {
             let mut best = (f64::INFINITY, 0.0, at);
             for k in lo..hi {
                 let (a, b) = (points[k], points[k + 1]);
-                let d = sub(b, a);
+                let d = b - a;
                 let len2 = d.x * d.x + d.y * d.y;
                 let t = if len2 > 0.0 {
-                    (super::dot(sub(p, a), d) / len2).clamp(0.0, 1.0)
+                    ((p - a).dot(d) / len2).clamp(0.0, 1.0)
                 } else {
                     0.0
                 };
-                let dist = lerp(a, b, t).distance(p);
+                let dist = a.lerp(b, t).distance(p);
                 if dist < best.0 {
                     best = (dist, st[k] + t * (st[k + 1] - st[k]), k);
                 }
@@ -103,7 +102,7 @@ pub fn tangent_at(points: &[Point2], s: f64) -> Point2 {
 /// [`tangent_at`] with the polyline's stations given.
 pub fn tangent_at_stations(points: &[Point2], st: &[f64], s: f64) -> Point2 {
     let (i, _) = locate(points, st, s);
-    unit(sub(points[i + 1], points[i]))
+    (points[i + 1] - points[i]).unit()
 }
 
 /// The part of the polyline between arc lengths `s0 < s1`, with exact end points.
@@ -115,13 +114,13 @@ pub fn slice(points: &[Point2], s0: f64, s1: f64) -> Vec<Point2> {
 pub fn slice_at_stations(points: &[Point2], st: &[f64], s0: f64, s1: f64) -> Vec<Point2> {
     let (i0, t0) = locate(points, st, s0);
     let (i1, t1) = locate(points, st, s1);
-    let mut out = vec![lerp(points[i0], points[i0 + 1], t0)];
+    let mut out = vec![points[i0].lerp(points[i0 + 1], t0)];
     for (k, p) in points.iter().enumerate().take(i1 + 1).skip(i0 + 1) {
         if st[k] > s0 && st[k] < s1 {
             out.push(*p);
         }
     }
-    let end = lerp(points[i1], points[i1 + 1], t1);
+    let end = points[i1].lerp(points[i1 + 1], t1);
     if out.last().is_none_or(|p| p.distance(end) > 1e-9) || out.len() == 1 {
         out.push(end);
     }

@@ -6,7 +6,6 @@
 //! cusps (the centripetal parameterisation), and needs no fitting. Written by hand: the spline
 //! crates on crates.io use the uniform parameterisation and have no deviation bound.
 
-use super::{add, scale, sub};
 use roadgen_ir::Point2;
 
 /// Pieces shorter than this are not subdivided.
@@ -28,8 +27,8 @@ pub fn catmull_rom(points: &[Point2]) -> Vec<Point2> {
     }
     // Phantom end points continue the first and last pieces straight, so the curve leaves each end
     // node in the direction of the input.
-    let first = sub(scale(points[0], 2.0), points[1]);
-    let last = sub(scale(points[n - 1], 2.0), points[n - 2]);
+    let first = points[0] * 2.0 - points[1];
+    let last = points[n - 1] * 2.0 - points[n - 2];
     let at = |i: isize| -> Point2 {
         if i < 0 {
             first
@@ -48,9 +47,8 @@ pub fn catmull_rom(points: &[Point2]) -> Vec<Point2> {
             at(i as isize + 2),
         );
         let len = p1.distance(p2);
-        let bends = |a: Point2, b: Point2, c: Point2| {
-            super::signed_angle(sub(b, a), sub(c, b)).abs() > STRAIGHT
-        };
+        let bends =
+            |a: Point2, b: Point2, c: Point2| super::signed_angle(b - a, c - b).abs() > STRAIGHT;
         let curved = (i > 0 && bends(p0, p1, p2)) || (i + 2 < n && bends(p1, p2, p3));
         let (m1, m2) = tangents(p0, p1, p2, p3);
         // Samples every SPACING metres, and close enough that the curve turns at most MAX_TURN
@@ -60,7 +58,7 @@ pub fn catmull_rom(points: &[Point2]) -> Vec<Point2> {
         if curved && (len >= MIN_PIECE || pieces > 1) {
             let sample = |k: f64| -> Vec<Point2> {
                 (1..pieces)
-                    .map(|j| hermite(p1, scale(m1, k), p2, scale(m2, k), j as f64 / pieces as f64))
+                    .map(|j| hermite(p1, m1 * k, p2, m2 * k, j as f64 / pieces as f64))
                     .collect()
             };
             let mut pts = sample(1.0);
@@ -93,12 +91,12 @@ const BEND_REACH: usize = 3;
 /// as tight, as it is for the offsets (an offset by `t` on the inside reverses a piece shorter than
 /// about t·turn/2).
 pub fn bend_radius(p: &[Point2], i: usize) -> f64 {
-    let (a, b) = (sub(p[i], p[i - 1]), sub(p[i + 1], p[i]));
+    let (a, b) = (p[i] - p[i - 1], p[i + 1] - p[i]);
     let turn = super::signed_angle(a, b).abs();
     if turn < 1e-9 {
         f64::INFINITY
     } else {
-        super::norm(a).min(super::norm(b)) / turn
+        a.norm().min(b.norm()) / turn
     }
 }
 
@@ -144,7 +142,7 @@ pub fn widen_bends(points: &mut Vec<Point2>, min_radius: f64, max_move: f64) -> 
             1
         };
         for k in 1..=pieces {
-            dense.push(super::lerp(w[0], w[1], k as f64 / pieces as f64));
+            dense.push(w[0].lerp(w[1], k as f64 / pieces as f64));
         }
     }
     let origin = dense.clone();
@@ -170,7 +168,7 @@ pub fn widen_bends(points: &mut Vec<Point2>, min_radius: f64, max_move: f64) -> 
         let before: Vec<Point2> = dense[lo - 1..=hi + 1].to_vec();
         for i in (lo..=hi).filter(|&i| active[i - lo]) {
             let (prev, here, next) = (before[i - lo], before[i + 1 - lo], before[i + 2 - lo]);
-            dense[i] = super::lerp(here, super::lerp(prev, next, 0.5), 0.5);
+            dense[i] = here.lerp(prev.lerp(next, 0.5), 0.5);
         }
         if (lo..=hi).any(|i| dense[i].distance(origin[i]) > max_move) {
             dense[lo - 1..=hi + 1].copy_from_slice(&before);
@@ -198,14 +196,8 @@ fn tangents(p0: Point2, p1: Point2, p2: Point2, p3: Point2) -> (Point2, Point2) 
     let (d0, d1, d2) = (knot(p0, p1), knot(p1, p2), knot(p2, p3));
     let m = |a: Point2, b: Point2, c: Point2, da: f64, db: f64| -> Point2 {
         // (b - a)/da - (c - a)/(da + db) + (c - b)/db, scaled to the piece's knot span.
-        let t = add(
-            sub(
-                scale(sub(b, a), 1.0 / da),
-                scale(sub(c, a), 1.0 / (da + db)),
-            ),
-            scale(sub(c, b), 1.0 / db),
-        );
-        scale(t, d1)
+        let t = (b - a) * (1.0 / da) - (c - a) * (1.0 / (da + db)) + (c - b) * (1.0 / db);
+        t * d1
     };
     (m(p0, p1, p2, d0, d1), m(p1, p2, p3, d1, d2))
 }

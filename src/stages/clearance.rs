@@ -352,7 +352,7 @@ fn along_normals(
     road: &Road,
     side: Side,
 ) -> Option<(Vec<Point2>, Vec<Point2>)> {
-    use crate::geometry::{add, intersect, left, scale, sub, unit};
+    use crate::geometry::intersect;
     let axis = &road.seg_axis;
     let sign = if side == Side::Left { 1.0 } else { -1.0 };
     let reach = road.attrs.width / 2.0 + 1.0;
@@ -366,19 +366,16 @@ fn along_normals(
     let mut stations = Vec::new();
     for w in axis.windows(2) {
         let n = (w[0].distance(w[1]) / NORMAL_STEP).ceil().max(1.0) as usize;
-        let normal = scale(left(unit(sub(w[1], w[0]))), sign);
+        let normal = (w[1] - w[0]).unit().left() * sign;
         for k in 0..n {
-            stations.push((
-                crate::geometry::lerp(w[0], w[1], (k as f64 + 0.5) / n as f64),
-                normal,
-            ));
+            stations.push((w[0].lerp(w[1], (k as f64 + 0.5) / n as f64), normal));
         }
     }
     let index = crate::geometry::segment_index::SegmentIndex::new(edges.iter().copied());
     let t: Vec<f64> = stations
         .iter()
         .map(|&(p, n)| {
-            let far = add(p, scale(n, reach));
+            let far = p + n * reach;
             index
                 .near(p, far)
                 .filter_map(|k| intersect::segments(p, far, edges[k].0, edges[k].1))
@@ -393,12 +390,7 @@ fn along_normals(
             .min(t[(k + 1).min(t.len() - 1)])
     });
     let mut out = vec![boundary[0]];
-    out.extend(
-        stations
-            .iter()
-            .zip(eroded)
-            .map(|(&(p, n), t)| add(p, scale(n, t))),
-    );
+    out.extend(stations.iter().zip(eroded).map(|(&(p, n), t)| p + n * t));
     out.push(*boundary.last()?);
     polyline::dedup(&mut out);
     let mut ring: Vec<Point2> = match side {

@@ -7,7 +7,7 @@
 
 use super::{Built, Context};
 use crate::BuildError;
-use crate::geometry::{self, intersect};
+use crate::geometry::intersect;
 use roadgen_ir::{
     Conflict, ConflictKind, ILane, Intersection, MAX_REGULATED_ILANES, Network, Point2, RoadId,
     Turn,
@@ -108,11 +108,11 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
             }
             let a = &r.seg_axis;
             let out = if at_end {
-                geometry::sub(a[a.len() - 2], a[a.len() - 1])
+                a[a.len() - 2] - a[a.len() - 1]
             } else {
-                geometry::sub(a[1], a[0])
+                a[1] - a[0]
             };
-            legs.push(((r.id, at_end), r.attrs.priority, geometry::unit(out)));
+            legs.push(((r.id, at_end), r.attrs.priority, out.unit()));
         }
     }
     legs.sort_by_key(|l| std::cmp::Reverse(l.1));
@@ -127,7 +127,7 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
                 continue;
             }
             // Opposite directions (dot −1) continue each other straight.
-            let straightness = -geometry::dot(a.2, b.2);
+            let straightness = -a.2.dot(b.2);
             let key = (b.1, straightness);
             if best.is_none_or(|(p, s, _, _)| (key.0, key.1) > (p, s)) {
                 best = Some((key.0, key.1, a.0, b.0));
@@ -168,10 +168,10 @@ fn gives_way(net: &Network, main: &[LegKey], a: &ILane, b: &ILane) -> bool {
         return order(a.turn) < order(b.turn);
     }
     // Right before left: `a` yields when `b` comes from its right.
-    let heading = geometry::unit(geometry::sub(a.control[1], a.control[0]));
-    let towards_b = geometry::sub(b.control[0], a.control[0]);
-    let from_right = geometry::cross(heading, towards_b) < 0.0;
-    if geometry::norm(towards_b) < 1e-9 {
+    let heading = (a.control[1] - a.control[0]).unit();
+    let towards_b = b.control[0] - a.control[0];
+    let from_right = heading.cross(towards_b) < 0.0;
+    if towards_b.norm() < 1e-9 {
         return a.id > b.id;
     }
     from_right

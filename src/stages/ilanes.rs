@@ -19,11 +19,11 @@ const CONTINUATION_WITHIN: f64 = 1.05;
 
 fn end_heading(l: &Lane) -> Point2 {
     let c = &l.centre;
-    geometry::unit(geometry::sub(c[c.len() - 1], c[c.len() - 2]))
+    (c[c.len() - 1] - c[c.len() - 2]).unit()
 }
 
 fn start_heading(l: &Lane) -> Point2 {
-    geometry::unit(geometry::sub(l.centre[1], l.centre[0]))
+    (l.centre[1] - l.centre[0]).unit()
 }
 
 /// The angle (radians, left positive) from the end of `from` to the start of `to`.
@@ -245,8 +245,8 @@ fn controls(from: &Lane, to: &Lane, turn: Turn) -> [Point2; 4] {
     let h = chord * k;
     [
         p0,
-        geometry::add(p0, geometry::scale(end_heading(from), h)),
-        geometry::sub(p3, geometry::scale(start_heading(to), h)),
+        p0 + end_heading(from) * h,
+        p3 - start_heading(to) * h,
         p3,
     ]
 }

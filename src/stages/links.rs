@@ -95,7 +95,7 @@ fn crossed_cut_lines(r: &Road, boundary: &[Point2]) -> Option<Point2> {
     let (a0, a1) = (r.seg_axis[0], *r.seg_axis.last().expect("axis"));
     let (b0, b1) = (boundary[0], *boundary.last().expect("boundary"));
     let (t, _) = crate::geometry::intersect::segments(a0, b0, a1, b1)?;
-    Some(crate::geometry::lerp(a0, b0, t))
+    Some(a0.lerp(b0, t))
 }
 
 /// The outer boundary on `side` between the cuts, in the axis direction, with exact cut points;

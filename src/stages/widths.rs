@@ -49,8 +49,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             let n = ((st[k + 1] - st[k]) / PIECE).ceil().max(1.0) as usize;
             for m in 0..n {
                 let (t0, t1) = (m as f64 / n as f64, (m + 1) as f64 / n as f64);
-                let p = geometry::lerp(r.axis[k], r.axis[k + 1], t0);
-                let q = geometry::lerp(r.axis[k], r.axis[k + 1], t1);
+                let p = r.axis[k].lerp(r.axis[k + 1], t0);
+                let q = r.axis[k].lerp(r.axis[k + 1], t1);
                 let span = st[k + 1] - st[k];
                 let data = (i, st[k] + t0 * span, st[k] + t1 * span);
                 pieces.push(GeomWithData::new(Line::new([p.x, p.y], [q.x, q.y]), data));
@@ -98,7 +98,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             if intersect::segments(p0, p1, q0, q1).is_some() {
                 continue;
             }
-            let angle = geometry::signed_angle(geometry::sub(p1, p0), geometry::sub(q1, q0)).abs();
+            let angle = geometry::signed_angle(p1 - p0, q1 - q0).abs();
             if angle.min(std::f64::consts::PI - angle) > ALONGSIDE {
                 continue;
             }

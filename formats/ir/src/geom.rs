@@ -15,6 +15,73 @@ impl Point2 {
     pub fn distance(self, other: Point2) -> f64 {
         (self.x - other.x).hypot(self.y - other.y)
     }
+
+    pub fn dot(self, other: Point2) -> f64 {
+        self.x * other.x + self.y * other.y
+    }
+
+    /// The z of the 3D cross product: positive when `other` turns counter-clockwise from `self`.
+    pub fn cross(self, other: Point2) -> f64 {
+        self.x * other.y - self.y * other.x
+    }
+
+    /// Length, as a vector.
+    pub fn norm(self) -> f64 {
+        self.x.hypot(self.y)
+    }
+
+    /// Scaled to length 1, or the zero vector if it has no length (no direction to keep).
+    pub fn unit(self) -> Point2 {
+        let n = self.norm();
+        if n > 0.0 {
+            self * (1.0 / n)
+        } else {
+            Point2::new(0.0, 0.0)
+        }
+    }
+
+    /// Turned 90° counter-clockwise: the left normal of a direction.
+    pub fn left(self) -> Point2 {
+        Point2::new(-self.y, self.x)
+    }
+
+    /// The point a fraction `t` of the way to `other`.
+    pub fn lerp(self, other: Point2, t: f64) -> Point2 {
+        Point2::new(
+            self.x + t * (other.x - self.x),
+            self.y + t * (other.y - self.y),
+        )
+    }
+}
+
+/// Points are vectors too (from the origin), as in geo-types: `a - b` is the vector from `b` to
+/// `a`, `p + d * t` the point `t` along `d` from `p`.
+impl std::ops::Add for Point2 {
+    type Output = Point2;
+    fn add(self, o: Point2) -> Point2 {
+        Point2::new(self.x + o.x, self.y + o.y)
+    }
+}
+
+impl std::ops::Sub for Point2 {
+    type Output = Point2;
+    fn sub(self, o: Point2) -> Point2 {
+        Point2::new(self.x - o.x, self.y - o.y)
+    }
+}
+
+impl std::ops::Mul<f64> for Point2 {
+    type Output = Point2;
+    fn mul(self, k: f64) -> Point2 {
+        Point2::new(self.x * k, self.y * k)
+    }
+}
+
+impl std::ops::Neg for Point2 {
+    type Output = Point2;
+    fn neg(self) -> Point2 {
+        Point2::new(-self.x, -self.y)
+    }
 }
 
 /// Length of a polyline, the sum of its pieces.

@@ -124,7 +124,7 @@ fn centroid(ring: &[Point2]) -> Point2 {
     let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
     let o = ring[0];
     for i in 0..ring.len() {
-        let (p, q) = (sub(ring[i], o), sub(ring[(i + 1) % ring.len()], o));
+        let (p, q) = (ring[i] - o, ring[(i + 1) % ring.len()] - o);
         let cross = p.x * q.y - q.x * p.y;
         a += cross;
         cx += (p.x + q.x) * cross;
@@ -138,32 +138,14 @@ fn centroid(ring: &[Point2]) -> Point2 {
 
 /// A dead end's outline: the road's end line and a strip half a metre beyond it.
 fn dead_end_shape(axis_end: Point2, outward: Point2, half_width: f64) -> Vec<Point2> {
-    let n = Point2::new(-outward.y, outward.x);
-    let beyond = along(axis_end, outward, 0.5);
+    let n = outward.left();
+    let beyond = axis_end + outward * 0.5;
     vec![
-        along(axis_end, n, half_width),
-        along(axis_end, n, -half_width),
-        along(beyond, n, -half_width),
-        along(beyond, n, half_width),
+        axis_end + n * half_width,
+        axis_end + n * -half_width,
+        beyond + n * -half_width,
+        beyond + n * half_width,
     ]
-}
-
-fn sub(a: Point2, b: Point2) -> Point2 {
-    Point2::new(a.x - b.x, a.y - b.y)
-}
-
-/// `p + d·t`.
-fn along(p: Point2, d: Point2, t: f64) -> Point2 {
-    Point2::new(p.x + d.x * t, p.y + d.y * t)
-}
-
-fn unit(v: Point2) -> Point2 {
-    let l = (v.x * v.x + v.y * v.y).sqrt();
-    if l > 0.0 {
-        Point2::new(v.x / l, v.y / l)
-    } else {
-        Point2::new(1.0, 0.0)
-    }
 }
 
 fn turn_rank(t: Turn) -> u8 {
@@ -209,7 +191,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
                 junctions.push(dead_end(
                     r.start_node,
                     a,
-                    unit(sub(a, r.seg_axis[1])),
+                    (a - r.seg_axis[1]).unit(),
                     half,
                     z,
                 ));
@@ -221,7 +203,7 @@ pub fn build(net: &Network) -> SumoNet<'_> {
             None => {
                 let before = r.seg_axis[r.seg_axis.len() - 2];
                 let h = r.profile.as_ref().map(|p| p.height_at(r.cut_end));
-                junctions.push(dead_end(r.end_node, z, unit(sub(z, before)), half, h));
+                junctions.push(dead_end(r.end_node, z, (z - before).unit(), half, h));
                 junctions.len() - 1
             }
         };
@@ -382,17 +364,17 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
     let leaving = *back.lanes.last()?;
     let (a, b) = (&net.lanes[arriving].centre, &net.lanes[leaving].centre);
     let (start, end) = (*a.last()?, b[0]);
-    let outward = unit(sub(start, a[a.len() - 2]));
-    let across = sub(end, start);
-    let radius = (across.x.hypot(across.y) / 2.0).max(TURNAROUND_MIN_RADIUS);
+    let outward = (start - a[a.len() - 2]).unit();
+    let across = end - start;
+    let radius = (across.norm() / 2.0).max(TURNAROUND_MIN_RADIUS);
     let mid = Point2::new((start.x + end.x) / 2.0, (start.y + end.y) / 2.0);
-    let n = unit(across);
+    let n = across.unit();
     const STEPS: usize = 12;
     let centre: Vec<Point2> = (0..=STEPS)
         .map(|i| {
             let t = std::f64::consts::PI * i as f64 / STEPS as f64;
-            let half = across.x.hypot(across.y) / 2.0;
-            along(along(mid, n, -half * t.cos()), outward, radius * t.sin())
+            let half = across.norm() / 2.0;
+            mid + n * (-half * t.cos()) + outward * (radius * t.sin())
         })
         .collect();
     let length = centre.windows(2).map(|w| w[0].distance(w[1])).sum();

@@ -437,7 +437,7 @@ fn densify(ring: &[Point2], step: f64, height: Option<&dyn Fn(Point2) -> f64>) -
         let forward = (a.x, a.y) <= (b.x, b.y);
         let (from, to) = if forward { (a, b) } else { (b, a) };
         let points: Vec<Point2> = (0..=n)
-            .map(|k| crate::geometry::lerp(from, to, k as f64 / n as f64))
+            .map(|k| from.lerp(to, k as f64 / n as f64))
             .collect();
         let keep: Vec<usize> = match height {
             None => (0..=n).collect(),

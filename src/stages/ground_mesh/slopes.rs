@@ -6,7 +6,6 @@
 
 use super::Cdt;
 use crate::dems::Dems;
-use crate::geometry::{add, left, lerp, scale, sub, unit};
 use rayon::prelude::*;
 use roadgen_ir::Point2;
 use rstar::primitives::{GeomWithData, Line};
@@ -89,7 +88,7 @@ impl Seam {
             .pieces
             .par_iter()
             .map(|&(a, b, ha, hb)| {
-                let outward = scale(left(unit(sub(b, a))), -1.0);
+                let outward = (b - a).unit().left() * -1.0;
                 let n = (a.distance(b) / TOE_STEP).ceil().max(1.0) as usize;
                 let mut piece = PieceToes {
                     reach: MIN_TOE,
@@ -97,7 +96,7 @@ impl Seam {
                 };
                 for k in 0..n {
                     let t = (k as f64 + 0.5) / n as f64;
-                    let s = lerp(a, b, t);
+                    let s = a.lerp(b, t);
                     let h = ha + t * (hb - ha);
                     let Some((toe, g, d)) = toe(s, h, outward, ground) else {
                         continue;
@@ -163,11 +162,11 @@ impl Seam {
 fn toe(s: Point2, h: f64, outward: Point2, ground: &Dems) -> Option<(Point2, f64, f64)> {
     let mut d = MIN_TOE;
     for _ in 0..4 {
-        let g = ground.height(add(s, scale(outward, d)))?;
+        let g = ground.height(s + outward * d)?;
         let run = if g > h { CUT_RUN } else { FILL_RUN };
         d = ((g - h).abs() * run).clamp(MIN_TOE, MAX_TOE);
     }
-    let p = add(s, scale(outward, d));
+    let p = s + outward * d;
     Some((p, ground.height(p)?, d))
 }
 

@@ -2,7 +2,7 @@
 //! how far two legs' surfaces overlap.
 
 use super::limits::{GORE_MAX, MIN_CUT};
-use crate::geometry::{self, bezier, intersect, offset, polygon, polyline};
+use crate::geometry::{bezier, intersect, offset, polygon, polyline};
 use roadgen_ir::{End, Junction, Point2, Road, RoadId};
 
 /// Boundaries are extended behind the leg's node by this many metres, so that corners of joined
@@ -70,8 +70,8 @@ pub(super) fn outward_axis(r: &Road, at_end: bool) -> Vec<Point2> {
     if at_end {
         axis.reverse();
     }
-    let dir = geometry::unit(geometry::sub(axis[1], axis[0]));
-    axis.insert(0, geometry::sub(axis[0], geometry::scale(dir, BACK)));
+    let dir = (axis[1] - axis[0]).unit();
+    axis.insert(0, axis[0] - dir * BACK);
     axis
 }
 
@@ -89,7 +89,7 @@ pub(super) fn legs_of(
             let r = &roads[road];
             let at_end = l.end == End::End;
             let axis = outward_axis(r, at_end);
-            let d = geometry::sub(axis[2.min(axis.len() - 1)], j.centre);
+            let d = axis[2.min(axis.len() - 1)] - j.centre;
             let angle = if d.x == 0.0 && d.y == 0.0 {
                 k as f64 / n
             } else {
@@ -124,7 +124,7 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
     let (_, sa, sb) = intersect::first_crossing(la, rb)?;
     let ta = polyline::tangent_at(la, sa);
     let tb = polyline::tangent_at(rb, sb);
-    let theta = geometry::dot(ta, tb).clamp(-1.0, 1.0).acos();
+    let theta = ta.dot(tb).clamp(-1.0, 1.0).acos();
     if theta < 1e-6 {
         return None;
     }
@@ -149,12 +149,7 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
         polyline::tangent_at(la, sa + d),
         polyline::tangent_at(rb, sb + d),
     );
-    let control = [
-        pa,
-        geometry::sub(pa, geometry::scale(ta2, h)),
-        geometry::sub(pb, geometry::scale(tb2, h)),
-        pb,
-    ];
+    let control = [pa, pa - ta2 * h, pb - tb2 * h, pb];
     let arc = if d > 0.0 {
         bezier::sample(&control, ARC_SPACING)
     } else {
@@ -211,13 +206,11 @@ pub(super) fn reach(leg: &Leg) -> Reach {
         } else {
             0.0
         };
-        let p = geometry::lerp(axis[piece], axis[piece + 1], t);
+        let p = axis[piece].lerp(axis[piece + 1], t);
         // Slightly inset, so that roads which only touch side by side do not count as overlapping.
-        let n = geometry::scale(
-            geometry::left(geometry::unit(geometry::sub(axis[piece + 1], axis[piece]))),
-            (leg.half_width - OVERLAP_INSET).max(0.0),
-        );
-        sections.push((s, geometry::add(p, n), geometry::sub(p, n)));
+        let n = (axis[piece + 1] - axis[piece]).unit().left()
+            * (leg.half_width - OVERLAP_INSET).max(0.0);
+        sections.push((s, p + n, p - n));
         s += OVERLAP_STEP;
     }
     Reach {
@@ -241,7 +234,7 @@ pub(super) fn overlap_extent(a: &Reach, b: &Reach) -> f64 {
         .iter()
         .rev()
         .find(|(_, l, r)| {
-            (in_box(l) || in_box(r) || in_box(&geometry::lerp(*l, *r, 0.5)))
+            (in_box(l) || in_box(r) || in_box(&l.lerp(*r, 0.5)))
                 && polygon::segment_touches_ring(*l, *r, &b.surface)
         })
         .map_or(0.0, |(s, _, _)| *s);

@@ -3,7 +3,6 @@
 //! Intersections), at the profile's heights.
 
 use super::at;
-use crate::geometry::{lerp, unit};
 use roadgen_ir::{Network, Point2, Road, TriMesh};
 
 /// Line width, the height above the surface, the inset of edge lines from the outer lane edge,
@@ -102,7 +101,7 @@ fn sample_axis(axis: &[Point2], height: &dyn Fn(f64) -> f64) -> Vec<(Point2, f64
             .into_iter()
             .skip(1)
         {
-            out.push((lerp(w[0], w[1], k as f64 / n as f64), samples[k].0));
+            out.push((w[0].lerp(w[1], k as f64 / n as f64), samples[k].0));
         }
         s += len;
     }
@@ -118,7 +117,7 @@ fn offset_line(axis: &[(Point2, f64)], offset: f64) -> Vec<(Point2, f64)> {
             axis[i.saturating_sub(1)].0,
             axis[(i + 1).min(axis.len() - 1)].0,
         );
-        let t = unit(Point2::new(b.x - a.x, b.y - a.y));
+        let t = Point2::new(b.x - a.x, b.y - a.y).unit();
         let n = Point2::new(-t.y, t.x);
         let (p, s) = axis[i];
         out.push((Point2::new(p.x + n.x * offset, p.y + n.y * offset), s));
@@ -153,7 +152,7 @@ fn dashes(pts: &[(Point2, f64)]) -> Vec<Vec<(Point2, f64)>> {
         for c in cuts.windows(2) {
             let mid = s + (c[0] + c[1]) / 2.0;
             let on = mid.rem_euclid(period) < DASH;
-            let at = |d: f64| (lerp(a, b, d / len), ha + (hb - ha) * d / len);
+            let at = |d: f64| (a.lerp(b, d / len), ha + (hb - ha) * d / len);
             if on {
                 if current.is_empty() {
                     current.push(at(c[0]));
@@ -188,7 +187,7 @@ fn ribbon(m: &mut TriMesh, pts: &[(Point2, f64)]) {
             pts[i.saturating_sub(1)].0,
             pts[(i + 1).min(pts.len() - 1)].0,
         );
-        let t = unit(Point2::new(b.x - a.x, b.y - a.y));
+        let t = Point2::new(b.x - a.x, b.y - a.y).unit();
         let n = Point2::new(-t.y * WIDTH / 2.0, t.x * WIDTH / 2.0);
         let (p, h) = pts[i];
         m.positions.push(at(Point2::new(p.x - n.x, p.y - n.y), h));

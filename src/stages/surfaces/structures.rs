@@ -3,7 +3,6 @@
 //! not modelled through the mountain).
 
 use super::{add_polygon, add_quad, at};
-use crate::geometry::unit;
 use roadgen_ir::{LinkId, Network, Point2, Road, TriMesh};
 
 /// Depth of a deck below its surface, and the parapet above it (metres).
@@ -81,7 +80,7 @@ pub fn portals(net: &Network, road: &Road) -> (TriMesh, TriMesh) {
             (*left.last().unwrap(), *right.last().unwrap(), road.cut_end)
         };
         let h = profile.height_at(s);
-        let along = unit(Point2::new(b.x - a.x, b.y - a.y));
+        let along = Point2::new(b.x - a.x, b.y - a.y).unit();
         let (aa, bb) = (
             Point2::new(a.x - along.x * PIER, a.y - along.y * PIER),
             Point2::new(b.x + along.x * PIER, b.y + along.y * PIER),
