@@ -52,9 +52,11 @@ fn network_cases_build_or_fail_cleanly() {
             Ok(outcome) => {
                 let out = roadgen::write::OutputOptions::default();
                 // As the fuzz target wrote them: these cases have no DEM.
-                for format in roadgen::write::network_only_outputs(false) {
+                let formats: Vec<_> = roadgen::write::network_only_outputs(false).collect();
+                let prepared = roadgen::write::Prepared::new(&outcome, &out, &formats);
+                for format in formats {
                     for file in format.files {
-                        (file.write)(&outcome, &out, &mut std::io::sink()).unwrap();
+                        (file.write)(&prepared, &mut std::io::sink()).unwrap();
                     }
                 }
             }

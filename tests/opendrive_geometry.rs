@@ -4,7 +4,7 @@
 mod common;
 
 use roadgen::{BuildOptions, build, pipeline::Silent};
-use roadgen_opendrive::geometry::{deviation, fit};
+use roadgen_opendrive::read_back::{deviation, fit};
 
 #[test]
 fn clip_reference_lines_within_5_cm() {

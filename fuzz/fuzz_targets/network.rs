@@ -71,9 +71,11 @@ libfuzzer_sys::fuzz_target!(|net: Net| {
         return;
     };
     let out = roadgen::write::OutputOptions::default();
-    for format in roadgen::write::network_only_outputs(false) {
+    let formats: Vec<_> = roadgen::write::network_only_outputs(false).collect();
+    let prepared = roadgen::write::Prepared::new(&outcome, &out, &formats);
+    for format in formats {
         for file in format.files {
-            let _ = (file.write)(&outcome, &out, &mut std::io::sink());
+            let _ = (file.write)(&prepared, &mut std::io::sink());
         }
     }
 });

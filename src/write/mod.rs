@@ -31,7 +31,41 @@ impl Default for OutputOptions {
 pub struct OutputFile {
     /// Appended to the output name: `NAME.report.json`.
     pub extension: &'static str,
-    pub write: fn(&Outcome, &OutputOptions, &mut dyn Write) -> io::Result<()>,
+    pub write: fn(&Prepared, &mut dyn Write) -> io::Result<()>,
+}
+
+/// What one run's files are written from: the build's outcome, the options, and what several
+/// files share, made once: the SUMO model that the `.net.xml` and the four plain XML files are
+/// written from.
+pub struct Prepared<'a> {
+    pub outcome: &'a Outcome,
+    pub options: &'a OutputOptions,
+    sumo: Option<roadgen_sumo::SumoNet<'a>>,
+}
+
+impl<'a> Prepared<'a> {
+    /// For writing `formats`' files of `outcome`.
+    pub fn new(
+        outcome: &'a Outcome,
+        options: &'a OutputOptions,
+        formats: &[&OutputFormat],
+    ) -> Self {
+        let sumo = formats
+            .iter()
+            .any(|f| f.sumo_model)
+            .then(|| roadgen_sumo::SumoNet::new(outcome.network()));
+        Self {
+            outcome,
+            options,
+            sumo,
+        }
+    }
+
+    fn sumo(&self) -> io::Result<&roadgen_sumo::SumoNet<'a>> {
+        self.sumo
+            .as_ref()
+            .ok_or_else(|| io::Error::other("the SUMO model was not prepared for this format"))
+    }
 }
 
 pub struct OutputFormat {
@@ -44,6 +78,8 @@ pub struct OutputFormat {
     /// Seconds its files took to write for the whole Andorra extract with its DEM (as measured
     /// once): the longest start first when the writers run side by side.
     pub cost: f32,
+    /// Written from the SUMO model (made once for all such formats of a run).
+    pub sumo_model: bool,
     /// Most formats are one file; SUMO's plain XML is four.
     pub files: &'static [OutputFile],
 }
@@ -55,6 +91,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 0.0,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "report.json",
             write: write_report,
@@ -66,6 +103,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 1.0,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "geojson",
             write: write_geojson,
@@ -77,6 +115,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 0.27,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "preview.png",
             write: write_preview,
@@ -88,6 +127,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: false,
         needs_meshes: false,
         cost: 0.1,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "profiles.png",
             write: write_profiles,
@@ -99,6 +139,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 0.49,
+        sumo_model: true,
         files: &[OutputFile {
             extension: "net.xml",
             write: write_sumo,
@@ -110,9 +151,10 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 4.39,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "xodr",
-            write: |o, _, out| roadgen_opendrive::write_xodr(o.network(), out),
+            write: |p, out| roadgen_opendrive::write_xodr(p.outcome.network(), out),
         }],
     },
     OutputFormat {
@@ -121,9 +163,10 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: true,
         cost: 1.06,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "glb",
-            write: |o, _, out| roadgen_gltf::write_glb(o.network(), out),
+            write: |p, out| roadgen_gltf::write_glb(p.outcome.network(), out),
         }],
     },
     OutputFormat {
@@ -132,9 +175,10 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: true,
         cost: 1.39,
+        sumo_model: false,
         files: &[OutputFile {
             extension: "city.json",
-            write: |o, _, out| roadgen_cityjson::write_city_json(o.network(), out),
+            write: |p, out| roadgen_cityjson::write_city_json(p.outcome.network(), out),
         }],
     },
     OutputFormat {
@@ -143,34 +187,31 @@ pub const OUTPUTS: &[OutputFormat] = &[
         in_all: true,
         needs_meshes: false,
         cost: 0.53,
+        sumo_model: true,
         files: &[
             OutputFile {
                 extension: "nod.xml",
-                write: |o, _, out| {
-                    roadgen_sumo::write_plain(o.network(), roadgen_sumo::PlainFile::Nodes, out)
+                write: |p, out| {
+                    roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Nodes, out)
                 },
             },
             OutputFile {
                 extension: "edg.xml",
-                write: |o, _, out| {
-                    roadgen_sumo::write_plain(o.network(), roadgen_sumo::PlainFile::Edges, out)
+                write: |p, out| {
+                    roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Edges, out)
                 },
             },
             OutputFile {
                 extension: "con.xml",
-                write: |o, _, out| {
-                    roadgen_sumo::write_plain(
-                        o.network(),
-                        roadgen_sumo::PlainFile::Connections,
-                        out,
-                    )
+                write: |p, out| {
+                    roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Connections, out)
                 },
             },
             OutputFile {
                 extension: "tll.xml",
-                write: |o, _, out| {
+                write: |p, out| {
                     roadgen_sumo::write_plain(
-                        o.network(),
+                        p.sumo()?,
                         roadgen_sumo::PlainFile::TrafficLights,
                         out,
                     )
@@ -183,8 +224,9 @@ pub const OUTPUTS: &[OutputFormat] = &[
 /// Roads drawn in the profile picture: the longest with a profile.
 const PROFILES_SHOWN: usize = 6;
 
-fn write_profiles(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
-    let mut roads: Vec<&roadgen_ir::Road> = outcome
+fn write_profiles(p: &Prepared, out: &mut dyn Write) -> io::Result<()> {
+    let mut roads: Vec<&roadgen_ir::Road> = p
+        .outcome
         .network()
         .roads
         .iter()
@@ -210,12 +252,12 @@ fn write_profiles(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> 
     out.write_all(&png)
 }
 
-fn write_sumo(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
-    roadgen_sumo::write_net(outcome.network(), out)
+fn write_sumo(p: &Prepared, out: &mut dyn Write) -> io::Result<()> {
+    roadgen_sumo::write_net(p.sumo()?, out)
 }
 
-fn write_report(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
-    serde_json::to_writer_pretty(&mut *out, outcome.summary())?;
+fn write_report(p: &Prepared, out: &mut dyn Write) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *out, p.outcome.summary())?;
     out.write_all(b"\n")
 }
 
@@ -224,17 +266,15 @@ fn projection(outcome: &Outcome) -> io::Result<crate::projection::LocalProjectio
         .map_err(io::Error::other)
 }
 
-fn write_geojson(outcome: &Outcome, _: &OutputOptions, out: &mut dyn Write) -> io::Result<()> {
+fn write_geojson(p: &Prepared, out: &mut dyn Write) -> io::Result<()> {
+    let outcome = p.outcome;
     let proj = projection(outcome)?;
     let g = &outcome.network().georef;
     roadgen_geojson::write_geojson(outcome.network(), &|p| proj.local_to_lonlat(g, p), out)
 }
 
-fn write_preview(
-    outcome: &Outcome,
-    options: &OutputOptions,
-    out: &mut dyn Write,
-) -> io::Result<()> {
+fn write_preview(p: &Prepared, out: &mut dyn Write) -> io::Result<()> {
+    let (outcome, options) = (p.outcome, p.options);
     let bbox = match options.preview_bbox {
         Some([w, s, e, n]) => {
             let proj = projection(outcome)?;
@@ -298,6 +338,7 @@ pub fn write_outputs(
 ) -> Result<Vec<PathBuf>, OutputError> {
     use rayon::prelude::*;
     let staging = Staging::open(dir)?;
+    let prepared = Prepared::new(outcome, options, formats);
     // The writers only read the finished network, so they run side by side (on Andorra with
     // every writer, writing was half the run). Results are taken in order: a failure reported is
     // the first a sequential run would have met, and the outputs do not depend on the threads.
@@ -313,7 +354,7 @@ pub fn write_outputs(
         .par_iter()
         .map(|(i, _, file)| {
             let file_name = format!("{name}.{}", file.extension);
-            let r = staging.stage(&file_name, &|w| (file.write)(outcome, options, w));
+            let r = staging.stage(&file_name, &|w| (file.write)(&prepared, w));
             (*i, r)
         })
         .collect();

@@ -3,7 +3,7 @@
 
 use roadgen::geometry::{offset, polyline};
 use roadgen_ir::{Network, Point2};
-use roadgen_opendrive::read::{ReadRoad, roads};
+use roadgen_opendrive::read_back::{ReadRoad, roads};
 
 /// Sampling step along the reference lines (metres).
 const STEP: f64 = 0.25;

@@ -2,7 +2,7 @@
 //! network's ground mesh, textured), and the surfaces pass's bridge decks, tunnel portals and road
 //! markings.
 
-pub mod mesh;
+mod mesh;
 mod write;
 
 pub use write::write_glb;

@@ -157,6 +157,7 @@ fn hermite(points: &[Point2], t: &[Point2], i: usize, j: usize, s: f64) -> Param
     record(s, p0, t0, c, d)
 }
 
+#[cfg(any(test, feature = "read-back"))]
 fn distance_to(r: &ParamPoly3, q: Point2) -> f64 {
     nearest(r, q).0
 }
@@ -240,6 +241,7 @@ fn segment_distance(a: Point2, b: Point2, q: Point2) -> f64 {
 }
 
 /// Largest distance from the polyline's vertices to the nearest of the records.
+#[cfg(any(test, feature = "read-back"))]
 pub fn deviation(points: &[Point2], records: &[ParamPoly3]) -> f64 {
     points
         .iter()
@@ -267,6 +269,7 @@ pub struct Fitted {
 /// first vertex, the last vertex that still fits is found by galloping then bisecting. Down to
 /// single polyline pieces, which hold their two vertices exactly. Pieces meet in position and
 /// heading (the vertex tangents are shared), so the line is G1.
+#[cfg(any(test, feature = "read-back"))]
 pub fn fit(points: &[Point2], tolerance: f64) -> Fitted {
     fit_with_ends(points, tolerance, None)
 }

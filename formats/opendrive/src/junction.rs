@@ -1,38 +1,9 @@
 //! OpenDRIVE junctions: one per Intersection, its connecting roads, the priorities from the
 //! I_Lane conflicts, its 1.8 boundary, and the roundabout groups.
 
-use crate::model::{Connecting, OdrRoad};
+use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use roadgen_ir::{Intersection, Network};
 use std::collections::{BTreeMap, BTreeSet};
-
-/// A piece of a junction's 1.8 boundary, counter-clockwise.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Segment {
-    /// Across a road's end, from one outer lane to the other.
-    Joint {
-        road: usize,
-        at_end: bool,
-        from_lane: i32,
-        to_lane: i32,
-    },
-    /// Along the outer edge of a connecting road's lane.
-    Lane {
-        road: usize,
-        lane: i32,
-        /// Walked from the road's end to its start.
-        reversed: bool,
-    },
-}
-
-pub struct OdrJunction<'a> {
-    pub intersection: &'a Intersection,
-    /// Indices into [`crate::model::OdrNet::connecting`].
-    pub connecting: Vec<usize>,
-    /// (high, low) connecting road ids: `low` gives way.
-    pub priorities: Vec<(usize, usize)>,
-    /// Empty when a road loops back to the same junction (its two ends cannot be told apart).
-    pub boundary: Vec<Segment>,
-}
 
 pub(crate) fn junctions<'a>(
     net: &'a Network,

@@ -13,10 +13,11 @@
 
 use crate::borders;
 use crate::geometry::{self, ParamPoly3};
-use crate::junction::{self, OdrJunction};
+use crate::junction;
 use crate::plan::ReferenceLine;
 use crate::profile::{self, Poly3};
 use crate::signals::{self, Controller, Signal};
+use crate::types::{Connecting, Contact, OdrJunction, OdrRoad};
 use rayon::prelude::*;
 use roadgen_ir::{ILane, Lane, Network, Point2, Road};
 
@@ -27,47 +28,9 @@ pub const REFERENCE_LINE_TOLERANCE: f64 = 0.02;
 /// The profile is sampled this often along the reference line for its elevation records (metres).
 const ELEVATION_SAMPLING: f64 = 1.0;
 
-pub struct OdrRoad<'a> {
-    pub road: &'a Road,
-    pub line: ReferenceLine,
-    /// t of the border between the right (forward) and the left (backward) lanes: the divider of
-    /// a two-way road, the far edge of a one-way one.
-    pub lane_offset: Vec<Poly3>,
-    /// Right lanes from the centre out (ids −1, −2, ...), then left lanes from the centre out.
-    pub right: Vec<&'a Lane>,
-    pub left: Vec<&'a Lane>,
-    /// The width of all right (left) lanes together, from the Link boundaries; each lane takes
-    /// its share of it (`share`).
-    pub right_width: Vec<Poly3>,
-    pub left_width: Vec<Poly3>,
-    pub elevation: Vec<Poly3>,
-}
-
-/// Where a connecting road meets an ordinary road.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Contact {
-    /// Index into [`OdrNet::roads`] (= the xodr road id).
-    pub road: usize,
-    pub at_end: bool,
-    pub lane: i32,
-}
-
-pub struct Connecting<'a> {
-    pub id: usize,
-    pub ilane: &'a ILane,
-    pub junction: usize,
-    pub line: ReferenceLine,
-    pub width: (f64, f64),
-    pub height: f64,
-    pub from: Contact,
-    pub to: Contact,
-    pub speed_kmh: f64,
-}
-
 pub struct OdrNet<'a> {
-    pub net: &'a Network,
     pub roads: Vec<OdrRoad<'a>>,
-    pub connecting: Vec<Connecting<'a>>,
+    pub connecting: Vec<Connecting>,
     pub junctions: Vec<OdrJunction<'a>>,
     /// Junction ids of each roundabout, for `junctionGroup type="roundabout"`.
     pub roundabouts: Vec<Vec<usize>>,
@@ -98,7 +61,6 @@ impl<'a> OdrNet<'a> {
         let junctions = junction::junctions(net, &roads, &connecting);
         let (signals, controllers) = signals::signals(net, &roads);
         Self {
-            net,
             signals,
             controllers,
             roundabouts: junction::roundabouts(net),
@@ -286,7 +248,7 @@ fn connecting_road<'a>(
     lane_place: &[(usize, i32)],
     id: usize,
     il: &'a ILane,
-) -> Connecting<'a> {
+) -> Connecting {
     let (lf, lt) = (&net.lanes[il.from], &net.lanes[il.to]);
     let (rf, nf) = lane_place[il.from.index()];
     let (rt, nt) = lane_place[il.to.index()];
@@ -319,7 +281,6 @@ fn connecting_road<'a>(
     let speed = |l: &Lane| net.roads[l.road].attrs.speed_kmh;
     Connecting {
         id,
-        ilane: il,
         junction: intersection.id.index(),
         line: ReferenceLine::single(record),
         width: (
@@ -333,7 +294,7 @@ fn connecting_road<'a>(
     }
 }
 
-impl Connecting<'_> {
+impl Connecting {
     pub fn lane_offset(&self) -> Poly3 {
         let mut p = self.lane_width();
         p.a /= 2.0;

@@ -7,7 +7,7 @@
 //! controller; phases are left to the simulator (netconvert builds its own programme).
 
 use crate::borders;
-use crate::model::OdrRoad;
+use crate::types::OdrRoad;
 use roadgen_ir::Network;
 
 /// The catalogue code readers know for a vehicle traffic light (three lights, no arrows): the
@@ -21,7 +21,7 @@ pub const WIDTH: f64 = 0.3;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signal {
     pub id: String,
-    /// Index into [`crate::model::OdrNet::roads`] (= the xodr road id).
+    /// Index into the network's roads (`OdrNet::roads`, = the xodr road id).
     pub road: usize,
     pub s: f64,
     pub t: f64,

@@ -1,10 +1,10 @@
 //! `.xodr`: the header, the roads, the connecting roads, the junctions and the roundabout groups,
 //! in the order the 1.8 schema wants them (header, roads, controllers, junctions, groups).
 
-use crate::junction::{OdrJunction, Segment};
-use crate::model::{Connecting, OdrNet, OdrRoad};
+use crate::model::OdrNet;
 use crate::profile::Poly3;
 use crate::signals::Signal;
+use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
 use roadgen_ir::Network;

@@ -3,15 +3,16 @@
 //! conflicts; [`write_plain`] writes the plain XML files (`.nod.xml`, `.edg.xml`, `.con.xml`,
 //! `.tll.xml`) for users who want netconvert to rebuild the network from our shapes.
 //!
-//! Both start from one [`model::SumoNet`]: SUMO's view of the network (edges per direction,
-//! junctions, links in SUMO's index order), so the two writers cannot disagree.
+//! Both write one [`SumoNet`]: SUMO's view of the network (edges per direction, junctions, links
+//! in SUMO's index order), built once per run, so the five files cannot disagree.
 
-pub mod model;
+mod model;
 mod net;
 mod permissions;
 mod plain;
 mod tls;
 mod xml;
 
+pub use model::SumoNet;
 pub use net::write_net;
 pub use plain::{PlainFile, write_plain};

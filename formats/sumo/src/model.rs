@@ -68,14 +68,14 @@ pub struct Edge {
     pub lanes: Vec<LaneId>,
 }
 
+/// SUMO's view of a network: its edges, junctions and links, and where each L_Lane and I_Lane is
+/// among them.
 pub struct SumoNet<'a> {
-    pub net: &'a Network,
-    pub junctions: Vec<Junction>,
-    pub edges: Vec<Edge>,
+    pub(crate) net: &'a Network,
+    pub(crate) junctions: Vec<Junction>,
+    pub(crate) edges: Vec<Edge>,
     /// Per L_Lane: its edge and its index there.
-    pub lane_place: Vec<(usize, u8)>,
-    /// Per I_Lane: its junction and its link index there.
-    pub link_place: Vec<(usize, usize)>,
+    pub(crate) lane_place: Vec<(usize, u8)>,
 }
 
 /// Vehicles turn around at a dead end (as netconvert lets them) on a half circle this far (metres)
@@ -157,7 +157,14 @@ fn turn_rank(t: Turn) -> u8 {
     }
 }
 
-pub fn build(net: &Network) -> SumoNet<'_> {
+impl<'a> SumoNet<'a> {
+    /// SUMO's view of `net`, for [`crate::write_net`] and [`crate::write_plain`].
+    pub fn new(net: &'a Network) -> Self {
+        build(net)
+    }
+}
+
+fn build(net: &Network) -> SumoNet<'_> {
     let mut junctions: Vec<Junction> = net
         .intersections
         .iter()
@@ -331,7 +338,6 @@ pub fn build(net: &Network) -> SumoNet<'_> {
         junctions,
         edges,
         lane_place,
-        link_place,
     }
 }
 

@@ -1,7 +1,7 @@
 //! `.net.xml`: the network as SUMO loads it, in the order netconvert writes it (location, types,
 //! internal edges, edges, traffic light programs, junctions, connections).
 
-use crate::model::{self, JunctionKind, Link, SumoNet, dir};
+use crate::model::{JunctionKind, Link, SumoNet, dir};
 use crate::permissions::disallow;
 use crate::tls;
 use crate::xml::{XSI, empty, f2, point, schema, shape3, start};
@@ -16,8 +16,9 @@ const NET_VERSION: &str = "1.20";
 /// Lateral acceleration (m/s²) a turn's speed is limited by, as netconvert's `limitTurnSpeed`.
 const TURN_ACCELERATION: f64 = 5.5;
 
-pub fn write_net(net: &Network, out: &mut dyn Write) -> io::Result<()> {
-    let m = model::build(net);
+/// The `.net.xml` of the network `m` was built from.
+pub fn write_net(m: &SumoNet, out: &mut dyn Write) -> io::Result<()> {
+    let net = m.net;
     let mut w = start(out)?;
     let mut root = BytesStart::new("net");
     root.push_attribute(("version", NET_VERSION));
@@ -29,11 +30,11 @@ pub fn write_net(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     w.write_event(Event::Start(root))?;
     location(&mut w, net)?;
     types(&mut w, net)?;
-    internal_edges(&mut w, &m)?;
-    edges(&mut w, &m)?;
-    traffic_lights(&mut w, &m)?;
-    junctions(&mut w, &m)?;
-    connections(&mut w, &m)?;
+    internal_edges(&mut w, m)?;
+    edges(&mut w, m)?;
+    traffic_lights(&mut w, m)?;
+    junctions(&mut w, m)?;
+    connections(&mut w, m)?;
     w.write_event(Event::End(BytesEnd::new("net")))?;
     w.into_inner().write_all(b"\n")
 }

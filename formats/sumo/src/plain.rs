@@ -3,12 +3,11 @@
 //! `netconvert --node-files N --edge-files E --connection-files C --tllogic-files T` rebuilds a
 //! network from them that keeps our geometry where netconvert allows custom geometry.
 
-use crate::model::{self, JunctionKind, Link, SumoNet};
+use crate::model::{JunctionKind, Link, SumoNet};
 use crate::permissions::disallow;
 use crate::xml::{XSI, empty, f2, schema, shape, start};
 use quick_xml::Writer;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
-use roadgen_ir::Network;
 use std::io::{self, Write};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,8 +46,8 @@ impl PlainFile {
     }
 }
 
-pub fn write_plain(net: &Network, file: PlainFile, out: &mut dyn Write) -> io::Result<()> {
-    let m = model::build(net);
+/// One plain XML file of the network `m` was built from.
+pub fn write_plain(m: &SumoNet, file: PlainFile, out: &mut dyn Write) -> io::Result<()> {
     let mut w = start(out)?;
     let (name, xsd) = file.root();
     let mut root = BytesStart::new(name);
@@ -58,10 +57,10 @@ pub fn write_plain(net: &Network, file: PlainFile, out: &mut dyn Write) -> io::R
     root.push_attribute(("xsi:noNamespaceSchemaLocation", xsd.as_str()));
     w.write_event(Event::Start(root))?;
     match file {
-        PlainFile::Nodes => nodes(&mut w, &m)?,
-        PlainFile::Edges => edges(&mut w, &m)?,
-        PlainFile::Connections => connections(&mut w, &m)?,
-        PlainFile::TrafficLights => traffic_lights(&mut w, &m)?,
+        PlainFile::Nodes => nodes(&mut w, m)?,
+        PlainFile::Edges => edges(&mut w, m)?,
+        PlainFile::Connections => connections(&mut w, m)?,
+        PlainFile::TrafficLights => traffic_lights(&mut w, m)?,
     }
     w.write_event(Event::End(BytesEnd::new(name)))?;
     w.into_inner().write_all(b"\n")
