@@ -21,7 +21,7 @@ pub struct Dems {
     georef: Georef,
     /// Lon/lat of the nodes of a `LONLAT_CELL` grid over the network, interpolated between: the
     /// projection is affine to well under a centimetre over a cell, and a full inverse projection
-    /// per sample was most of the elevation pass's time.
+    /// per sample was most of the elevation stage's time.
     lonlat_grid: LonLatGrid,
     /// Height for points no DEM covers (`--flat-outside`), or `None`: such points are errors.
     pub outside: Option<f64>,

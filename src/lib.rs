@@ -47,7 +47,7 @@ pub enum BuildError {
         file: PathBuf,
         source: projection::ProjectionError,
     },
-    #[error("internal error: pass '{pass}' broke {count} invariant(s): {}", listed.join("; "))]
+    #[error("internal error: stage '{pass}' broke {count} invariant(s): {}", listed.join("; "))]
     Invariant {
         pass: stages::PassId,
         count: usize,

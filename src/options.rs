@@ -22,9 +22,9 @@ pub struct BuildOptions {
     pub dems: Vec<std::path::PathBuf>,
     /// Height for road points no DEM covers; `None`: such points are an error.
     pub flat_outside: Option<f64>,
-    /// Build the 3D meshes: the terrain (terrain pass, with a DEM) and the decks, portals and
-    /// markings (surfaces pass). Only the mesh outputs (glTF, CityJSON) need them; the command
-    /// line turns this off for runs without one, as the terrain is the longest pass.
+    /// Build the 3D meshes: the terrain (`ground_mesh` stage, with a DEM) and the decks,
+    /// portals and markings (`surfaces` stage). Only the mesh outputs (glTF, CityJSON) need them; the command
+    /// line turns this off for runs without one, as the terrain is the longest stage.
     pub terrain_mesh: bool,
     /// Larger side of the terrain's texture in pixels (glTF).
     pub texture_size: u32,

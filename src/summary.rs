@@ -17,7 +17,8 @@ pub struct Summary {
     pub warnings: BTreeMap<String, WarningKind>,
 }
 
-/// The semantic network: counts, what the passes measured, and the geometric quality checks.
+/// The semantic network: counts, what the stages measured (`passes`), and the geometric quality
+/// measures.
 #[derive(Clone, Debug, Serialize)]
 pub struct NetworkSummary {
     pub roads: u64,

@@ -22,7 +22,7 @@ pub struct ClassSpec {
     pub side_friction: f64,
     pub superelevation: f64,
     /// Longitudinal design limits (fractions, metres); `None`: from the design-speed table of the
-    /// elevation pass (JTG B01-2014) at the class's road speed.
+    /// elevation stage (JTG B01-2014) at the class's road speed.
     pub max_grade: Option<f64>,
     pub min_crest_radius: Option<f64>,
     pub min_sag_radius: Option<f64>,

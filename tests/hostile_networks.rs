@@ -405,7 +405,7 @@ fn a_dem_in_another_crs_than_the_roads_is_reprojected() {
             .network()
             .roads
             .iter()
-            .flat_map(|r| r.profile.as_ref().unwrap().ground.clone())
+            .flat_map(|r| r.profile.as_ref().unwrap().ground_heights.clone())
             .collect()
     };
     let (ga, gb) = (ground(&a), ground(&b));

@@ -17,7 +17,7 @@ pub fn check(net: &Network) -> Violations {
             v.add(|| format!("{name}: triangle {t:?} beyond its {n} vertices"));
         }
     }
-    if let Some(g) = &net.ground {
+    if let Some(g) = &net.ground_mesh {
         mesh("ground mesh", &g.positions, &g.triangles, v);
         if g.surfaces.len() != g.triangles.len() {
             v.add(|| "ground mesh: not one surface per triangle".into());

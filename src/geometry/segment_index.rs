@@ -1,6 +1,6 @@
 //! Segments indexed by their boxes (an R-tree), for the all-pairs and ray-against-ring queries
 //! that were quadratic on long rings: a 9 km road cut back along its whole length (a fuzzed
-//! network) took 6.6 s in the clearance pass, and longer than the fuzzer's timeout with checks on.
+//! network) took 6.6 s in the clearance stage, and longer than the fuzzer's timeout with checks on.
 
 use roadgen_ir::Point2;
 use rstar::RTree;

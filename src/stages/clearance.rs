@@ -1,7 +1,7 @@
-//! Pass `clearance`: where two surfaces on one level overlap although they do not meet there, one
+//! Stage `clearance`: where two surfaces on one level overlap although they do not meet there, one
 //! is cut back to the other's edge. Causes in real data: an Intersection whose corner arcs reach
 //! over a road drawn a few metres past the junction, one-way pairs drawn two metres apart (closer
-//! than the narrowest lanes the `widths` pass narrows to), slip roads that stay on the main
+//! than the narrowest lanes the `widths` stage narrows to), slip roads that stay on the main
 //! carriageway beyond the longest gore.
 //!
 //! Who gives way: an Intersection to a Link passing by; between two Links, the lower class (then

@@ -1,4 +1,4 @@
-//! Pass `conflicts`: pairs of I_Lanes of one Intersection that cross, merge into one lane, or split
+//! Stage `conflicts`: pairs of I_Lanes of one Intersection that cross, merge into one lane, or split
 //! from one lane, and which of the two gives way. Right of way: the approach of the higher road
 //! class wins (a roundabout's ring outranks its entries, the main road through the junction its side
 //! roads of the same class); between equal approaches straight on beats a

@@ -1,4 +1,4 @@
-//! Pass `ilanes`: which incoming lane connects to which outgoing lane in each Intersection, and the
+//! Stage `ilanes`: which incoming lane connects to which outgoing lane in each Intersection, and the
 //! I_Lane between them: a cubic Bezier leaving the incoming L_Lane's end along its heading and
 //! reaching the outgoing L_Lane's start along its heading. Connectors record the Links joined.
 //!

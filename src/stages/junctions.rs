@@ -1,4 +1,4 @@
-//! Pass `junctions`: groups graph nodes into physical junctions. Nodes of three or more legs that a
+//! Stage `junctions`: groups graph nodes into physical junctions. Nodes of three or more legs that a
 //! short road joins (dual carriageways crossing, a short link inside a junction) become one
 //! junction, as netconvert's `--junctions.join` does; roundabout rings and roads on bridges or in
 //! tunnels are never joined, and a group never grows wider than `EXTENT_FACTOR` times the distance.

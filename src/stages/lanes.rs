@@ -1,4 +1,4 @@
-//! Pass `lanes`: L_Lanes inside each Link, from the lane counts per direction. The carriageway is
+//! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction. The carriageway is
 //! divided evenly: forward lanes fill it from the right edge, backward lanes from the left edge
 //! (right-hand traffic), so on two-way roads the divider is the Seg_Axis when both directions have
 //! as many lanes. Lane centre lines are offsets of the Seg_Axis.

@@ -1,4 +1,4 @@
-//! Pass `links`: the paper's step 5. The Seg_Axis of each road is its axis between the two cuts;
+//! Stage `links`: the paper's step 5. The Seg_Axis of each road is its axis between the two cuts;
 //! its two Links are the halves between the Seg_Axis and each outer boundary, closed by the cut
 //! lines. Boundaries are compressed with Douglas–Peucker; the cut points are kept exactly, so the
 //! Links meet their Intersections without a gap. Each Intersection lists its Links clockwise with

@@ -1,4 +1,4 @@
-//! Pass `roads`: one Road per segment that leads between junctions (segments inside a joined
+//! Stage `roads`: one Road per segment that leads between junctions (segments inside a joined
 //! junction belong to its Intersection), with its axis smoothed (centripetal Catmull-Rom through
 //! the OSM vertices), then its bends eased where they turn tighter than half the road's width plus
 //! a kerb radius (a corner drawn with one vertex), and further where a hairpin would still fold

@@ -1,4 +1,4 @@
-//! Pass `topology`: from source ways to the road graph. Selects the road classes that count, projects
+//! Stage `topology`: from source ways to the road graph. Selects the road classes that count, projects
 //! to the local metric CRS, and splits every way at each node it shares with another way (or with
 //! itself), so that segments meet only at their ends. Dead ends are kept.
 

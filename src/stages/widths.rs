@@ -1,4 +1,4 @@
-//! Pass `widths`: roads whose widths are guesses (lanes × the typemap's lane width) but whose
+//! Stage `widths`: roads whose widths are guesses (lanes × the typemap's lane width) but whose
 //! mapped axes run closer to another road than those widths allow (dual carriageways drawn a few
 //! metres apart, a service road alongside a street) are narrowed to fit, down to
 //! `MIN_LANE_WIDTH` a lane, and counted. Roads that cross without a junction are left alone: that

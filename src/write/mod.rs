@@ -73,7 +73,7 @@ pub struct OutputFormat {
     pub description: &'static str,
     /// Written by `--formats all` (the default); others only when named.
     pub in_all: bool,
-    /// Needs the 3D meshes (the terrain and surfaces passes run only when some output does).
+    /// Needs the 3D meshes (the ground mesh and surfaces stages run only when some output does).
     pub needs_meshes: bool,
     /// Seconds its files took to write for the whole Andorra extract with its DEM (as measured
     /// once): the longest start first when the writers run side by side.

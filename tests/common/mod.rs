@@ -154,7 +154,7 @@ pub fn sumo_binary(name: &str) -> PathBuf {
 /// heights, the shared vertex can only have one).
 pub fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
     use roadgen_ir::Surface;
-    let g = net.ground.as_ref().expect("a ground mesh");
+    let g = net.ground_mesh.as_ref().expect("a ground mesh");
     let (mut worst, mut off, mut n) = (0.0f64, 0, 0);
     for (t, s) in g.triangles.iter().zip(&g.surfaces) {
         for &v in t {

@@ -25,12 +25,12 @@ fn way_id(way: i64) -> String {
 pub fn write_city_json(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     let mut vertices = Vertices::default();
     let faces = net
-        .ground
+        .ground_mesh
         .as_ref()
         .map(GroundMesh::faces_by_surface)
         .unwrap_or_default();
     let mut objects: Vec<(String, CityObject)> = Vec::new();
-    if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Terrain)) {
+    if let (Some(g), Some(f)) = (&net.ground_mesh, faces.get(&Surface::Terrain)) {
         objects.push(("terrain".into(), terrain(g, f, &mut vertices)));
     }
     let (ways, parents_of) = ways(net);
@@ -134,7 +134,7 @@ fn intersection(
     );
     let mut b = Builder::new(vertices);
     let surface = json!({ "type": "TrafficArea", "function": "intersection" });
-    if let (Some(g), Some(f)) = (&net.ground, ground) {
+    if let (Some(g), Some(f)) = (&net.ground_mesh, ground) {
         b.add(surface, ground_triangles(g, f));
     } else if let Some(Some(flat)) = net
         .scene
@@ -186,7 +186,7 @@ fn section(
         let surface = json!({ "type": "TrafficArea", "link": link.index(), "side": side });
         let ground = faces.get(&Surface::Link(link));
         let deck = carriageways.next();
-        match (&net.ground, ground, deck) {
+        match (&net.ground_mesh, ground, deck) {
             // The scene has a carriageway exactly where the ground mesh does not carry the Link.
             (_, _, Some(d)) => b.add(surface, mesh_triangles(&d.mesh)),
             (Some(g), Some(f), None) => b.add(surface, ground_triangles(g, f)),

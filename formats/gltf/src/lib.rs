@@ -1,5 +1,5 @@
 //! glTF 2.0 binary (`.glb`) writer for roadgen: the terrain with the roads cut into it (from the
-//! network's ground mesh, textured), and the surfaces pass's bridge decks, tunnel portals and road
+//! network's ground mesh, textured), and the `surfaces` stage's bridge decks, tunnel portals and road
 //! markings.
 
 mod mesh;

@@ -59,11 +59,11 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     let mut bin: Vec<u8> = Vec::new();
     let mut nodes = Vec::new();
     let faces = net
-        .ground
+        .ground_mesh
         .as_ref()
         .map(GroundMesh::faces_by_surface)
         .unwrap_or_default();
-    if let Some(g) = &net.ground {
+    if let Some(g) = &net.ground_mesh {
         let material = terrain_material(&mut root, &mut bin, g)?;
         let mut m = Mesh::from_ground(
             g,
@@ -202,7 +202,7 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
         .flat_map(|l| faces.get(&Surface::Link(*l)).into_iter().flatten().copied())
         .collect();
     let on_ground = !(ground.is_empty() || r.attrs.is_elevated() || r.attrs.tunnel);
-    if let Some(g) = net.ground.as_ref().filter(|_| on_ground) {
+    if let Some(g) = net.ground_mesh.as_ref().filter(|_| on_ground) {
         parts.push((Mesh::from_ground(g, &ground, None), Kind::Road));
     }
     let scene: &[Part] = net
@@ -236,7 +236,7 @@ fn intersection_surface(
     i: &Intersection,
     faces: &BTreeMap<Surface, Vec<usize>>,
 ) -> Option<Mesh> {
-    if let (Some(g), Some(f)) = (&net.ground, faces.get(&Surface::Intersection(i.id))) {
+    if let (Some(g), Some(f)) = (&net.ground_mesh, faces.get(&Surface::Intersection(i.id))) {
         return Some(Mesh::from_ground(g, f, None));
     }
     let flat = net

@@ -1,5 +1,5 @@
 //! The ground as a surface: one triangulation of the terrain with the road area cut into it, so
-//! the roads and the terrain share their seam (terrain pass), and the picture draped over it.
+//! the roads and the terrain share their seam (the `ground_mesh` stage), and the picture draped over it.
 
 use crate::{BBox, IntersectionId, LinkId};
 

@@ -1,7 +1,7 @@
 //! roadgen's format-neutral model.
 //!
 //! Readers (crates under `formats/`) turn their files into [`SourceData`]: ways with tags and nodes with
-//! coordinates in the source CRS, as close to the input as possible. The generation passes of the root
+//! coordinates in the source CRS, as close to the input as possible. The generation stages of the root
 //! crate turn that into a [`RoadGraph`] in a local metric CRS described by a [`Georef`], and later into
 //! the paper's semantic network (Links, Intersections, lanes) that the writers consume.
 //!

@@ -1,4 +1,4 @@
-//! The 3D model beside the ground mesh (surfaces pass): what stands off the ground or lies on the
+//! The 3D model beside the ground mesh (the `surfaces` stage): what stands off the ground or lies on the
 //! roads, as triangles, for the mesh writers (glTF, CityJSON) to share.
 
 /// Triangles in local coordinates: x east, y north, height up (metres). Each triangle is
@@ -38,7 +38,7 @@ pub struct Part {
     pub mesh: TriMesh,
 }
 
-/// The surfaces pass's output.
+/// The `surfaces` stage's output.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Scene {
     /// One entry per road (by index), its parts in drawing order; only carriageways may be empty.

@@ -51,7 +51,7 @@ pub struct Road {
     pub end: Option<IntersectionId>,
     pub left_link: LinkId,
     pub right_link: LinkId,
-    /// The longitudinal profile of the Seg_Axis, when a DEM was given (elevation pass).
+    /// The longitudinal profile of the Seg_Axis, when a DEM was given (`elevation` stage).
     pub profile: Option<Profile>,
 }
 
@@ -80,7 +80,7 @@ pub struct Profile {
     pub step: f64,
     pub heights: Vec<f64>,
     /// The DEM's ground height at the same stations (what a draped road would follow).
-    pub ground: Vec<f64>,
+    pub ground_heights: Vec<f64>,
 }
 
 impl Profile {
@@ -129,7 +129,7 @@ pub struct Intersection {
     /// The polygon fell back to the convex hull of the cut points (the paper's convex polygon).
     pub convex_fallback: bool,
     pub traffic_signals: bool,
-    /// The Intersection's one height (it is flat), when a DEM was given (elevation pass).
+    /// The Intersection's one height (it is flat), when a DEM was given (`elevation` stage).
     pub height: Option<f64>,
     /// Every leg is a roundabout ring or enters one.
     pub roundabout: bool,
@@ -156,7 +156,7 @@ pub struct Lane {
     pub to: Option<IntersectionId>,
     /// The lane's entry of `turn:lanes`, when tagged (`left`, `through;right`, ...).
     pub turns: Option<String>,
-    /// Height of each point of `centre`, when a DEM was given (elevation pass).
+    /// Height of each point of `centre`, when a DEM was given (`elevation` stage).
     pub heights: Option<Vec<f64>>,
 }
 
@@ -230,15 +230,15 @@ pub struct Network {
     pub ilanes: Vec<ILane>,
     pub connectors: Vec<Connector>,
     pub conflicts: Vec<Conflict>,
-    /// The road surface on a grid (elevation pass, with a DEM): where the terrain gives way to the
+    /// The road surface on a grid (`elevation` stage, with a DEM): where the terrain gives way to the
     /// roads.
     pub road_mask: Option<crate::RoadMask>,
-    /// The terrain with the ground-level roads cut into it (terrain pass, with a DEM). Not in the
+    /// The terrain with the ground-level roads cut into it (`ground_mesh` stage, with a DEM). Not in the
     /// serialised IR: it is a mesh of the whole area.
     #[serde(skip)]
-    pub ground: Option<crate::GroundMesh>,
+    pub ground_mesh: Option<crate::GroundMesh>,
     /// Bridge decks, tunnel portals, markings and the road surfaces the ground mesh does not
-    /// carry (surfaces pass). Not serialised, as `ground`.
+    /// carry (`surfaces` stage). Not serialised, as `ground_mesh`.
     #[serde(skip)]
     pub scene: Option<crate::Scene>,
 }
@@ -256,7 +256,7 @@ impl Network {
             connectors: Vec::new(),
             conflicts: Vec::new(),
             road_mask: None,
-            ground: None,
+            ground_mesh: None,
             scene: None,
         }
     }

@@ -1,7 +1,7 @@
 //! Lane borders that follow the Link boundaries. Each boundary (cut into pieces of at most
 //! a metre) is located in the road's own coordinates (s along the reference line as
 //! readers evaluate it, t across it), and the lane offset and the lane widths are fitted to those
-//! as cubic records. Where the `clearance` pass cut a Link back, or a bend's inner kerb lost its
+//! as cubic records. Where the `clearance` stage cut a Link back, or a bend's inner kerb lost its
 //! loop, the lanes narrow with the Link instead of running over its edge.
 
 use crate::plan::ReferenceLine;

@@ -180,13 +180,13 @@ pub fn render_profiles_png(
         let lo = p
             .heights
             .iter()
-            .chain(&p.ground)
+            .chain(&p.ground_heights)
             .copied()
             .fold(f64::INFINITY, f64::min);
         let hi = p
             .heights
             .iter()
-            .chain(&p.ground)
+            .chain(&p.ground_heights)
             .copied()
             .fold(f64::NEG_INFINITY, f64::max);
         let span = (hi - lo).max(1.0);
@@ -199,7 +199,7 @@ pub fn render_profiles_png(
             )
         };
         for (values, rgba, px) in [
-            (&p.ground, [150u8, 150, 150, 255], 1.5f32),
+            (&p.ground_heights, [150u8, 150, 150, 255], 1.5f32),
             (&p.heights, [230, 120, 20, 255], 2.5),
         ] {
             let mut pb = PathBuilder::new();

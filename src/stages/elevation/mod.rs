@@ -1,4 +1,4 @@
-//! Pass `elevation`: the paper's section 3.3. Only when DEMs are given (`--dem`).
+//! Stage `elevation`: the paper's section 3.3. Only when DEMs are given (`--dem`).
 //!
 //! 1. Each Intersection is flat, at the mean ground height of its outline's vertices (the paper's
 //!    rule). An Intersection whose legs all are bridges or tunnels has no ground under it: it takes
@@ -55,14 +55,14 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
         return Ok(None);
     }
     let net = &mut b.network;
-    let mut dems = Vec::with_capacity(cx.options.dems.len());
+    let mut sources = Vec::with_capacity(cx.options.dems.len());
     for path in &cx.options.dems {
-        dems.push(roadgen_dem::read(path)?);
+        sources.push(roadgen_dem::read(path)?);
     }
-    let terrain = Dems::new(dems, &net.georef, cx.options.flat_outside)
+    let dems = Dems::new(sources, &net.georef, cx.options.flat_outside)
         .map_err(|e| BuildError::Elevation(format!("DEM: {e}")))?;
-    if terrain.voids_filled > 0 {
-        let n = terrain.voids_filled;
+    if dems.voids_filled > 0 {
+        let n = dems.voids_filled;
         cx.diagnostics
             .warn_many("DEM void cells filled from their neighbours", n, || {
                 format!("{n} cells")
@@ -76,7 +76,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
             .map_or((p.x, p.y), |q| q.local_to_lonlat(&georef, p))
     };
     let ground = |p: Point2, way: i64| {
-        terrain.height(p).ok_or_else(|| {
+        dems.height(p).ok_or_else(|| {
             let (lon, lat) = lonlat(p);
             BuildError::Elevation(format!(
                 "no DEM covers way {way} at {lon:.6}, {lat:.6} (give a DEM that covers the roads, or --flat-outside HEIGHT)"
@@ -111,10 +111,10 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
     for (r, p) in net.roads.iter_mut().zip(profiles) {
         r.profile = Some(p);
     }
-    if terrain.outside.is_some() {
+    if dems.outside.is_some() {
         // Counted by road (its axis' vertices), not by sample: a summary, not a census.
         for r in &net.roads {
-            if let Some(p) = r.axis.iter().find(|p| terrain.dem_height(**p).is_none()) {
+            if let Some(p) = r.axis.iter().find(|p| dems.dem_height(**p).is_none()) {
                 let (lon, lat) = lonlat(*p);
                 cx.diagnostics.warn(
                     "road outside every DEM (given the --flat-outside height there)",
@@ -137,13 +137,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
     }
     lane_heights(net);
     net.road_mask = Some(mask::road_mask(net));
-    cx.stats.elevation = Some(quality::measure(
-        net,
-        &terrain,
-        &limits,
-        forced.len() as u64,
-    ));
-    Ok(Some(terrain))
+    cx.stats.elevation = Some(quality::measure(net, &dems, &limits, forced.len() as u64));
+    Ok(Some(dems))
 }
 
 fn intersection_heights(
@@ -349,7 +344,7 @@ fn fit(
             s0,
             step,
             heights: h,
-            ground: ground_at,
+            ground_heights: ground_at,
         },
         kept,
     ))

@@ -108,7 +108,7 @@ fn profile_quality(
         }
         // The profile keeps the ground at these very stations.
         if let (false, Some(p)) = (r.attrs.bridge || r.attrs.tunnel, &r.profile) {
-            for (h, g) in hs.iter().zip(&p.ground) {
+            for (h, g) in hs.iter().zip(&p.ground_heights) {
                 let d = (h - g).abs();
                 dev += d * d;
                 dev_n += 1;
@@ -128,12 +128,12 @@ fn profile_quality(
     }
 }
 
-pub fn measure(net: &Network, terrain: &Dems, limits: &[Limits], forced: u64) -> ElevationStats {
+pub fn measure(net: &Network, dems: &Dems, limits: &[Limits], forced: u64) -> ElevationStats {
     // Heights at arc length `s` of a road, whose point there is `p`.
     let ours = |r: &Road, s: f64, _: roadgen_ir::Point2| {
         r.profile.as_ref().map_or(0.0, |p| p.height_at(s))
     };
-    let draped = |_: &Road, _: f64, p: roadgen_ir::Point2| terrain.height(p).unwrap_or(0.0);
+    let draped = |_: &Road, _: f64, p: roadgen_ir::Point2| dems.height(p).unwrap_or(0.0);
     let mut seam = 0.0f64;
     for r in &net.roads {
         let Some(p) = &r.profile else { continue };
@@ -158,7 +158,7 @@ pub fn measure(net: &Network, terrain: &Dems, limits: &[Limits], forced: u64) ->
             let interior = p
                 .heights
                 .iter()
-                .zip(&p.ground)
+                .zip(&p.ground_heights)
                 .skip(1)
                 .take(m.saturating_sub(2));
             for (h, g) in interior {

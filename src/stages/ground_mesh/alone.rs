@@ -65,7 +65,7 @@ pub fn run(cx: &mut Context, alone: &mut Alone) -> Result<(), BuildError> {
     )?);
     stats.finish(&mesh, 0);
     cx.stats.terrain = Some(stats);
-    net.ground = Some(mesh);
+    net.ground_mesh = Some(mesh);
     if cx.options.imagery.is_some() && mesh_draped(net) == 0 {
         cx.diagnostics.warn(
             "imagery that covers none of the terrain (hillshade instead)",

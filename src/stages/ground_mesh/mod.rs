@@ -1,4 +1,4 @@
-//! Pass `terrain` (with a DEM): the ground as one constrained Delaunay triangulation (spade) with
+//! Stage `ground_mesh` (with a DEM): the ground as one constrained Delaunay triangulation (spade) with
 //! the road area cut into it, so terrain and roads share their seam (the paper stops at a draped
 //! DEM; its own list of limitations names the stretched walls where the road leaves the ground).
 //!
@@ -85,7 +85,7 @@ impl Vertex {
 
 type Cdt = ConstrainedDelaunayTriangulation<Vertex>;
 
-/// What the terrain pass built, for the report.
+/// What the ground mesh stage built, for the report.
 #[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct TerrainStats {
     pub vertices: u64,
@@ -113,10 +113,10 @@ pub struct TerrainStats {
 }
 
 /// The stage, over the network and its margin, from the DEMs the elevation stage read.
-pub fn run(cx: &mut Context, b: &mut Built, ground: &Dems) -> Result<(), BuildError> {
+pub fn run(cx: &mut Context, b: &mut Built, dems: &Dems) -> Result<(), BuildError> {
     let net = &mut b.network;
     let mut stats = TerrainStats::default();
-    let (mut mesh, leaks) = build_mesh(net, ground, &mut stats)?;
+    let (mut mesh, leaks) = build_mesh(net, dems, &mut stats)?;
     if leaks > 0 {
         cx.diagnostics.warn_many(
             "road outline pieces that did not close in the terrain (cut out by their polygon instead)",
@@ -126,7 +126,7 @@ pub fn run(cx: &mut Context, b: &mut Built, ground: &Dems) -> Result<(), BuildEr
     }
     let image = read_imagery(cx.options)?;
     mesh.texture = Some(picture(
-        ground,
+        dems,
         mesh.extent,
         &net.georef,
         cx.options,
@@ -134,7 +134,7 @@ pub fn run(cx: &mut Context, b: &mut Built, ground: &Dems) -> Result<(), BuildEr
     )?);
     stats.finish(&mesh, leaks);
     cx.stats.terrain = Some(stats);
-    net.ground = Some(mesh);
+    net.ground_mesh = Some(mesh);
     if let Some(path) = &cx.options.imagery
         && mesh_draped(net) == 0
     {
@@ -147,7 +147,7 @@ pub fn run(cx: &mut Context, b: &mut Built, ground: &Dems) -> Result<(), BuildEr
 }
 
 fn mesh_draped(net: &Network) -> usize {
-    net.ground
+    net.ground_mesh
         .as_ref()
         .and_then(|g| g.texture.as_ref())
         .map_or(0, |t| t.draped)
@@ -156,13 +156,13 @@ fn mesh_draped(net: &Network) -> usize {
 /// The hillshade of `extent`, with the imagery (already read, from `options.imagery`) over it
 /// when there is some.
 fn picture(
-    ground: &Dems,
+    dems: &Dems,
     extent: BBox,
     georef: &roadgen_ir::Georef,
     options: &crate::BuildOptions,
     image: Option<&roadgen_ir::SourceImage>,
 ) -> Result<roadgen_ir::Ortho, BuildError> {
-    let shade = texture::hillshade(ground, extent, options.texture_size);
+    let shade = texture::hillshade(dems, extent, options.texture_size);
     let (Some(path), Some(image)) = (&options.imagery, image) else {
         return Ok(shade);
     };
@@ -203,15 +203,15 @@ impl TerrainStats {
 
 fn build_mesh(
     net: &Network,
-    ground: &Dems,
+    dems: &Dems,
     stats: &mut TerrainStats,
 ) -> Result<(GroundMesh, usize), BuildError> {
-    build_mesh_over(net, ground, terrain_extent(net), stats)
+    build_mesh_over(net, dems, terrain_extent(net), stats)
 }
 
 fn build_mesh_over(
     net: &Network,
-    ground: &Dems,
+    dems: &Dems,
     extent: BBox,
     stats: &mut TerrainStats,
 ) -> Result<(GroundMesh, usize), BuildError> {
@@ -221,8 +221,8 @@ fn build_mesh_over(
     settle_split_heights(&mut cdt, &areas);
     let (labels, _) = flood::label(&cdt, &outlines, &areas);
     let mut seam = slopes::Seam::of(&cdt, &labels);
-    let toes = seam.toes(&cdt, &labels, ground, stats);
-    let grid = samples::grid(extent, ground, &seam, &cdt, &labels);
+    let toes = seam.toes(&cdt, &labels, dems, stats);
+    let grid = samples::grid(extent, dems, &seam, &cdt, &labels);
     stats.toes = toes.len() as u64;
     stats.dem_samples = grid.len() as u64;
     for (p, h) in toes {
@@ -231,7 +231,7 @@ fn build_mesh_over(
     for (p, h) in grid {
         insert(&mut cdt, Vertex::new(p, h, Kind::Ground))?;
     }
-    keep_below_bridges(&mut cdt, &areas, ground);
+    keep_below_bridges(&mut cdt, &areas, dems);
     let (labels, leaks) = flood::label(&cdt, &outlines, &areas);
     stats.outline_pieces_skipped = skipped as u64;
     stats.fills_cut_by_polygon = leaks as u64;
@@ -352,7 +352,7 @@ fn settle_split_heights(cdt: &mut Cdt, areas: &Areas) {
 
 /// Ground under a bridge deck: no higher than the deck less `BRIDGE_DEPTH`. Bridge outline
 /// points take the ground there first (they were inserted at the deck's height).
-fn keep_below_bridges(cdt: &mut Cdt, areas: &Areas, ground: &Dems) {
+fn keep_below_bridges(cdt: &mut Cdt, areas: &Areas, dems: &Dems) {
     let handles: Vec<_> = cdt.fixed_vertices().collect();
     for v in handles {
         let d = *cdt.vertex(v).data();
@@ -365,7 +365,7 @@ fn keep_below_bridges(cdt: &mut Cdt, areas: &Areas, ground: &Dems) {
         };
         let deck = areas.height(k, p) - BRIDGE_DEPTH;
         let base = if d.kind == Kind::Bridge {
-            ground.height(p).unwrap_or(deck)
+            dems.height(p).unwrap_or(deck)
         } else {
             d.h
         };

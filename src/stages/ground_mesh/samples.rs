@@ -16,12 +16,12 @@ const TOE_CLEARANCE: f64 = 1.0;
 
 pub fn grid(
     extent: BBox,
-    ground: &Dems,
+    dems: &Dems,
     seam: &Seam,
     cdt: &Cdt,
     labels: &[Option<usize>],
 ) -> Vec<(Point2, f64)> {
-    let step = ground.spacing();
+    let step = dems.spacing();
     // Nodes on multiples of the step (the same grid whatever the extent), with whole coarse cells.
     let c0 = ((extent.min_x / step).floor() as i64).div_euclid(4) * 4;
     let r0 = ((extent.min_y / step).floor() as i64).div_euclid(4) * 4;
@@ -49,7 +49,7 @@ pub fn grid(
             if d < toe + TOE_CLEARANCE || is_road(cdt, labels, p) {
                 continue;
             }
-            if let Some(h) = ground.height(p) {
+            if let Some(h) = dems.height(p) {
                 out.push((p, h));
             }
         }

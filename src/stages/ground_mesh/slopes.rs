@@ -72,7 +72,7 @@ impl Seam {
         &mut self,
         cdt: &Cdt,
         labels: &[Option<usize>],
-        ground: &Dems,
+        dems: &Dems,
         stats: &mut super::TerrainStats,
     ) -> Vec<(Point2, f64)> {
         let plain: RTree<GeomWithData<Line<[f64; 2]>, ()>> = RTree::bulk_load(
@@ -98,7 +98,7 @@ impl Seam {
                     let t = (k as f64 + 0.5) / n as f64;
                     let s = a.lerp(b, t);
                     let h = ha + t * (hb - ha);
-                    let Some((toe, g, d)) = toe(s, h, outward, ground) else {
+                    let Some((toe, g, d)) = toe(s, h, outward, dems) else {
                         continue;
                     };
                     // Another road nearer the toe than its own edge: the slopes would cross.
@@ -159,15 +159,15 @@ impl Seam {
 /// The toe beside seam point `s` at road height `h`: the point along `outward` where the slope
 /// meets the DEM (a few rounds of moving to where the height difference says), its DEM height and
 /// its distance.
-fn toe(s: Point2, h: f64, outward: Point2, ground: &Dems) -> Option<(Point2, f64, f64)> {
+fn toe(s: Point2, h: f64, outward: Point2, dems: &Dems) -> Option<(Point2, f64, f64)> {
     let mut d = MIN_TOE;
     for _ in 0..4 {
-        let g = ground.height(s + outward * d)?;
+        let g = dems.height(s + outward * d)?;
         let run = if g > h { CUT_RUN } else { FILL_RUN };
         d = ((g - h).abs() * run).clamp(MIN_TOE, MAX_TOE);
     }
     let p = s + outward * d;
-    Some((p, ground.height(p)?, d))
+    Some((p, dems.height(p)?, d))
 }
 
 /// Whether `p` falls in a road triangle of the triangulation as it stands.

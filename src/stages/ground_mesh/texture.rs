@@ -15,7 +15,7 @@ const TINTS: [[f64; 3]; 3] = [[0.42, 0.55, 0.30], [0.58, 0.50, 0.36], [0.80, 0.7
 
 /// A hillshade of `extent`: its larger side `size` pixels (rounded down to a power of two), the
 /// other the power of two nearest its share of that.
-pub fn hillshade(ground: &Dems, extent: BBox, size: u32) -> Ortho {
+pub fn hillshade(dems: &Dems, extent: BBox, size: u32) -> Ortho {
     let (w, h) = (extent.max_x - extent.min_x, extent.max_y - extent.min_y);
     let long = power_of_two_at_most(size.max(1) as usize);
     let short = |share: f64| power_of_two_nearest(long as f64 * share);
@@ -32,7 +32,7 @@ pub fn hillshade(ground: &Dems, extent: BBox, size: u32) -> Ortho {
         .flat_map_iter(|r| {
             (0..cols).map(move |c| {
                 let p = Point2::new(west + (c as f64 + 0.5) * dx, north - (r as f64 + 0.5) * dy);
-                ground.height(p).unwrap_or(f64::NAN)
+                dems.height(p).unwrap_or(f64::NAN)
             })
         })
         .collect();

@@ -23,7 +23,7 @@ pub(super) struct Leg {
     /// Outward axis, extended `BACK` metres behind the node.
     pub(super) axis: Vec<Point2>,
     pub(super) half_width: f64,
-    /// Direction from the junction centre (radians), as the junction pass ordered the legs.
+    /// Direction from the junction centre (radians), as the grouping ordered the legs.
     pub(super) angle: f64,
     pub(super) radius: f64,
     /// The outer boundaries left and right of the outward axis (computed once: corners and the

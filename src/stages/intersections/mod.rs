@@ -1,4 +1,4 @@
-//! Pass `intersections`: the paper's section 3.2, steps 2 to 4. For each pair of angularly
+//! Stage `intersections`: the paper's section 3.2, steps 2 to 4. For each pair of angularly
 //! neighbouring legs of a junction, a corner arc of radius R = v²/(127(u+i)) tangent to both road
 //! boundaries (the smaller design speed governs); each leg is cut across at the farthest tangent
 //! point of its two corners; the Intersection polygon runs along the cut lines, the boundaries and

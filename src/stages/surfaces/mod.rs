@@ -1,4 +1,4 @@
-//! Surfaces pass: the 3D model beside the ground mesh, as triangles in the IR ([`Scene`]), so the
+//! Stage `surfaces`: the 3D model beside the ground mesh, as triangles in the IR ([`Scene`]), so the
 //! mesh writers (glTF, CityJSON) draw the same decks, portals and markings: bridge decks with
 //! their underside and sides, tunnel portals, the road surfaces the ground mesh does not carry,
 //! and the lane markings. Runs after the ground mesh, when an output needs meshes.
@@ -15,7 +15,7 @@ use std::collections::BTreeSet;
 pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
     let in_ground: BTreeSet<Surface> = net
-        .ground
+        .ground_mesh
         .as_ref()
         .map(|g| g.surfaces.iter().copied().collect())
         .unwrap_or_default();
@@ -88,7 +88,7 @@ fn intersection_surface(
         .links
         .iter()
         .all(|(l, _)| net.roads[net.links[*l].road.index()].attrs.tunnel);
-    if underground && net.ground.is_some() {
+    if underground && net.ground_mesh.is_some() {
         return None;
     }
     let mut m = TriMesh::default();
@@ -97,7 +97,7 @@ fn intersection_surface(
 }
 
 /// Adds a simple polygon (any orientation, closing point repeated or not) with a height per
-/// vertex, facing up or down. On earcut: the passes validate that the polygons are simple.
+/// vertex, facing up or down. On earcut: the invariants hold the polygons simple.
 pub(super) fn add_polygon(
     m: &mut TriMesh,
     ring: &[Point2],
