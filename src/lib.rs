@@ -17,6 +17,7 @@
 pub mod check;
 pub mod demo;
 pub mod dems;
+mod error;
 pub mod geometry;
 pub mod measure;
 pub mod options;
@@ -29,43 +30,6 @@ pub mod tags;
 pub mod typemap;
 pub mod write;
 
+pub use error::BuildError;
 pub use options::BuildOptions;
 pub use pipeline::{Outcome, Progress, build};
-
-use std::path::PathBuf;
-
-/// Why a build failed. Input problems name the file and the element; invariant failures name the
-/// stage that broke them (a bug in roadgen).
-#[derive(Debug, thiserror::Error)]
-pub enum BuildError {
-    #[error(transparent)]
-    Input(#[from] roadgen_ir::ReadError),
-    #[error("{}: no roads found: {detail}", file.display())]
-    NoRoads { file: PathBuf, detail: String },
-    #[error("{}: {source}", file.display())]
-    Projection {
-        file: PathBuf,
-        source: projection::ProjectionError,
-    },
-    #[error("internal error: stage '{pass}' broke {count} invariant(s): {}", listed.join("; "))]
-    Invariant {
-        pass: stages::PassId,
-        count: usize,
-        listed: Vec<String>,
-    },
-    /// A node joining more roads than any real junction (a mapping error): its lanes through it
-    /// would grow with the square of its legs.
-    #[error(
-        "{}: the junction at node {node} has {legs} legs, more than {max}: too many to build lanes through (a mapping error? split the node)",
-        file.display()
-    )]
-    JunctionTooLarge {
-        file: PathBuf,
-        node: i64,
-        legs: usize,
-        max: usize,
-    },
-    /// The elevation inputs do not fit the roads (a DEM that does not cover them).
-    #[error("{0}")]
-    Elevation(String),
-}

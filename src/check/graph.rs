@@ -1,6 +1,6 @@
 //! Invariants of the road graph, from the `topology` stage on.
 
-use super::Violations;
+use super::violations::Violations;
 use roadgen_ir::{End, JunctionKind, RoadGraph};
 
 /// Ids in order, ends at their nodes, finite points, lane counts that agree with one-way, every

@@ -1,6 +1,6 @@
 //! Invariants of the meshes (ground mesh and scene), from the `ground_mesh` stage on.
 
-use super::Violations;
+use super::violations::Violations;
 use roadgen_ir::Network;
 
 /// The ground mesh and the scene: indices in range, finite positions, one entry per triangle,

@@ -9,37 +9,12 @@
 mod graph;
 mod meshes;
 mod network;
+mod violations;
 
 use crate::stages::ground_mesh::alone::Alone;
 use crate::stages::{Built, PassId};
 use roadgen_ir::RoadGraph;
-
-/// At most this many violations are listed; the count is still exact.
-const MAX_LISTED: usize = 20;
-
-#[derive(Debug, Default)]
-pub struct Violations {
-    pub count: usize,
-    pub listed: Vec<String>,
-}
-
-impl Violations {
-    fn add(&mut self, message: impl FnOnce() -> String) {
-        self.count += 1;
-        if self.listed.len() < MAX_LISTED {
-            self.listed.push(message());
-        }
-    }
-
-    pub fn merge(&mut self, other: Violations) {
-        self.count += other.count;
-        for l in other.listed {
-            if self.listed.len() < MAX_LISTED {
-                self.listed.push(l);
-            }
-        }
-    }
-}
+pub use violations::Violations;
 
 /// A state a stage hands on, with its invariants.
 pub trait Checked {

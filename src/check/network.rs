@@ -1,7 +1,7 @@
 //! Invariants of the semantic network, from the `roads` stage on: each checked from the stage
 //! that makes it (Intersections, Links, I_Lanes, meshes).
 
-use super::Violations;
+use super::violations::Violations;
 use crate::stages::PassId;
 use roadgen_ir::{Network, RoadGraph, Side};
 

@@ -1,6 +1,6 @@
 //! How large the Intersections are: median, 95th percentile, largest.
 
-use super::Quality;
+use super::quality::Quality;
 use crate::geometry::polygon::area;
 use roadgen_ir::Network;
 

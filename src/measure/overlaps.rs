@@ -2,7 +2,7 @@
 //! different roads, Links over an Intersection that is not at either end of their road, and
 //! Intersections over each other.
 
-use super::{Quality, example, node_of};
+use super::quality::{Quality, example, node_of};
 use crate::geometry::overlay::{OVERLAP_TOLERANCE, envelope, to_geo};
 use rayon::prelude::*;
 use roadgen_ir::{IntersectionId, Network, RoadGraph};

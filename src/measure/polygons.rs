@@ -1,6 +1,6 @@
 //! Link and Intersection polygons that are not simple (self-touching or self-crossing rings).
 
-use super::Quality;
+use super::quality::Quality;
 use crate::geometry::polygon::is_simple;
 use rayon::prelude::*;
 use roadgen_ir::Network;

@@ -1,7 +1,7 @@
 //! Seams between Links and Intersections: every Link's two cut points at an Intersection are
 //! vertices of its polygon, so the surfaces share their edge.
 
-use super::{Quality, example, node_of};
+use super::quality::{Quality, example, node_of};
 use crate::stages::intersections::cut_points;
 use roadgen_ir::{Network, RoadGraph};
 

@@ -5,22 +5,11 @@
 //! the road's lanes. Records the largest distance between a smoothed axis and its
 //! input.
 
-use super::{Built, Context};
+use super::{Axes, Built, Context};
 use crate::BuildError;
 use crate::geometry::{fillet, polyline, smooth};
 use rayon::prelude::*;
-use roadgen_ir::{LinkId, Network, Point2, Road, RoadGraph, RoadId, SegmentId};
-
-/// Every segment's smoothed axis, by segment (those inside a joined junction too: its
-/// Intersection's outline covers them).
-pub struct Axes(Vec<Vec<Point2>>);
-
-impl std::ops::Index<SegmentId> for Axes {
-    type Output = Vec<Point2>;
-    fn index(&self, id: SegmentId) -> &Vec<Point2> {
-        &self.0[id.index()]
-    }
-}
+use roadgen_ir::{LinkId, Network, Point2, Road, RoadGraph, RoadId};
 
 /// The kerb on the inside of a bend keeps at least this radius (metres): the axis bends no
 /// tighter than half the road's width plus this.
@@ -123,7 +112,7 @@ pub fn run(cx: &mut Context, graph: RoadGraph) -> Result<Built, BuildError> {
     for way in tight {
         cx.diagnostics.warn(TIGHT_BEND, || format!("way {way}"));
     }
-    let axes = Axes(axes);
+    let axes = Axes::new(axes);
     let network = Network {
         roads: roads_of(&graph, &axes),
         ..Network::empty(graph.georef.clone())

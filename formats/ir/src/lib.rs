@@ -17,6 +17,7 @@ mod georef;
 mod graph;
 mod ground;
 mod id;
+mod network;
 mod raster;
 mod scene;
 mod semantic;
@@ -33,10 +34,11 @@ pub use graph::{
 };
 pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, ids};
+pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
-    Link, LinkId, MAX_REGULATED_ILANES, Network, Profile, Road, RoadId, Side, Sign, Turn,
+    Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
 };
 pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

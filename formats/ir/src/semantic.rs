@@ -2,9 +2,9 @@
 //! each road, Intersections, lanes inside Links (L_Lanes), lanes through Intersections (I_Lanes),
 //! Connectors between Links, and the conflicts between I_Lanes that right of way is decided on.
 //!
-//! All geometry is in the local metric CRS of the network's [`Georef`].
+//! All geometry is in the local metric CRS of the network's [`crate::Georef`].
 
-use crate::{Georef, Id, JunctionId, Point2, RoadAttrs, SegmentId};
+use crate::{Id, JunctionId, Point2, RoadAttrs, SegmentId};
 use serde::Serialize;
 
 pub type RoadId = Id<Road>;
@@ -217,47 +217,4 @@ pub struct Conflict {
     pub kind: ConflictKind,
     /// The I_Lane that yields; `None` for diverging pairs.
     pub yields: Option<ILaneId>,
-}
-
-/// The semantic network every writer consumes.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Network {
-    pub georef: Georef,
-    pub roads: Vec<Road>,
-    pub links: Vec<Link>,
-    pub intersections: Vec<Intersection>,
-    pub lanes: Vec<Lane>,
-    pub ilanes: Vec<ILane>,
-    pub connectors: Vec<Connector>,
-    pub conflicts: Vec<Conflict>,
-    /// The road surface on a grid (`elevation` stage, with a DEM): where the terrain gives way to the
-    /// roads.
-    pub road_mask: Option<crate::RoadMask>,
-    /// The terrain with the ground-level roads cut into it (`ground_mesh` stage, with a DEM). Not in the
-    /// serialised IR: it is a mesh of the whole area.
-    #[serde(skip)]
-    pub ground_mesh: Option<crate::GroundMesh>,
-    /// Bridge decks, tunnel portals, markings and the road surfaces the ground mesh does not
-    /// carry (`surfaces` stage). Not serialised, as `ground_mesh`.
-    #[serde(skip)]
-    pub scene: Option<crate::Scene>,
-}
-
-impl Network {
-    /// A network with nothing in it yet but its georeference.
-    pub fn empty(georef: Georef) -> Self {
-        Self {
-            georef,
-            roads: Vec::new(),
-            links: Vec::new(),
-            intersections: Vec::new(),
-            lanes: Vec::new(),
-            ilanes: Vec::new(),
-            connectors: Vec::new(),
-            conflicts: Vec::new(),
-            road_mask: None,
-            ground_mesh: None,
-            scene: None,
-        }
-    }
 }

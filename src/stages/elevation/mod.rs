@@ -20,6 +20,7 @@ mod design;
 pub mod mask;
 pub mod quality;
 mod smooth;
+mod stations;
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -27,9 +28,8 @@ use crate::dems::Dems;
 use crate::geometry::polyline;
 use rayon::prelude::*;
 use roadgen_ir::{IntersectionId, Network, Point2, Profile, Road};
+pub use stations::{STEP, stations};
 
-/// Largest station spacing along a Seg_Axis (metres).
-pub const STEP: f64 = 5.0;
 /// The smoother's length scale (metres): ground features shorter than this are smoothed away.
 const SMOOTHING_LENGTH: f64 = 50.0;
 /// Rounds of quadrupling the smoothing where vertical curves are too tight, and how far from the
@@ -244,13 +244,6 @@ fn relax(net: &Network, heights: &mut [f64]) {
             break;
         }
     }
-}
-
-/// The stations of a Seg_Axis: arc lengths from cut to cut, evenly spaced, at most `STEP` apart.
-pub fn stations(r: &Road) -> (f64, f64, usize) {
-    let len = (r.cut_end - r.cut_start).max(0.0);
-    let n = ((len / STEP).ceil() as usize).max(1);
-    (r.cut_start, len / n as f64, n + 1)
 }
 
 /// The profile of one road, and whether its grade limit could be kept.

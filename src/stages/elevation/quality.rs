@@ -2,7 +2,8 @@
 //! the DEM at the same stations (the baseline the paper beats): grades, roughness, distance from the
 //! ground, steps at the seams, and clearance where roads on different levels cross.
 
-use super::{STEP, design::Limits, stations};
+use super::design::Limits;
+use super::stations::{STEP, stations};
 use crate::dems::Dems;
 use crate::geometry::{intersect, polyline};
 use rayon::prelude::*;

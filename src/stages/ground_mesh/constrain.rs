@@ -4,7 +4,7 @@
 //! have (an assertion in spade 2.15 on the whole Andorra extract), and a panic is no answer to
 //! a user's map.
 
-use super::{Cdt, Kind, Vertex};
+use super::vertex::{Cdt, Kind, Vertex};
 use crate::BuildError;
 use spade::Triangulation;
 use spade::handles::FixedVertexHandle;

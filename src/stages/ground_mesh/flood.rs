@@ -1,8 +1,8 @@
 //! Which triangles are road: from each area's constraint pieces (the area on their left) across
 //! every edge that is not a constraint. Faces inside two overlapping areas go to the first.
 
-use super::Cdt;
 use super::areas::Areas;
+use super::vertex::Cdt;
 use crate::geometry::polygon;
 use roadgen_ir::Point2;
 use spade::Triangulation;

@@ -21,14 +21,18 @@ mod extent;
 mod flood;
 mod samples;
 mod slopes;
+mod stats;
 pub mod texture;
+mod vertex;
 
 use super::{Built, Context};
 use crate::BuildError;
 use crate::dems::Dems;
 use areas::{Areas, Level};
 use roadgen_ir::{BBox, GroundMesh, Network, Point2, Surface};
-use spade::{ConstrainedDelaunayTriangulation, HasPosition, Triangulation};
+use spade::Triangulation;
+pub use stats::TerrainStats;
+use vertex::{Cdt, Kind, Vertex};
 
 /// Terrain around the network's extent (metres).
 pub const MARGIN: f64 = 300.0;
@@ -41,78 +45,6 @@ const ROAD_TOLERANCE: f64 = 0.01;
 /// The ground stays this far below a bridge's deck surface (deck and a little air, metres).
 pub const BRIDGE_DEPTH: f64 = 1.5;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Kind {
-    /// A vertex of a ground road outline, at the road's height.
-    Road,
-    /// Where two outlines cross (made by the triangulation); its height comes from what it is on.
-    Split,
-    /// A vertex of a bridge outline: ground, kept below the deck.
-    Bridge,
-    /// Where a cut or fill slope meets the ground.
-    Toe,
-    /// A DEM sample.
-    Ground,
-}
-
-#[derive(Clone, Copy, Debug)]
-struct Vertex {
-    pos: spade::Point2<f64>,
-    h: f64,
-    kind: Kind,
-}
-
-impl HasPosition for Vertex {
-    type Scalar = f64;
-    fn position(&self) -> spade::Point2<f64> {
-        self.pos
-    }
-}
-
-impl Vertex {
-    fn new(p: Point2, h: f64, kind: Kind) -> Self {
-        Self {
-            pos: spade::Point2::new(p.x, p.y),
-            h,
-            kind,
-        }
-    }
-
-    fn point(&self) -> Point2 {
-        Point2::new(self.pos.x, self.pos.y)
-    }
-}
-
-type Cdt = ConstrainedDelaunayTriangulation<Vertex>;
-
-/// What the ground mesh stage built, for the report.
-#[derive(Clone, Debug, Default, serde::Serialize)]
-pub struct TerrainStats {
-    pub vertices: u64,
-    pub triangles: u64,
-    /// Triangles that are road surface (ground-level Links and Intersections).
-    pub road_triangles: u64,
-    /// Edges between road and terrain, DEM samples and slope toes put in.
-    pub seam_pieces: u64,
-    pub dem_samples: u64,
-    pub toes: u64,
-    /// Toes that reached `MAX_TOE` before the ground (the slope is steeper there).
-    pub slopes_steepened: u64,
-    /// The largest height between a road edge and the ground at its toe (metres), and where.
-    pub largest_cut_fill: f64,
-    pub largest_cut_fill_at: [f64; 2],
-    /// Outline pieces that could not be made constraints, or outlines the fill ran out of: the
-    /// sum, and each.
-    pub outlines_not_closed: u64,
-    pub outline_pieces_skipped: u64,
-    pub fills_cut_by_polygon: u64,
-    /// The picture: "hillshade" or "imagery FILE", its size, and its pixels from the imagery.
-    pub texture: String,
-    pub texture_size: [usize; 2],
-    pub draped_pixels: usize,
-}
-
-/// The stage, over the network and its margin, from the DEMs the elevation stage read.
 pub fn run(cx: &mut Context, b: &mut Built, dems: &Dems) -> Result<(), BuildError> {
     let net = &mut b.network;
     let mut stats = TerrainStats::default();
@@ -180,24 +112,6 @@ fn read_imagery(
     match &options.imagery {
         Some(path) => Ok(Some(roadgen_dem::read_imagery(path, options.imagery_crs)?)),
         None => Ok(None),
-    }
-}
-
-impl TerrainStats {
-    fn finish(&mut self, mesh: &GroundMesh, not_closed: usize) {
-        self.vertices = mesh.positions.len() as u64;
-        self.triangles = mesh.triangles.len() as u64;
-        self.road_triangles = mesh
-            .surfaces
-            .iter()
-            .filter(|s| **s != Surface::Terrain)
-            .count() as u64;
-        self.outlines_not_closed = not_closed as u64;
-        if let Some(t) = &mesh.texture {
-            self.texture = t.source.clone();
-            self.texture_size = [t.cols, t.rows];
-            self.draped_pixels = t.draped;
-        }
     }
 }
 

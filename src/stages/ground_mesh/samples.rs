@@ -2,8 +2,8 @@
 //! node farther out and every fourth far away (the triangulation joins the levels), none inside the
 //! road area or between a road and its slopes' toes. Without roads, the whole grid.
 
-use super::Cdt;
 use super::slopes::{Seam, is_road};
+use super::vertex::Cdt;
 use crate::dems::Dems;
 use roadgen_ir::{BBox, Point2};
 

@@ -4,7 +4,7 @@
 //! ([`Seam::band`]), so the slope is not bent by a stray sample into a wall or a spike through the
 //! road.
 
-use super::Cdt;
+use super::vertex::Cdt;
 use crate::dems::Dems;
 use rayon::prelude::*;
 use roadgen_ir::Point2;

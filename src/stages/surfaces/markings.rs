@@ -2,7 +2,7 @@
 //! solid, lines between lanes of one direction broken. Along the Links only (not through
 //! Intersections), at the profile's heights.
 
-use super::at;
+use super::mesh::at;
 use roadgen_ir::{Network, Point2, Road, TriMesh};
 
 /// Line width, the height above the surface, the inset of edge lines from the outer lane edge,

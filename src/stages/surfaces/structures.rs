@@ -2,7 +2,7 @@
 //! tunnel portals (a head wall with the mouth, where a road goes underground; the tunnel itself is
 //! not modelled through the mountain).
 
-use super::{add_polygon, add_quad, at};
+use super::mesh::{add_polygon, add_quad, at};
 use roadgen_ir::{LinkId, Network, Point2, Road, TriMesh};
 
 /// Depth of a deck below its surface, and the parapet above it (metres).

@@ -1,0 +1,49 @@
+//! The network every writer consumes: the semantic structure ([`crate::semantic`]) in the local
+//! CRS of its [`Georef`], with the heights' road mask, the ground mesh and the scene when the
+//! stages made them.
+
+use crate::{Conflict, Connector, Georef, ILane, Intersection, Lane, Link, Road};
+use serde::Serialize;
+
+/// The semantic network every writer consumes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Network {
+    pub georef: Georef,
+    pub roads: Vec<Road>,
+    pub links: Vec<Link>,
+    pub intersections: Vec<Intersection>,
+    pub lanes: Vec<Lane>,
+    pub ilanes: Vec<ILane>,
+    pub connectors: Vec<Connector>,
+    pub conflicts: Vec<Conflict>,
+    /// The road surface on a grid (`elevation` stage, with a DEM): where the terrain gives way to the
+    /// roads.
+    pub road_mask: Option<crate::RoadMask>,
+    /// The terrain with the ground-level roads cut into it (`ground_mesh` stage, with a DEM). Not in the
+    /// serialised IR: it is a mesh of the whole area.
+    #[serde(skip)]
+    pub ground_mesh: Option<crate::GroundMesh>,
+    /// Bridge decks, tunnel portals, markings and the road surfaces the ground mesh does not
+    /// carry (`surfaces` stage). Not serialised, as `ground_mesh`.
+    #[serde(skip)]
+    pub scene: Option<crate::Scene>,
+}
+
+impl Network {
+    /// A network with nothing in it yet but its georeference.
+    pub fn empty(georef: Georef) -> Self {
+        Self {
+            georef,
+            roads: Vec::new(),
+            links: Vec::new(),
+            intersections: Vec::new(),
+            lanes: Vec::new(),
+            ilanes: Vec::new(),
+            connectors: Vec::new(),
+            conflicts: Vec::new(),
+            road_mask: None,
+            ground_mesh: None,
+            scene: None,
+        }
+    }
+}

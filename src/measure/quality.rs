@@ -1,0 +1,43 @@
+//! The measures as the report gives them, and how each names the places behind it.
+
+use roadgen_ir::{IntersectionId, Network, RoadGraph};
+
+/// Geometric quality of the network: counted, reported, and held at zero by the tests on the demo
+/// and on real data (they are not fatal: a user's odd input should still give a network).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct Quality {
+    pub invalid_link_polygons: u64,
+    pub invalid_intersection_polygons: u64,
+    /// Pairs of Links of different roads on one level whose polygons overlap, and the largest
+    /// such area (m²).
+    pub overlapping_links: u64,
+    pub max_link_overlap: f64,
+    /// Links overlapping an Intersection that is not at either end of their road (same layer).
+    pub links_overlapping_foreign_intersections: u64,
+    pub max_foreign_overlap: f64,
+    /// Pairs of Intersections sharing a level whose polygons overlap, and the largest such area.
+    pub overlapping_intersections: u64,
+    pub max_intersection_overlap: f64,
+    /// Link cut points that are not vertices of their Intersection's polygon.
+    pub seam_gaps: u64,
+    /// Intersection areas (m²): median, 95th percentile, largest.
+    pub intersection_area_median: f64,
+    pub intersection_area_p95: f64,
+    pub intersection_area_max: f64,
+    /// The first few places behind each non-zero counter, by OSM way id, to look at.
+    pub examples: std::collections::BTreeMap<String, Vec<String>>,
+}
+
+const MAX_EXAMPLES: usize = 50;
+
+pub(super) fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
+    let list = q.examples.entry(counter.to_owned()).or_default();
+    if list.len() < MAX_EXAMPLES {
+        list.push(what());
+    }
+}
+
+/// Where an Intersection is, for people: the OSM id of its (first) junction node.
+pub(super) fn node_of(net: &Network, graph: &RoadGraph, i: IntersectionId) -> i64 {
+    graph.junction_node_id(net.intersections[i].junction)
+}
