@@ -7,7 +7,7 @@
 //!    paper's semantic network (Links, Intersections, lanes), heights, meshes;
 //! 3. [`check`]: the invariants after every stage (a violation is a bug, and stops the build);
 //!    [`measure`]: the report's quality measures of the result;
-//! 4. [`write`]: the output formats (writers in `formats/`), all or nothing;
+//! 4. [`write`](mod@write): the output formats (writers in `formats/`), all or nothing;
 //! 5. the command line (`src/main.rs`, feature `cli`).
 //!
 //! Besides: the [`options`] and the [`typemap`] (road classes) with the [`tags`] that refine

@@ -110,7 +110,7 @@ pub fn slice(points: &[Point2], s0: f64, s1: f64) -> Vec<Point2> {
     slice_at_stations(points, &stations(points), s0, s1)
 }
 
-/// [`slice`] with the polyline's stations given, for many slices of one polyline.
+/// [`slice`](fn@slice) with the polyline's stations given, for many slices of one polyline.
 pub fn slice_at_stations(points: &[Point2], st: &[f64], s0: f64, s1: f64) -> Vec<Point2> {
     let (i0, t0) = locate(points, st, s0);
     let (i1, t1) = locate(points, st, s1);

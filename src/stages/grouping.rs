@@ -37,6 +37,16 @@ pub fn check_legs(graph: &RoadGraph, input: &Path) -> Result<(), BuildError> {
     }
 }
 
+/// The representative of `i`'s group in a union-find forest (`parent[i] == i` at a root),
+/// halving the paths it walks.
+pub fn find(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        parent[i as usize] = parent[parent[i as usize] as usize];
+        i = parent[i as usize];
+    }
+    i
+}
+
 /// Groups that would have fewer than two roads leading out (a small closed network swallowed
 /// whole) are split back into their nodes: as one junction, their roads would vanish.
 pub fn split_legless(graph: &RoadGraph, group: &mut [u32]) {

@@ -4,7 +4,7 @@
 //! tunnels are never joined, and a group never grows wider than `EXTENT_FACTOR` times the distance.
 
 use super::Context;
-use super::grouping::{check_legs, regroup, split_legless};
+use super::grouping::{check_legs, find, regroup, split_legless};
 use crate::BuildError;
 use roadgen_ir::{RoadGraph, Segment, SegmentId};
 
@@ -39,13 +39,6 @@ fn join_groups(graph: &RoadGraph, distance: f64) -> Vec<u32> {
         .iter()
         .map(|n| std::iter::once(n.pos).collect())
         .collect();
-    fn find(parent: &mut [u32], mut i: u32) -> u32 {
-        while parent[i as usize] != i {
-            parent[i as usize] = parent[parent[i as usize] as usize];
-            i = parent[i as usize];
-        }
-        i
-    }
     let mut candidates: Vec<(f64, SegmentId)> = graph
         .segments
         .iter()

@@ -6,7 +6,7 @@
 //! roads that still are too short (roundabout rings, bridges, merges that would grow too large)
 //! have their cuts shortened in proportion by the intersections stage.
 
-use super::grouping::split_legless;
+use super::grouping::{find, split_legless};
 use super::intersections::cuts::Cuts;
 use crate::geometry::polyline;
 use roadgen_ir::{Road, RoadGraph};
@@ -47,13 +47,6 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     // Legs leading out of each group: a merge must leave at least two, or the group would no
     // longer be an Intersection and its roads would vanish from the network.
     let mut legs: Vec<usize> = graph.junctions.iter().map(|j| j.legs.len()).collect();
-    fn find(p: &mut [u32], mut i: u32) -> u32 {
-        while p[i as usize] != i {
-            p[i as usize] = p[p[i as usize] as usize];
-            i = p[i as usize];
-        }
-        i
-    }
     let mut merged = 0;
     for r in roads {
         let a = &r.attrs;

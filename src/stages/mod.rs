@@ -1,14 +1,26 @@
-//! The generation, as a sequence of stages ([`PassId`], in order). The pipeline
-//! ([`crate::pipeline`]) runs them and checks the invariants ([`crate::check::invariants`]) after
-//! every one, so a bug is caught at the stage that made it, not in a writer.
+//! The generation, as a sequence of stages: [`PassId`] lists them in the order the pipeline
+//! ([`crate::pipeline`]) runs them, and the invariants ([`crate::check`]) are checked after every
+//! one, so a bug is caught at the stage that made it, not in a writer.
+//!
+//! | stage | takes | makes |
+//! | --- | --- | --- |
+//! | [`topology`] | the source ways and nodes | the [`roadgen_ir::RoadGraph`] |
+//! | [`junctions`] | the graph | junction nodes joined into junctions |
+//! | [`roads`] | the graph | a [`Built`]: the graph, each segment's smoothed [`Axes`], the [`roadgen_ir::Network`]'s Roads |
+//! | [`widths`] | the roads | roads mapped too close narrowed |
+//! | [`merge`] (driven by the pipeline) | the roads and their planned cuts | junctions at too short roads merged; the final [`intersections::cuts::Cuts`] |
+//! | [`intersections`] | the cuts | Seg_Axes and Intersection polygons |
+//! | [`links`], [`clearance`] | Seg_Axes, polygons | the Links; overlaps cut back |
+//! | [`lanes`], [`ilanes`], [`conflicts`] | Links | L_Lanes; I_Lanes and Connectors; right of way |
+//! | [`elevation`] | the network, the DEMs | profiles and heights; the [`crate::dems::Dems`] it read |
+//! | [`ground_mesh`] | the network, the DEMs | the terrain with the roads cut in |
+//! | [`surfaces`] | the network and its ground | decks, portals, markings |
 //!
 //! Each stage is a function of what exists when it runs, and hands on what it makes as a typed
-//! value: `topology` makes the [`RoadGraph`]; `roads` makes the [`Network`] and each segment's
-//! smoothed axis ([`Axes`]), together a [`Built`]; merging short roads hands the final
-//! cuts ([`intersections::cuts::Cuts`]) to `intersections`; `elevation` hands the DEMs it read
-//! ([`crate::dems::Dems`]) to `ground_mesh`. Every stage reads the options and writes its warnings
-//! and figures into one [`Context`]. No stage calls another: the steps several of them share
-//! ([`grouping`], [`roads::roads_of`], [`intersections::cuts::plan`]) are plain functions.
+//! value. Every stage reads the options and writes its warnings and figures into the build's one
+//! [`Context`]. No stage calls another: the steps several share ([`grouping`],
+//! [`roads::roads_of`], [`intersections::cuts::plan`]) are plain functions, and the pipeline
+//! drives the one fixed point (merging short roads).
 
 pub mod clearance;
 pub mod conflicts;

@@ -1,7 +1,7 @@
 //! The stages by name.
 
 /// The stages, in the order the pipeline runs them. The invariants checked after a stage are
-/// chosen by it ([`crate::check::invariants`]): what a stage makes is checked from then on.
+/// chosen by it ([`crate::check`]): what a stage makes is checked from then on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum PassId {
     /// Source ways to the road graph: classes chosen, projected, split at shared nodes.

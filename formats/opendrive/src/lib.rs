@@ -5,7 +5,7 @@
 //! `junction`s, and `signals`), and [`write_xodr`] writes it. The modules are private: the crate's
 //! interface is the writer.
 //!
-//! With the feature `read-back`, [`read_back`] reads what the writer wrote, and exposes the
+//! With the feature `read-back`, `read_back` reads what the writer wrote, and exposes the
 //! reference-line fit, for tests that measure the files (the OpenDRIVE reader of networks is a
 //! different thing, still to come).
 

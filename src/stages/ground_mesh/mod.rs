@@ -3,13 +3,13 @@
 //! DEM; its own list of limitations names the stretched walls where the road leaves the ground).
 //!
 //! 1. The outlines of the ground-level Links and Intersections, and of bridges, are the
-//!    triangulation's constraints ([`areas`]); the faces inside a ground outline are that road
+//!    triangulation's constraints (`areas`); the faces inside a ground outline are that road
 //!    surface, with the heights of its profile (Links) or its one height (Intersections).
 //! 2. Beside every seam edge (road on one side, terrain on the other) a toe point is placed where
-//!    a cut or fill slope from the road edge meets the DEM ([`slopes`]); DEM samples nearer the road
+//!    a cut or fill slope from the road edge meets the DEM (`slopes`); DEM samples nearer the road
 //!    than that are left out, so the slope is one plane and no ground pokes through the road.
 //! 3. The DEM is sampled on a grid over the network with a margin, finest near the roads and
-//!    coarser away from them ([`samples`]).
+//!    coarser away from them (`samples`).
 //! 4. Under a bridge the ground is kept below the deck.
 //!
 //! The texture draped over the result (imagery or a hillshade) is [`texture`].
