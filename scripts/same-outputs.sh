@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# same-outputs.sh [--base REV|BINARY] [--candidate BINARY] [--work DIR] [--no-time] [--quick]
+# same-outputs.sh [--base REV|BINARY] [--candidate BINARY] [--work DIR] [--no-time] [--rounds N] [--quick]
 #  Runs two builds of roadgen on the same inputs and compares every file they write, byte for
 #  byte, with what each printed and its exit status: the proof that a restructuring changed no
 #  output. The base is a git revision (built in a worktree, default HEAD) or a binary; the
@@ -9,21 +9,22 @@
 #  whole Andorra PBF with the GeoTIFF; the Porto and Oakham clips in 2D; `roadgen terrain` on the
 #  Bangkok DEM and imagery; `roadgen info --json` on the clip. Every writer, profiles included
 #  where there is a DEM. --quick leaves out the whole PBF.
-#  Then the whole Andorra PBF with its DEM and every writer, both binaries side by side three
-#  times each (alternating), wall time and peak memory from /usr/bin/time, and their ratios
-#  (--no-time leaves this out). Exit status 1 when any output differs.
+#  Then the whole Andorra PBF with its DEM and every writer, both binaries side by side --rounds
+#  (5) times each, alternating: wall time, CPU time and peak memory from /usr/bin/time, their
+#  medians and ratios (--no-time leaves this out). Exit status 1 when any output differs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
-BASE=HEAD CANDIDATE="" WORK="${TMPDIR:-/tmp}/roadgen-same-outputs" TIME=1 QUICK=0
+BASE=HEAD CANDIDATE="" WORK="${TMPDIR:-/tmp}/roadgen-same-outputs" TIME=1 QUICK=0 ROUNDS=5
 while [[ $# -gt 0 ]]; do
   case $1 in
     --base) BASE=$2; shift 2 ;;
     --candidate) CANDIDATE=$2; shift 2 ;;
     --work) WORK=$2; shift 2 ;;
     --no-time) TIME=0; shift ;;
+    --rounds) ROUNDS=$2; shift 2 ;;
     --quick) QUICK=1; shift ;;
-    *) sed -n '2,15s/^# \{0,1\}//p' "$0"; exit 2 ;;
+    *) sed -n '2,16s/^# \{0,1\}//p' "$0"; exit 2 ;;
   esac
 done
 DATA=$ROOT/../shared/data
@@ -122,25 +123,36 @@ echo "same-outputs: ${#runs[@]} runs, $files files (outputs, stdout, stderr, sta
 
 if [[ $TIME == 1 ]]; then
   pbf=$DATA/andorra/andorra-2021-06-22.osm.pbf
-  echo "== whole Andorra PBF with the GeoTIFF, every writer: wall s, peak MB =="
-  declare -A SUM_T SUM_M
-  for round in 1 2 3; do
+  echo "== whole Andorra PBF with the GeoTIFF, every writer, $ROUNDS rounds alternating =="
+  : >"$WORK/times.txt"
+  for round in $(seq "$ROUNDS"); do
     for which in base candidate; do
       bin=$BASE_BIN
       [[ $which == candidate ]] && bin=$CANDIDATE_BIN
       rm -rf "$WORK/timed"
-      /usr/bin/time -f "%e %M" -o "$WORK/time.txt" "$bin" -q build "$pbf" --dem "$tif" \
+      /usr/bin/time -f "%e %U %S %M" -o "$WORK/time.txt" "$bin" -q build "$pbf" --dem "$tif" \
         --formats all -o "$WORK/timed" >/dev/null 2>&1
-      read -r secs kb <"$WORK/time.txt"
-      printf '  round %d %-10s %7.2f s %6d MB\n' "$round" "$which" "$secs" $((kb / 1024))
-      SUM_T[$which]=$(awk -v a="${SUM_T[$which]:-0}" -v b="$secs" 'BEGIN { print a + b }')
-      SUM_M[$which]=$(awk -v a="${SUM_M[$which]:-0}" -v b="$kb" 'BEGIN { print (b > a) ? b : a }')
+      read -r wall user sys kb <"$WORK/time.txt"
+      echo "$which $wall $user $sys $kb" >>"$WORK/times.txt"
+      printf '  round %d %-10s %7.2f s wall %7.2f s cpu %6d MB\n' "$round" "$which" "$wall" \
+        "$(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }')" $((kb / 1024))
     done
   done
-  awk -v tb="${SUM_T[base]}" -v tc="${SUM_T[candidate]}" -v mb="${SUM_M[base]}" \
-    -v mc="${SUM_M[candidate]}" 'BEGIN {
-      printf "  mean wall: base %.2f s, candidate %.2f s (candidate/base %.3f)\n", tb / 3, tc / 3, tc / tb
-      printf "  peak memory: base %d MB, candidate %d MB (candidate/base %.3f)\n", mb / 1024, mc / 1024, mc / mb
-    }'
+  # Medians: a run's time on a shared machine is noisy, its median over the rounds less so.
+  awk '
+    function median(a, n,   i, j, t) {
+      for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
+      return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+    }
+    { n[$1]++; w[$1, n[$1]] = $2; c[$1, n[$1]] = $3 + $4; m[$1, n[$1]] = $5 }
+    END {
+      for (k in n) {
+        for (i = 1; i <= n[k]; i++) { W[i] = w[k, i]; C[i] = c[k, i]; M[i] = m[k, i] }
+        mw[k] = median(W, n[k]); mc[k] = median(C, n[k]); mm[k] = median(M, n[k])
+      }
+      printf "  median wall: base %.2f s, candidate %.2f s (candidate/base %.3f)\n", mw["base"], mw["candidate"], mw["candidate"] / mw["base"]
+      printf "  median cpu:  base %.2f s, candidate %.2f s (candidate/base %.3f)\n", mc["base"], mc["candidate"], mc["candidate"] / mc["base"]
+      printf "  median peak memory: base %d MB, candidate %d MB (candidate/base %.3f)\n", mm["base"] / 1024, mm["candidate"] / 1024, mm["candidate"] / mm["base"]
+    }' "$WORK/times.txt"
 fi
 [[ $differ == 0 ]]

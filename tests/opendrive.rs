@@ -32,7 +32,7 @@ fn assert_faithful(f: &Fidelity) {
 /// rule holds linked lanes to 1 cm, evaluated exactly), netconvert imports it, and pyxodr's largest
 /// gap between linked lanes' centre lines is at most `max_gap`. pyxodr resamples every road at
 /// half a metre and takes a lane's end direction from the last sample step, which is why every
-/// Seg_Axis ends in a straight metre (`passes::intersections::STRAIGHT_END`); our exact figure is
+/// Seg_Axis ends in a straight metre (`stages::ends::STRAIGHT_END`); our exact figure is
 /// `Fidelity::link_gap`.
 fn assert_checks(xodr: &str, dir: &Path, max_gap: &str) {
     let Some(checker) = shared_tool("check-xodr") else {

@@ -2,7 +2,7 @@
 //! vertices of its polygon, so the surfaces share their edge.
 
 use super::quality::{Quality, example, node_of};
-use crate::stages::intersections::cut_points;
+use crate::stages::ends::cut_points;
 use roadgen_ir::{Network, RoadGraph};
 
 pub(super) fn count_gaps(net: &Network, graph: &RoadGraph, q: &mut Quality) {

@@ -11,7 +11,7 @@
 //! is left for the quality measure to count. Every cut of a Link is a repair in the warning
 //! summary, with its area.
 
-use super::intersections::cut_points;
+use super::ends::cut_points;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::coincident::PointIndex;

@@ -3,7 +3,7 @@
 //! (right-hand traffic), so on two-way roads the divider is the Seg_Axis when both directions have
 //! as many lanes. Lane centre lines are offsets of the Seg_Axis.
 
-use super::intersections::seg_end_point;
+use super::ends::seg_end_point;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::offset;

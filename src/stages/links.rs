@@ -4,7 +4,7 @@
 //! Links meet their Intersections without a gap. Each Intersection lists its Links clockwise with
 //! the paper's signs.
 
-use super::intersections::{seg_end_point, straight_end};
+use super::ends::{seg_end_point, straight_end};
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{offset, polygon, polyline, simplify};

@@ -18,13 +18,14 @@
 //!
 //! Each stage is a function of what exists when it runs, and hands on what it makes as a typed
 //! value. Every stage reads the options and writes its warnings and figures into the build's one
-//! [`Context`]. No stage calls another: the steps several share ([`grouping`],
+//! [`Context`]. No stage calls another: the steps several share ([`grouping`], [`ends`],
 //! [`roads::roads_of`], [`intersections::cuts::plan`]) are plain functions, and the pipeline
 //! drives the one fixed point (merging short roads).
 
 pub mod clearance;
 pub mod conflicts;
 pub mod elevation;
+pub mod ends;
 pub mod ground_mesh;
 pub mod grouping;
 pub mod ilanes;

@@ -15,17 +15,15 @@
 //! polygon, when the rounded one is not simple.
 
 pub mod cuts;
-mod ends;
 mod legs;
 mod limits;
 mod outline;
 
+use super::ends::straight_ends;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{offset, polyline};
 use cuts::Cuts;
-use ends::straight_ends;
-pub use ends::{STRAIGHT_END, cut_points, seg_end_point, straight_end};
 pub use limits::{GORE_MAX, MAX_CUT, MIN_CUT};
 use rayon::prelude::*;
 use roadgen_ir::{Intersection, IntersectionId, JunctionId, Point2, Segment};

@@ -1,10 +1,10 @@
 //! The outline of an Intersection: along its cut lines, boundaries and kerb arcs, with fallbacks
 //! when that outline is not a simple polygon.
 
-use super::ends::cut_points;
 use super::legs::{BACK, Corner, Leg};
 use super::limits::MIN_CUT;
 use crate::geometry::{offset, polygon, polyline};
+use crate::stages::ends::cut_points;
 use roadgen_ir::{Point2, Road};
 
 /// The outline of the union of an Intersection's pieces, with the cut points put back exactly

@@ -1,6 +1,7 @@
 //! The ends of a Seg_Axis where the Intersections cut it: straight for their last metre, and
 //! the two cut points square to that piece, where the Links, the lanes and every writer's lanes
-//! end.
+//! end. Not a stage: the geometry the intersections, links, lanes and clearance stages (and the
+//! seam measure) share.
 
 use crate::geometry::{offset, polyline};
 use roadgen_ir::{Point2, Road};
@@ -26,7 +27,7 @@ pub fn straight_end(len: f64) -> f64 {
 
 /// The Seg_Axis with its first and last [`STRAIGHT_END`] replaced by their chords (a short one
 /// by its chord, or by two chords meeting half way).
-pub(super) fn straight_ends(axis: Vec<Point2>) -> Vec<Point2> {
+pub fn straight_ends(axis: Vec<Point2>) -> Vec<Point2> {
     let len = polyline::length(&axis);
     let (first, last) = (axis[0], *axis.last().expect("axis"));
     if axis.len() <= 2 {
