@@ -3,7 +3,9 @@
 //! Readers (crates under `formats/`) turn their files into [`SourceData`]: ways with tags and nodes with
 //! coordinates in the source CRS, as close to the input as possible. The generation stages of the root
 //! crate turn that into a [`RoadGraph`] in a local metric CRS described by a [`Georef`], and later into
-//! the paper's semantic network (Links, Intersections, lanes) that the writers consume.
+//! the paper's semantic network (Links, Intersections, lanes): the [`Network`] the writers consume.
+//! Its parts refer to each other by typed ids ([`Id<T>`], as naga's handles), which index their
+//! lists directly (`net.roads[lane.road]`). Points are vectors too (`a - b`, `p + d * t`).
 //!
 //! This crate knows no file format: no XML, no PBF, no shapefile. It owns the types every format shares
 //! and a few rules that are not tied to one format (how source attributes map to tags, how problems are
