@@ -44,6 +44,7 @@ else
     (cd "$tree" && CARGO_TARGET_DIR=$WORK/target-base cargo build --release --quiet --bin roadgen)
     mkdir -p "$(dirname "$BASE_BIN")"
     cp "$WORK/target-base/release/roadgen" "$BASE_BIN"
+    git worktree remove --force "$tree"
   fi
 fi
 if [[ -z $CANDIDATE ]]; then
