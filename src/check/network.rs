@@ -115,29 +115,33 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
     }
     if after >= PassId::ILanes {
-        let mut exits = vec![0u32; net.lanes.len()];
-        let mut entries = vec![0u32; net.lanes.len()];
+        let mut exits: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+            roadgen_ir::IdVec::filled(0u32, net.lanes.len());
+        let mut entries: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+            roadgen_ir::IdVec::filled(0u32, net.lanes.len());
         for il in &net.ilanes {
-            exits[il.from.index()] += 1;
-            entries[il.to.index()] += 1;
+            exits[il.from] += 1;
+            entries[il.to] += 1;
         }
         // Per Intersection, the roads that lanes leave it on and arrive on.
-        let mut leaving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
-        let mut arriving: Vec<Vec<roadgen_ir::RoadId>> = vec![Vec::new(); net.intersections.len()];
+        let mut leaving: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
+            roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
+        let mut arriving: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
+            roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
         for l in &net.lanes {
             if let Some(i) = l.from {
-                leaving[i.index()].push(l.road);
+                leaving[i].push(l.road);
             }
             if let Some(i) = l.to {
-                arriving[i.index()].push(l.road);
+                arriving[i].push(l.road);
             }
         }
         for l in &net.lanes {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
             // Intersection on another road), and likewise for entries.
             if let Some(i) = l.to
-                && exits[l.id.index()] == 0
-                && leaving[i.index()].iter().any(|r| *r != l.road)
+                && exits[l.id] == 0
+                && leaving[i].iter().any(|r| *r != l.road)
             {
                 v.add(|| {
                     format!(
@@ -149,8 +153,8 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
                 });
             }
             if let Some(i) = l.from
-                && entries[l.id.index()] == 0
-                && arriving[i.index()].iter().any(|r| *r != l.road)
+                && entries[l.id] == 0
+                && arriving[i].iter().any(|r| *r != l.road)
             {
                 v.add(|| {
                     format!(

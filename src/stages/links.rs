@@ -8,7 +8,7 @@ use super::ends::{seg_end_point, straight_end};
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{offset, polygon, polyline, simplify};
-use roadgen_ir::{Link, LinkId, Point2, Road, Side, Sign};
+use roadgen_ir::{Link, Point2, Road, Side, Sign};
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let tolerance = cx.options.simplify_tolerance;
@@ -63,7 +63,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     }
     // Clockwise around each Intersection: its legs are stored counter-clockwise, and at each leg the
     // Link whose traffic flows in (+) comes first going clockwise (right-hand traffic).
-    let mut per: Vec<Vec<(LinkId, Sign)>> = vec![Vec::new(); net.intersections.len()];
+    let mut per: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
+        roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
     let road_of_segment: std::collections::HashMap<_, _> =
         net.roads.iter().map(|r| (r.segment, r)).collect();
     for inter in &net.intersections {
@@ -79,8 +80,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             } else {
                 (r.left_link, r.right_link)
             };
-            per[inter.id.index()].push((plus, Sign::Plus));
-            per[inter.id.index()].push((minus, Sign::Minus));
+            per[inter.id].push((plus, Sign::Plus));
+            per[inter.id].push((minus, Sign::Minus));
         }
     }
     for (inter, list) in net.intersections.iter_mut().zip(per) {

@@ -50,7 +50,7 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     let mut merged = 0;
     for r in roads {
         let a = &r.attrs;
-        if ws[r.id.index()] + we[r.id.index()] <= room(r)
+        if ws[r.id] + we[r.id] <= room(r)
             || (a.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
         {
             continue;

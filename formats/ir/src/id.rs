@@ -113,6 +113,80 @@ impl<T> IndexMut<Id<T>> for Vec<T> {
     }
 }
 
+/// A value for each element of a list of `T`s, indexed by their ids (naga's `HandleVec`): the side
+/// tables the stages and writers keep about roads, lanes, Intersections, ..., so an id of one kind
+/// cannot look up a table of another.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IdVec<T, V> {
+    values: Vec<V>,
+    of: PhantomData<fn() -> T>,
+}
+
+impl<T, V: Clone> IdVec<T, V> {
+    /// `value` for each of the `len` elements.
+    pub fn filled(value: V, len: usize) -> Self {
+        Self::from(vec![value; len])
+    }
+}
+
+impl<T, V> IdVec<T, V> {
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// The values in id order.
+    pub fn iter(&self) -> std::slice::Iter<'_, V> {
+        self.values.iter()
+    }
+
+    pub fn into_vec(self) -> Vec<V> {
+        self.values
+    }
+}
+
+/// The `k`th value belongs to the `k`th element.
+impl<T, V> From<Vec<V>> for IdVec<T, V> {
+    fn from(values: Vec<V>) -> Self {
+        Self {
+            values,
+            of: PhantomData,
+        }
+    }
+}
+
+impl<T, V> IntoIterator for IdVec<T, V> {
+    type Item = V;
+    type IntoIter = std::vec::IntoIter<V>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.values.into_iter()
+    }
+}
+
+impl<'a, T, V> IntoIterator for &'a IdVec<T, V> {
+    type Item = &'a V;
+    type IntoIter = std::slice::Iter<'a, V>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.values.iter()
+    }
+}
+
+impl<T, V> Index<Id<T>> for IdVec<T, V> {
+    type Output = V;
+    fn index(&self, id: Id<T>) -> &V {
+        &self.values[id.index()]
+    }
+}
+
+impl<T, V> IndexMut<Id<T>> for IdVec<T, V> {
+    fn index_mut(&mut self, id: Id<T>) -> &mut V {
+        &mut self.values[id.index()]
+    }
+}
+
 /// The ids of a list's elements, in order.
 pub fn ids<T>(list: &[T]) -> impl DoubleEndedIterator<Item = Id<T>> + ExactSizeIterator {
     (0..list.len()).map(Id::new)
@@ -134,5 +208,16 @@ mod tests {
         assert_eq!(serde_json::to_string(&id).unwrap(), "2");
         assert_eq!(ids(&roads).map(Id::index).collect::<Vec<_>>(), [0, 1, 2]);
         assert!(Id::<Road>::new(1) < id);
+    }
+
+    #[test]
+    fn a_side_table_is_indexed_by_the_ids_of_its_list() {
+        let mut lanes_per_road: IdVec<Road, u8> = IdVec::filled(0, 3);
+        lanes_per_road[Id::new(1)] += 2;
+        assert_eq!(
+            lanes_per_road.iter().copied().collect::<Vec<_>>(),
+            [0, 2, 0]
+        );
+        assert_eq!(lanes_per_road.len(), 3);
     }
 }

@@ -35,7 +35,7 @@ pub use graph::{
     SegmentId,
 };
 pub use ground::{GroundMesh, Ortho, Surface};
-pub use id::{Id, ids};
+pub use id::{Id, IdVec, ids};
 pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use scene::{Part, PartKind, Scene, TriMesh};

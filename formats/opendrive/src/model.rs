@@ -43,13 +43,14 @@ impl<'a> OdrNet<'a> {
         // Fitting the reference lines and lane borders is most of the writer's time; each road
         // on its own, in parallel (rayon keeps the order).
         let roads: Vec<OdrRoad> = net.roads.par_iter().map(|r| road(net, r)).collect();
-        let mut lane_place = vec![(0usize, 0i32); net.lanes.len()];
+        let mut lane_place: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+            roadgen_ir::IdVec::filled((0usize, 0i32), net.lanes.len());
         for (i, r) in roads.iter().enumerate() {
             for (k, l) in r.right.iter().enumerate() {
-                lane_place[l.id.index()] = (i, -(k as i32 + 1));
+                lane_place[l.id] = (i, -(k as i32 + 1));
             }
             for (k, l) in r.left.iter().enumerate() {
-                lane_place[l.id.index()] = (i, k as i32 + 1);
+                lane_place[l.id] = (i, k as i32 + 1);
             }
         }
         let connecting: Vec<Connecting> = net
@@ -245,13 +246,13 @@ impl OdrRoad<'_> {
 fn connecting_road<'a>(
     net: &'a Network,
     roads: &[OdrRoad],
-    lane_place: &[(usize, i32)],
+    lane_place: &roadgen_ir::IdVec<Lane, (usize, i32)>,
     id: usize,
     il: &'a ILane,
 ) -> Connecting {
     let (lf, lt) = (&net.lanes[il.from], &net.lanes[il.to]);
-    let (rf, nf) = lane_place[il.from.index()];
-    let (rt, nt) = lane_place[il.to.index()];
+    let (rf, nf) = lane_place[il.from];
+    let (rt, nt) = lane_place[il.to];
     // A forward lane leaves its road at the road's end and enters one at its start.
     let from = Contact {
         road: rf,

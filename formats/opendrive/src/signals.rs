@@ -44,7 +44,8 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
     let signalised =
         |i: Option<roadgen_ir::IntersectionId>| i.filter(|i| net.intersections[*i].traffic_signals);
     let mut out = Vec::new();
-    let mut per_junction: Vec<Vec<usize>> = vec![Vec::new(); net.intersections.len()];
+    let mut per_junction: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
+        roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
     for (k, r) in roads.iter().enumerate() {
         // Right lanes travel along s and enter the junction at the end; left lanes at the start.
         let ends = [
@@ -66,7 +67,7 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
             } else {
                 (offset + borders::at(&r.left_width, s), (1, lanes as i32))
             };
-            per_junction[j.index()].push(out.len());
+            per_junction[j].push(out.len());
             out.push(Signal {
                 id: format!("light_{k}_{}", if at_end { "end" } else { "start" }),
                 road: k,

@@ -3,8 +3,7 @@
 //! order, with the right-of-way matrices SUMO's `request` rows are made of.
 
 use roadgen_ir::{
-    ConflictKind, ILaneId, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2, RoadId,
-    Turn,
+    ConflictKind, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2, RoadId, Turn,
 };
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,7 +74,7 @@ pub struct SumoNet<'a> {
     pub(crate) junctions: Vec<Junction>,
     pub(crate) edges: Vec<Edge>,
     /// Per L_Lane: its edge and its index there.
-    pub(crate) lane_place: Vec<(usize, u8)>,
+    pub(crate) lane_place: roadgen_ir::IdVec<roadgen_ir::Lane, (usize, u8)>,
 }
 
 /// Vehicles turn around at a dead end (as netconvert lets them) on a half circle this far (metres)
@@ -85,7 +84,7 @@ const TURNAROUND_MIN_RADIUS: f64 = 1.5;
 impl SumoNet<'_> {
     /// SUMO's id of an L_Lane: `EDGE_INDEX`.
     pub fn lane_id(&self, lane: LaneId) -> String {
-        let (e, i) = self.lane_place[lane.index()];
+        let (e, i) = self.lane_place[lane];
         format!("{}_{i}", self.edges[e].id)
     }
 
@@ -95,7 +94,7 @@ impl SumoNet<'_> {
     }
 
     pub fn edge_of(&self, lane: LaneId) -> &Edge {
-        &self.edges[self.lane_place[lane.index()].0]
+        &self.edges[self.lane_place[lane].0]
     }
 }
 
@@ -186,12 +185,14 @@ fn build(net: &Network) -> SumoNet<'_> {
         })
         .collect();
     // Dead ends, after the Intersections, in road order.
-    let mut start_junction = vec![0usize; net.roads.len()];
-    let mut end_junction = vec![0usize; net.roads.len()];
+    let mut start_junction: roadgen_ir::IdVec<roadgen_ir::Road, _> =
+        roadgen_ir::IdVec::filled(0usize, net.roads.len());
+    let mut end_junction: roadgen_ir::IdVec<roadgen_ir::Road, _> =
+        roadgen_ir::IdVec::filled(0usize, net.roads.len());
     for r in &net.roads {
         let half = r.attrs.width / 2.0;
         let (a, z) = (r.seg_axis[0], *r.seg_axis.last().expect("axis"));
-        start_junction[r.id.index()] = match r.start {
+        start_junction[r.id] = match r.start {
             Some(i) => i.index(),
             None => {
                 let z = r.profile.as_ref().map(|p| p.height_at(r.cut_start));
@@ -205,7 +206,7 @@ fn build(net: &Network) -> SumoNet<'_> {
                 junctions.len() - 1
             }
         };
-        end_junction[r.id.index()] = match r.end {
+        end_junction[r.id] = match r.end {
             Some(i) => i.index(),
             None => {
                 let before = r.seg_axis[r.seg_axis.len() - 2];
@@ -217,10 +218,12 @@ fn build(net: &Network) -> SumoNet<'_> {
     }
     // Edges: per road, forward then backward; ids after the way, numbered along it.
     let mut edges = Vec::new();
-    let mut lane_place = vec![(usize::MAX, 0u8); net.lanes.len()];
-    let mut lanes_of: Vec<[Vec<LaneId>; 2]> = vec![[Vec::new(), Vec::new()]; net.roads.len()];
+    let mut lane_place: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+        roadgen_ir::IdVec::filled((usize::MAX, 0u8), net.lanes.len());
+    let mut lanes_of: roadgen_ir::IdVec<roadgen_ir::Road, _> =
+        roadgen_ir::IdVec::filled([Vec::new(), Vec::new()], net.roads.len());
     for l in &net.lanes {
-        lanes_of[l.road.index()][usize::from(!l.forward)].push(l.id);
+        lanes_of[l.road][usize::from(!l.forward)].push(l.id);
     }
     let mut piece_of_way = std::collections::HashMap::<i64, u32>::new();
     for r in &net.roads {
@@ -228,15 +231,15 @@ fn build(net: &Network) -> SumoNet<'_> {
         let name = format!("{}#{}", r.way_id, *piece);
         *piece += 1;
         for forward in [true, false] {
-            let mut lanes = lanes_of[r.id.index()][usize::from(!forward)].clone();
+            let mut lanes = lanes_of[r.id][usize::from(!forward)].clone();
             if lanes.is_empty() {
                 continue;
             }
             lanes.sort_by_key(|l| net.lanes[*l].index_from_right);
-            let (s, e) = (start_junction[r.id.index()], end_junction[r.id.index()]);
+            let (s, e) = (start_junction[r.id], end_junction[r.id]);
             let (from, to) = if forward { (s, e) } else { (e, s) };
             for (i, l) in lanes.iter().enumerate() {
-                lane_place[l.index()] = (edges.len(), i as u8);
+                lane_place[*l] = (edges.len(), i as u8);
             }
             edges.push(Edge {
                 id: if forward {
@@ -254,9 +257,10 @@ fn build(net: &Network) -> SumoNet<'_> {
     }
     // Incoming lanes per junction: edges in the Intersection's clockwise Link order, lanes right
     // to left; at dead ends, in edge order.
-    let mut ilanes_from: Vec<Vec<ILaneId>> = vec![Vec::new(); net.lanes.len()];
+    let mut ilanes_from: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+        roadgen_ir::IdVec::filled(Vec::new(), net.lanes.len());
     for il in &net.ilanes {
-        ilanes_from[il.from.index()].push(il.id);
+        ilanes_from[il.from].push(il.id);
     }
     for e in &edges {
         let j = &mut junctions[e.to];
@@ -276,17 +280,18 @@ fn build(net: &Network) -> SumoNet<'_> {
         }
     }
     // Links: per incoming lane, right turns first.
-    let mut link_place = vec![(usize::MAX, 0usize); net.ilanes.len()];
+    let mut link_place: roadgen_ir::IdVec<roadgen_ir::ILane, _> =
+        roadgen_ir::IdVec::filled((usize::MAX, 0usize), net.ilanes.len());
     for (ji, j) in junctions.iter_mut().enumerate() {
         let dead_end = j.kind == JunctionKind::DeadEnd;
         for l in &j.inc_lanes {
-            let mut out = ilanes_from[l.index()].clone();
+            let mut out = ilanes_from[*l].clone();
             out.sort_by_key(|il| {
                 let il = &net.ilanes[*il];
                 (turn_rank(il.turn), net.lanes[il.to].index_from_right)
             });
             for il in out {
-                link_place[il.index()] = (ji, j.links.len());
+                link_place[il] = (ji, j.links.len());
                 let il = &net.ilanes[il];
                 let z = net.intersections[il.intersection].height;
                 j.links.push(Link {
@@ -322,7 +327,7 @@ fn build(net: &Network) -> SumoNet<'_> {
         if c.kind == ConflictKind::Diverging {
             continue;
         }
-        let ((ja, a), (jb, b)) = (link_place[c.a.index()], link_place[c.b.index()]);
+        let ((ja, a), (jb, b)) = (link_place[c.a], link_place[c.b]);
         debug_assert_eq!(ja, jb, "conflicts are within one Intersection");
         let j = &mut junctions[ja];
         j.foes[a][b] = true;

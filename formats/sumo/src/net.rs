@@ -274,20 +274,21 @@ fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 
 fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     // From each normal lane through its internal lane, in edge and lane order.
-    let mut by_lane: Vec<Vec<(usize, usize)>> = vec![Vec::new(); m.net.lanes.len()];
+    let mut by_lane: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
+        roadgen_ir::IdVec::filled(Vec::new(), m.net.lanes.len());
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
-            by_lane[link.from.index()].push((ji, k));
+            by_lane[link.from].push((ji, k));
         }
     }
     for e in &m.edges {
         for l in &e.lanes {
-            for &(ji, k) in &by_lane[l.index()] {
+            for &(ji, k) in &by_lane[*l] {
                 let j = &m.junctions[ji];
                 let link = &j.links[k];
                 let to = m.edge_of(link.to);
-                let from_lane = m.lane_place[link.from.index()].1.to_string();
-                let to_lane = m.lane_place[link.to.index()].1.to_string();
+                let from_lane = m.lane_place[link.from].1.to_string();
+                let to_lane = m.lane_place[link.to].1.to_string();
                 let via = format!("{}_0", m.internal_edge_id(ji, k));
                 let index = k.to_string();
                 let mut attrs = vec![
@@ -316,7 +317,7 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
             let to = m.edge_of(link.to);
-            let to_lane = m.lane_place[link.to.index()].1.to_string();
+            let to_lane = m.lane_place[link.to].1.to_string();
             empty(
                 w,
                 "connection",

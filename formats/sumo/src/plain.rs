@@ -134,8 +134,8 @@ fn ends(m: &SumoNet, link: &Link) -> [(&'static str, String); 4] {
     [
         ("from", m.edge_of(link.from).id.clone()),
         ("to", m.edge_of(link.to).id.clone()),
-        ("fromLane", m.lane_place[link.from.index()].1.to_string()),
-        ("toLane", m.lane_place[link.to.index()].1.to_string()),
+        ("fromLane", m.lane_place[link.from].1.to_string()),
+        ("toLane", m.lane_place[link.to].1.to_string()),
     ]
 }
 

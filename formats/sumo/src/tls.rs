@@ -14,7 +14,7 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
     // Links grouped by the edge they come from, groups in link order.
     let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
     for (k, link) in j.links.iter().enumerate() {
-        let edge = m.lane_place[link.from.index()].0;
+        let edge = m.lane_place[link.from].0;
         match groups.iter_mut().find(|(e, _)| *e == edge) {
             Some((_, ks)) => ks.push(k),
             None => groups.push((edge, vec![k])),

@@ -4,7 +4,7 @@
 use super::legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
 use super::limits::{GORE_MAX, MAX_CUT, MIN_CUT};
 use rayon::prelude::*;
-use roadgen_ir::{Road, RoadGraph, RoadId};
+use roadgen_ir::{IdVec, Road, RoadGraph, RoadId};
 
 /// The corners of one junction.
 pub(super) struct Work {
@@ -18,8 +18,8 @@ pub(super) struct Work {
 /// junction wants; both may together want more than the road has).
 pub struct Cuts {
     pub(super) works: Vec<Work>,
-    pub want_start: Vec<f64>,
-    pub want_end: Vec<f64>,
+    pub want_start: IdVec<Road, f64>,
+    pub want_end: IdVec<Road, f64>,
 }
 
 /// A leg's road, whether the leg is its end (else its start), and the cut the junction wants.
@@ -29,9 +29,10 @@ type Want = (RoadId, bool, f64);
 /// step of the pipeline's merging fixed point (which merges junctions whose road between them
 /// is too short for both cuts).
 pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
-    let mut road_of_segment: Vec<Option<RoadId>> = vec![None; graph.segments.len()];
+    let mut road_of_segment: roadgen_ir::IdVec<roadgen_ir::Segment, _> =
+        roadgen_ir::IdVec::filled(None, graph.segments.len());
     for r in roads {
-        road_of_segment[r.segment.index()] = Some(r.id);
+        road_of_segment[r.segment] = Some(r.id);
     }
     // Each junction on its own (in parallel), then gathered in junction order: a road's cut is
     // the largest any of its junctions wants, which does not depend on the order.
@@ -78,8 +79,10 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
         })
         .collect();
     let mut works = Vec::with_capacity(planned.len());
-    let mut want_start = vec![0.0f64; roads.len()];
-    let mut want_end = vec![0.0f64; roads.len()];
+    let mut want_start: roadgen_ir::IdVec<roadgen_ir::Road, _> =
+        roadgen_ir::IdVec::filled(0.0f64, roads.len());
+    let mut want_end: roadgen_ir::IdVec<roadgen_ir::Road, _> =
+        roadgen_ir::IdVec::filled(0.0f64, roads.len());
     for (work, wants) in planned {
         for (road, at_end, want) in wants {
             let slot = if at_end {
@@ -87,7 +90,7 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
             } else {
                 &mut want_start
             };
-            slot[road.index()] = slot[road.index()].max(want);
+            slot[road] = slot[road].max(want);
         }
         works.push(work);
     }

@@ -77,7 +77,7 @@ pub(super) fn outward_axis(r: &Road, at_end: bool) -> Vec<Point2> {
 
 pub(super) fn legs_of(
     j: &Junction,
-    road_of_segment: &[Option<RoadId>],
+    road_of_segment: &roadgen_ir::IdVec<roadgen_ir::Segment, Option<RoadId>>,
     roads: &[Road],
 ) -> Vec<Leg> {
     let n = j.legs.len() as f64;
@@ -85,7 +85,7 @@ pub(super) fn legs_of(
         .iter()
         .enumerate()
         .map(|(k, l)| {
-            let road = road_of_segment[l.segment.index()].expect("legs are roads");
+            let road = road_of_segment[l.segment].expect("legs are roads");
             let r = &roads[road];
             let at_end = l.end == End::End;
             let axis = outward_axis(r, at_end);

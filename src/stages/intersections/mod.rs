@@ -48,7 +48,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
     // Phase 2: reconcile the two cuts of each road.
     for r in &mut net.roads {
         let len = polyline::length(&r.axis);
-        let (a, z) = (want_start[r.id.index()], want_end[r.id.index()]);
+        let (a, z) = (want_start[r.id], want_end[r.id]);
         // What the cuts leave of a road: 1 m, or half of a short one, and never under 0.8 m
         // unless the road itself is shorter (OpenDRIVE readers sample roads every half metre;
         // pyxodr fails on a road with fewer than two samples).
