@@ -36,7 +36,7 @@ fn seed(target: &str, name: &str, bytes: &[u8]) -> PathBuf {
 fn small_dem() -> SourceDem {
     let (cols, rows) = (8, 6);
     SourceDem {
-        epsg: 4326,
+        crs: roadgen_ir::SourceCrs::Epsg(4326),
         cols,
         rows,
         x0: 1.5,

@@ -25,8 +25,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let input = PathBuf::from(input);
     let options = roadgen::BuildOptions::default();
     let source = (roadgen::read::detect_input(&input)?.read)(&input, &options)?;
-    let dem = roadgen_dem::read(&PathBuf::from(dem))?;
-    if dem.epsg != 4326 {
+    let dem = roadgen_dem::read(&PathBuf::from(dem), None)?;
+    if !dem.crs.is_wgs84_lonlat() {
         return Err("the DEM must be in longitude/latitude (EPSG:4326), as the OSM nodes".into());
     }
     let (width, height) = (dem.cols as f64 * dem.dx, dem.rows as f64 * dem.dy);

@@ -41,7 +41,7 @@ pub fn dem() -> SourceDem {
         }
     }
     SourceDem {
-        epsg: 4326,
+        crs: roadgen_ir::SourceCrs::Epsg(4326),
         cols: cells,
         rows: cells,
         x0,

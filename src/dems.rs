@@ -39,11 +39,11 @@ impl Dems {
         let mut grids = Vec::new();
         for mut dem in dems {
             voids_filled += fill_voids(&mut dem);
-            let same_crs = georef.epsg == Some(dem.epsg);
-            let to_grid = if dem.epsg == 4326 || same_crs {
+            let same_crs = dem.crs.epsg().is_some() && georef.epsg == dem.crs.epsg();
+            let to_grid = if dem.crs.is_wgs84_lonlat() || same_crs {
                 None
             } else {
-                Some(LocalProjection::new(Some(dem.epsg), Point2::new(0.0, 0.0))?)
+                Some(LocalProjection::of_crs(&dem.crs)?)
             };
             grids.push(Grid {
                 dem,
@@ -68,7 +68,9 @@ impl Dems {
     pub fn spacing(&self) -> f64 {
         let lat = (self.georef.lonlat_bbox.min_y + self.georef.lonlat_bbox.max_y) / 2.0;
         let metres = |g: &Grid| {
-            let (dx, dy) = if g.dem.epsg == 4326 {
+            let degrees =
+                g.dem.crs.is_wgs84_lonlat() || g.to_grid.as_ref().is_some_and(|p| p.is_latlong());
+            let (dx, dy) = if degrees {
                 let m = 111_320.0;
                 (g.dem.dx * m * lat.to_radians().cos(), g.dem.dy * m)
             } else {
@@ -226,7 +228,7 @@ mod tests {
     fn voids_fill_from_the_edge_inwards() {
         let nan = f32::NAN;
         let mut d = SourceDem {
-            epsg: 4326,
+            crs: roadgen_ir::SourceCrs::Epsg(4326),
             cols: 3,
             rows: 3,
             x0: 0.0,

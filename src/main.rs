@@ -86,6 +86,9 @@ enum Command {
         imagery: Option<PathBuf>,
         #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
         imagery_crs: Option<u32>,
+        /// CRS of the GeoTIFF DEMs, for files whose GeoKeys say nothing or say it wrongly.
+        #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+        dem_crs: Option<u32>,
         /// Local metric CRS (default: the UTM zone of the area's centre).
         #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
         crs: Option<u32>,
@@ -162,6 +165,10 @@ struct GraphArgs {
     /// that covers a point gives its height). Without one the network is flat.
     #[arg(long = "dem", value_name = "FILE")]
     dems: Vec<PathBuf>,
+    /// CRS of the GeoTIFF DEMs, for files whose GeoKeys say nothing or say it wrongly (GeoKeys
+    /// with an EPSG code or a user-defined CRS by its parameters are read without it).
+    #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+    dem_crs: Option<u32>,
     /// Height (m) for road points no DEM covers, instead of failing.
     #[arg(long, value_name = "METRES")]
     flat_outside: Option<f64>,
@@ -173,7 +180,8 @@ struct GraphArgs {
     /// data, and without it, the terrain shows a hillshade of the DEM.
     #[arg(long, value_name = "FILE")]
     imagery: Option<PathBuf>,
-    /// CRS of imagery placed by a world file (world files do not say).
+    /// CRS of imagery placed by a world file (world files do not say), or replacing what a
+    /// GeoTIFF's GeoKeys say.
     #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
     imagery_crs: Option<u32>,
 }
@@ -225,6 +233,7 @@ impl GraphArgs {
             texture_size: self.texture_size,
             imagery: self.imagery.clone(),
             imagery_crs: self.imagery_crs,
+            dem_crs: self.dem_crs,
         })
     }
 }
@@ -384,6 +393,7 @@ fn run(cli: Cli) -> Result<()> {
             dems,
             imagery,
             imagery_crs,
+            dem_crs,
             crs,
             texture_size,
             output,
@@ -393,6 +403,7 @@ fn run(cli: Cli) -> Result<()> {
                 dems: dems.clone(),
                 imagery: imagery.clone(),
                 imagery_crs,
+                dem_crs,
                 crs,
                 texture_size,
                 ..BuildOptions::default()

@@ -31,8 +31,12 @@ pub struct BuildOptions {
     /// Imagery draped over the terrain (GeoTIFF, or PNG / JPEG with a world file); without it,
     /// a hillshade of the DEM.
     pub imagery: Option<std::path::PathBuf>,
-    /// The imagery's CRS when a world file gives its position (a GeoTIFF says its own).
+    /// The imagery's CRS when a world file gives its position, or to replace what a GeoTIFF's
+    /// GeoKeys say.
     pub imagery_crs: Option<u32>,
+    /// The CRS of the GeoTIFF DEMs, replacing what their GeoKeys say (for files that say nothing
+    /// or say it wrongly).
+    pub dem_crs: Option<u32>,
 }
 
 impl Default for BuildOptions {
@@ -51,6 +55,7 @@ impl Default for BuildOptions {
             texture_size: 2048,
             imagery: None,
             imagery_crs: None,
+            dem_crs: None,
         }
     }
 }

@@ -108,6 +108,22 @@ impl LocalProjection {
         })
     }
 
+    /// Lon/lat degrees to a raster's CRS and back, in its own units (degrees for a geographic
+    /// CRS on another datum than WGS84, the CRS's unit for a projected one).
+    pub fn of_crs(crs: &SourceCrs) -> Result<Self, ProjectionError> {
+        let (def, epsg) = match crs {
+            SourceCrs::Wgs84 => (WGS84, Some(4326)),
+            SourceCrs::Epsg(code) => (epsg_definition(*code)?, Some(*code)),
+            SourceCrs::Proj(def) => (def.as_str(), None),
+        };
+        Ok(Self {
+            wgs84: proj(WGS84)?,
+            target: proj(def)?,
+            proj: def.trim().to_owned(),
+            epsg,
+        })
+    }
+
     /// The projection a network was built in.
     pub fn from_georef(g: &Georef) -> Result<Self, ProjectionError> {
         Ok(Self {
@@ -151,11 +167,23 @@ impl LocalProjection {
                 message: "outside the CRS's area".into(),
             });
         }
+        if self.target.is_latlong() {
+            return Ok(Point2::new(p.0.to_degrees(), p.1.to_degrees()));
+        }
         Ok(Point2::new(p.0, p.1))
     }
 
+    /// Whether the CRS's coordinates are degrees.
+    pub fn is_latlong(&self) -> bool {
+        self.target.is_latlong()
+    }
+
     pub fn inverse(&self, p: Point2) -> Result<(f64, f64), ProjectionError> {
-        let mut q = (p.x, p.y, 0.0);
+        let mut q = if self.target.is_latlong() {
+            (p.x.to_radians(), p.y.to_radians(), 0.0)
+        } else {
+            (p.x, p.y, 0.0)
+        };
         proj4rs::transform::transform(&self.target, &self.wgs84, &mut q).map_err(|e| {
             ProjectionError::Point {
                 x: p.x,

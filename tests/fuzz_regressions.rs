@@ -28,7 +28,7 @@ fn error_naming<T, E: std::fmt::Display>(path: &Path, r: Result<T, E>) -> Option
 #[test]
 fn geotiff_cases_are_errors() {
     for path in cases("geotiff") {
-        let e = error_naming(&path, roadgen_dem::read_geotiff(&path));
+        let e = error_naming(&path, roadgen_dem::read_geotiff(&path, None));
         assert!(e.is_some(), "{} read", path.display());
     }
 }

@@ -44,7 +44,7 @@ fn bangkok_imagery_drapes_north_up_unmirrored() {
     drop(f);
     assert_valid(&file);
     let source = roadgen_dem::read_imagery(&imagery, None).unwrap();
-    assert_eq!(net.georef.epsg, Some(source.epsg), "UTM 47N for both");
+    assert_eq!(net.georef.epsg, source.crs.epsg(), "UTM 47N for both");
     let (w, h, rgb) = glb::texture(&file).expect("a texture");
     let parts = glb::read(&file);
     let terrain = parts.iter().find(|p| p.node == "terrain").unwrap();

@@ -320,7 +320,7 @@ fn geographic_dem(west: f64, east: f64) -> SourceDem {
         }
     }
     SourceDem {
-        epsg: 4326,
+        crs: roadgen_ir::SourceCrs::Epsg(4326),
         cols,
         rows,
         x0,
@@ -386,7 +386,7 @@ fn a_dem_in_another_crs_than_the_roads_is_reprojected() {
         }
     }
     let dem = SourceDem {
-        epsg: 32631,
+        crs: roadgen_ir::SourceCrs::Epsg(32631),
         cols,
         rows,
         x0,

@@ -3,36 +3,26 @@
 //! grid, the GeoKey directory the CRS (`GTModelType`, `GTRasterType` PixelIsArea/PixelIsPoint,
 //! `GeographicType`, `ProjectedCSType`), and GDAL's `GDAL_NODATA` tag the void value.
 
-use roadgen_ir::{ReadError, SourceDem};
+use roadgen_ir::{ReadError, SourceCrs, SourceDem};
 use std::path::Path;
 use tiff::decoder::{Decoder, DecodingResult};
 use tiff::tags::Tag;
 
+use crate::geokeys::{
+    GT_RASTER_TYPE, GeoKeys, MODEL_GEOGRAPHIC, MODEL_PROJECTED, RASTER_PIXEL_IS_POINT,
+};
+
 const GT_MODEL_TYPE: u16 = 1024;
-const GT_RASTER_TYPE: u16 = 1025;
 const GEOGRAPHIC_TYPE: u16 = 2048;
 const PROJECTED_CS_TYPE: u16 = 3072;
-const MODEL_PROJECTED: u16 = 1;
-const MODEL_GEOGRAPHIC: u16 = 2;
-const RASTER_PIXEL_IS_POINT: u16 = 2;
-const USER_DEFINED: u16 = 32767;
+const GEO_DOUBLE_PARAMS: u16 = 34736;
+const GEO_ASCII_PARAMS: u16 = 34737;
 
-/// The GeoKeys whose values are stored in the directory itself (short values).
-fn geokeys(dir: &[u16]) -> Vec<(u16, u16)> {
-    // Header: version, revision, minor revision, number of keys; then 4 shorts per key.
-    let n = dir.get(3).copied().unwrap_or(0) as usize;
-    dir[4.min(dir.len())..]
-        .chunks_exact(4)
-        .take(n)
-        .filter(|k| k[1] == 0 && k[2] == 1)
-        .map(|k| (k[0], k[3]))
-        .collect()
-}
-
-/// Where a GeoTIFF's pixels are: the EPSG code of its CRS, the centre of its north-western pixel
-/// and the pixel size.
+/// Where a GeoTIFF's pixels are: its CRS, the centre of its north-western pixel and the pixel
+/// size; and the factor that turns its values into metres (its vertical unit).
 pub(crate) struct Placement {
-    pub epsg: u32,
+    pub crs: SourceCrs,
+    pub vertical: f64,
     pub x0: f64,
     pub y0: f64,
     pub dx: f64,
@@ -40,9 +30,11 @@ pub(crate) struct Placement {
 }
 
 /// Opens a GeoTIFF and reads its georeference; `what` names the kind of file in errors ("DEM").
+/// `crs`, the user's EPSG code, replaces what the GeoKeys say (or do not say).
 pub(crate) fn open(
     path: &Path,
     what: &str,
+    crs: Option<u32>,
 ) -> Result<(Decoder<std::io::BufReader<std::fs::File>>, Placement), ReadError> {
     let fail = |m: String| ReadError::new(path, m);
     let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot read: {e}")))?;
@@ -66,24 +58,22 @@ pub(crate) fn open(
     let dir = d
         .get_tag_u16_vec(Tag::GeoKeyDirectoryTag)
         .map_err(|_| fail(format!("no GeoKey directory: the {what}'s CRS is unknown")))?;
-    let keys = geokeys(&dir);
-    let key = |id: u16| keys.iter().find(|(k, _)| *k == id).map(|(_, v)| *v);
-    let epsg = match key(GT_MODEL_TYPE) {
-        Some(MODEL_PROJECTED) => key(PROJECTED_CS_TYPE),
-        Some(MODEL_GEOGRAPHIC) => key(GEOGRAPHIC_TYPE),
-        other => {
-            return Err(fail(format!(
-                "GeoKey GTModelType {other:?}: only projected (1) and geographic (2) {what}s are supported"
-            )));
-        }
-    };
-    let epsg = match epsg {
-        Some(USER_DEFINED) | None => {
-            return Err(fail(format!(
-                "the {what}'s CRS is user-defined or missing in its GeoKeys; give an EPSG-coded GeoTIFF"
-            )));
-        }
-        Some(code) => u32::from(code),
+    let doubles = d
+        .get_tag_f64_vec(Tag::Unknown(GEO_DOUBLE_PARAMS))
+        .unwrap_or_default();
+    let ascii = d
+        .get_tag_ascii_string(Tag::Unknown(GEO_ASCII_PARAMS))
+        .unwrap_or_default();
+    let keys = GeoKeys::parse(&dir, &doubles, &ascii);
+    let key = |id: u16| keys.short(id);
+    let (crs, vertical) = match crs {
+        Some(code) => (SourceCrs::Epsg(code), keys.crs().map_or(1.0, |(_, v)| v)),
+        None => keys.crs().map_err(|e| {
+            fail(format!(
+                "the {what}'s CRS: {e} (--{}-crs EPSG names it)",
+                if what == "DEM" { "dem" } else { "imagery" }
+            ))
+        })?,
     };
     let pixel_is_point = key(GT_RASTER_TYPE) == Some(RASTER_PIXEL_IS_POINT);
     let (dx, dy) = (scale[0], scale[1]);
@@ -92,7 +82,8 @@ pub(crate) fn open(
     let (i, j, x, y) = (tie[0], tie[1], tie[3], tie[4]);
     let half = if pixel_is_point { 0.0 } else { 0.5 };
     let placement = Placement {
-        epsg,
+        crs,
+        vertical,
         x0: x - i * dx + half * dx,
         y0: y + j * dy - half * dy,
         dx,
@@ -108,9 +99,15 @@ pub(crate) fn nodata(d: &mut Decoder<std::io::BufReader<std::fs::File>>) -> Opti
         .and_then(|s| s.trim().trim_end_matches('\0').parse().ok())
 }
 
-pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
+/// Heights beyond this many metres from sea level are voids, whatever the file's nodata says:
+/// float DEMs mark voids with −3.4·10³⁸ or −10¹⁰ and often write their nodata rounded, and
+/// integer ones use 32767 or −32767 (the Earth's surface lies within −11 km to +9 km).
+const IMPLAUSIBLE_HEIGHT: f64 = 20_000.0;
+
+/// Reads a GeoTIFF DEM; `crs`, the user's EPSG code, replaces what its GeoKeys say.
+pub fn read_geotiff(path: &Path, crs: Option<u32>) -> Result<SourceDem, ReadError> {
     let fail = |what: String| ReadError::new(path, what);
-    let (mut d, at) = open(path, "DEM")?;
+    let (mut d, at) = open(path, "DEM", crs)?;
     let (cols, rows) = d
         .dimensions()
         .map_err(|e| fail(format!("TIFF without dimensions: {e}")))?;
@@ -137,21 +134,24 @@ pub fn read_geotiff(path: &Path) -> Result<SourceDem, ReadError> {
             raw.len()
         )));
     }
+    // Nodata compared at the pixels' own precision: GDAL writes a float32 file's nodata as the
+    // decimal of its float32 value, which need not parse back to the same f64.
+    let is_nodata = |v: f64| nodata.is_some_and(|n| v == n || v as f32 == n as f32);
     // The first band holds the heights.
     let values = raw
         .iter()
         .step_by(samples)
         .take(cols * rows)
         .map(|&v| {
-            if !v.is_finite() || nodata.is_some_and(|n| (v - n).abs() < 1e-6) {
+            if !v.is_finite() || is_nodata(v) || v.abs() * at.vertical > IMPLAUSIBLE_HEIGHT {
                 f32::NAN
             } else {
-                v as f32
+                (v * at.vertical) as f32
             }
         })
         .collect();
     Ok(SourceDem {
-        epsg: at.epsg,
+        crs: at.crs,
         cols,
         rows,
         x0: at.x0,
@@ -181,13 +181,23 @@ pub fn write_geotiff(dem: &SourceDem, path: &Path) -> Result<(), ReadError> {
         &[0.0, 0.0, 0.0, dem.x0, dem.y0, 0.0][..],
     )
     .map_err(fail)?;
-    let (model, crs_key) = if dem.epsg == 4326 {
+    let epsg = match dem.crs {
+        SourceCrs::Wgs84 => 4326,
+        SourceCrs::Epsg(code) => code,
+        SourceCrs::Proj(_) => {
+            return Err(ReadError::new(
+                path,
+                "only DEMs in an EPSG CRS are written as GeoTIFF".to_string(),
+            ));
+        }
+    };
+    let (model, crs_key) = if epsg == 4326 {
         (MODEL_GEOGRAPHIC, GEOGRAPHIC_TYPE)
     } else {
         (MODEL_PROJECTED, PROJECTED_CS_TYPE)
     };
-    let code = u16::try_from(dem.epsg)
-        .map_err(|_| ReadError::new(path, format!("EPSG {} does not fit a GeoKey", dem.epsg)))?;
+    let code = u16::try_from(epsg)
+        .map_err(|_| ReadError::new(path, format!("EPSG {epsg} does not fit a GeoKey")))?;
     let keys: [u16; 16] = [
         1,
         1,
@@ -215,19 +225,4 @@ pub fn write_geotiff(dem: &SourceDem, path: &Path) -> Result<(), ReadError> {
         .map(|v| if v.is_nan() { -9999.0 } else { *v })
         .collect();
     img.write_data(&data).map_err(fail)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn geokeys_inline_values_only() {
-        // Version 1.1.0, three keys: model type 2, raster type 1, geographic type 4326, and one
-        // key stored elsewhere (location 34736), which is skipped.
-        let dir = [
-            1, 1, 0, 4, 1024, 0, 1, 2, 1025, 0, 1, 1, 2048, 0, 1, 4326, 2057, 34736, 1, 0,
-        ];
-        assert_eq!(geokeys(&dir), vec![(1024, 2), (1025, 1), (2048, 4326)]);
-    }
 }

@@ -3,7 +3,7 @@
 //! neighbouring tiles). The tile's south-west corner is in its name: `N42E001.hgt`. −32768 is a
 //! void.
 
-use roadgen_ir::{Location, ReadError, SourceDem};
+use roadgen_ir::{Location, ReadError, SourceCrs, SourceDem};
 use std::io::Read;
 use std::path::Path;
 
@@ -67,7 +67,7 @@ fn parse(path: &Path, name: &str, bytes: &[u8]) -> Result<SourceDem, ReadError> 
         .collect();
     let step = 1.0 / (side - 1) as f64;
     Ok(SourceDem {
-        epsg: 4326,
+        crs: SourceCrs::Epsg(4326),
         cols: side,
         rows: side,
         x0: lon,

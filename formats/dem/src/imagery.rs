@@ -4,17 +4,18 @@
 //! caller names (a world file does not say).
 
 use crate::geotiff;
-use roadgen_ir::{ReadError, SourceImage};
+use roadgen_ir::{ReadError, SourceCrs, SourceImage};
 use std::path::{Path, PathBuf};
 use tiff::decoder::DecodingResult;
 use tiff::tags::Tag;
 
-/// Reads imagery; `crs` is the EPSG code for a picture with a world file (GeoTIFFs say theirs).
+/// Reads imagery; `crs` is the EPSG code for a picture with a world file (GeoTIFFs say theirs,
+/// which `crs` replaces where given).
 pub fn read_imagery(path: &Path, crs: Option<u32>) -> Result<SourceImage, ReadError> {
     let fail = |m: String| ReadError::new(path, m);
     let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
     match bytes.get(..4) {
-        Some([b'I', b'I', 42, 0] | [b'M', b'M', 0, 42]) => read_geotiff_image(path),
+        Some([b'I', b'I', 42, 0] | [b'M', b'M', 0, 42]) => read_geotiff_image(path, crs),
         Some([0x89, b'P', b'N', b'G']) => with_world_file(path, crs, decode_png(path, &bytes)?),
         Some([0xFF, 0xD8, 0xFF, _]) => with_world_file(path, crs, decode_jpeg(path, &bytes)?),
         _ => Err(fail(
@@ -23,9 +24,9 @@ pub fn read_imagery(path: &Path, crs: Option<u32>) -> Result<SourceImage, ReadEr
     }
 }
 
-fn read_geotiff_image(path: &Path) -> Result<SourceImage, ReadError> {
+fn read_geotiff_image(path: &Path, crs: Option<u32>) -> Result<SourceImage, ReadError> {
     let fail = |m: String| ReadError::new(path, m);
-    let (mut d, at) = geotiff::open(path, "picture")?;
+    let (mut d, at) = geotiff::open(path, "picture", crs)?;
     let (cols, rows) = d
         .dimensions()
         .map_err(|e| fail(format!("TIFF without dimensions: {e}")))?;
@@ -53,7 +54,7 @@ fn read_geotiff_image(path: &Path) -> Result<SourceImage, ReadError> {
     }
     let (rgb, valid) = split(&pixels, cols * rows, bands, nodata);
     Ok(SourceImage {
-        epsg: at.epsg,
+        crs: at.crs,
         cols,
         rows,
         x0: at.x0,
@@ -231,7 +232,7 @@ fn with_world_file(path: &Path, crs: Option<u32>, img: Decoded) -> Result<Source
         ));
     };
     Ok(SourceImage {
-        epsg,
+        crs: SourceCrs::Epsg(epsg),
         cols: img.cols,
         rows: img.rows,
         x0: c,

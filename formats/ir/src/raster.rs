@@ -1,4 +1,5 @@
 use serde::Serialize;
+use crate::SourceCrs;
 
 /// A DEM as a reader found it: a grid of heights in the file's own CRS, sampled at a network's
 /// points through that CRS. Cell (col, row) has its centre at `(x0 + col·dx, y0 − row·dy)`: row 0 is
@@ -6,8 +7,9 @@ use serde::Serialize;
 /// shifted half a cell when read).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SourceDem {
-    /// EPSG code of the grid's CRS (4326 for longitude/latitude degrees).
-    pub epsg: u32,
+    /// The grid's CRS: an EPSG code (4326 for longitude/latitude degrees), or a PROJ string
+    /// where the file defines its CRS by parameters.
+    pub crs: SourceCrs,
     pub cols: usize,
     pub rows: usize,
     pub x0: f64,
@@ -82,8 +84,8 @@ impl RoadMask {
 /// CRS: pixel (col, row) has its centre at `(x0 + col·dx, y0 − row·dy)`, row 0 the northern one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SourceImage {
-    /// EPSG code of the picture's CRS.
-    pub epsg: u32,
+    /// The picture's CRS.
+    pub crs: SourceCrs,
     pub cols: usize,
     pub rows: usize,
     pub x0: f64,

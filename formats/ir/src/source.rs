@@ -16,6 +16,32 @@ pub enum SourceCrs {
     Proj(String),
 }
 
+impl SourceCrs {
+    /// The EPSG code, where the CRS has one (WGS84 lon/lat is 4326).
+    pub fn epsg(&self) -> Option<u32> {
+        match self {
+            SourceCrs::Wgs84 => Some(4326),
+            SourceCrs::Epsg(code) => Some(*code),
+            SourceCrs::Proj(_) => None,
+        }
+    }
+
+    /// Longitude/latitude degrees on WGS84, the CRS the networks are georeferenced from.
+    pub fn is_wgs84_lonlat(&self) -> bool {
+        self.epsg() == Some(4326)
+    }
+}
+
+impl std::fmt::Display for SourceCrs {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SourceCrs::Wgs84 => write!(f, "EPSG:4326"),
+            SourceCrs::Epsg(code) => write!(f, "EPSG:{code}"),
+            SourceCrs::Proj(def) => write!(f, "'{def}'"),
+        }
+    }
+}
+
 /// One input vertex. `x`, `y` are in the source CRS (lon, lat for WGS84).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SourceNode {

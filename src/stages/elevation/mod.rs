@@ -57,7 +57,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
     let net = &mut b.network;
     let mut sources = Vec::with_capacity(cx.options.dems.len());
     for path in &cx.options.dems {
-        sources.push(roadgen_dem::read(path)?);
+        sources.push(roadgen_dem::read(path, cx.options.dem_crs)?);
     }
     let dems = Dems::new(sources, &net.georef, cx.options.flat_outside)
         .map_err(|e| BuildError::Elevation(format!("DEM: {e}")))?;

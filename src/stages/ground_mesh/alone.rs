@@ -21,7 +21,7 @@ pub fn extent(cx: &mut Context) -> Result<Alone, BuildError> {
     let options = cx.options;
     let mut dems = Vec::with_capacity(options.dems.len());
     for path in &options.dems {
-        dems.push(roadgen_dem::read(path)?);
+        dems.push(roadgen_dem::read(path, options.dem_crs)?);
     }
     let image = read_imagery(options)?;
     let lonlat = extent::lonlat(&dems, image.as_ref())?;

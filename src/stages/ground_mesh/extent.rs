@@ -3,7 +3,7 @@
 
 use crate::BuildError;
 use crate::projection::{LocalProjection, ProjectionError};
-use roadgen_ir::{BBox, Point2, SourceDem, SourceImage};
+use roadgen_ir::{BBox, Point2, SourceCrs, SourceDem, SourceImage};
 
 /// Points along each side of a box projected to find its extent in another CRS.
 const SIDE_SAMPLES: usize = 16;
@@ -17,12 +17,12 @@ pub fn lonlat(dems: &[SourceDem], image: Option<&SourceImage>) -> Result<BBox, B
             min_y: d.y0 - (d.rows as f64 - 0.5) * d.dy,
             max_y: d.y0 + d.dy / 2.0,
         };
-        dem_box = dem_box.union(to_lonlat(d.epsg, b)?);
+        dem_box = dem_box.union(to_lonlat(&d.crs, b)?);
     }
     let Some(img) = image else {
         return Ok(dem_box);
     };
-    let b = to_lonlat(img.epsg, img.bounds())?;
+    let b = to_lonlat(&img.crs, img.bounds())?;
     let overlap = BBox {
         min_x: b.min_x.max(dem_box.min_x),
         min_y: b.min_y.max(dem_box.min_y),
@@ -37,19 +37,19 @@ pub fn lonlat(dems: &[SourceDem], image: Option<&SourceImage>) -> Result<BBox, B
     Ok(overlap)
 }
 
-/// A box in EPSG `epsg` as a lon/lat box (its sides sampled, so a projected box's curved image is
+/// A box in `crs` as a lon/lat box (its sides sampled, so a projected box's curved image is
 /// covered).
-fn to_lonlat(epsg: u32, b: BBox) -> Result<BBox, BuildError> {
-    if epsg == 4326 {
+fn to_lonlat(crs: &SourceCrs, b: BBox) -> Result<BBox, BuildError> {
+    if crs.is_wgs84_lonlat() {
         return Ok(b);
     }
-    let proj = LocalProjection::new(Some(epsg), Point2::new(0.0, 0.0))
-        .map_err(|e| BuildError::Elevation(format!("EPSG:{epsg}: {e}")))?;
+    let proj =
+        LocalProjection::of_crs(crs).map_err(|e| BuildError::Elevation(format!("{crs}: {e}")))?;
     let mut out = BBox::EMPTY;
     for p in sides(b) {
         let (lon, lat) = proj
             .inverse(p)
-            .map_err(|e| BuildError::Elevation(format!("EPSG:{epsg}: {e}")))?;
+            .map_err(|e| BuildError::Elevation(format!("{crs}: {e}")))?;
         out.include(Point2::new(lon, lat));
     }
     Ok(out)

@@ -100,16 +100,14 @@ pub fn drape(
     source: &str,
 ) -> Result<Ortho, ProjectionError> {
     let local = LocalProjection::from_georef(georef)?;
-    let to_image = if image.epsg == 4326 || georef.epsg == Some(image.epsg) {
+    let same_crs = image.crs.epsg().is_some() && georef.epsg == image.crs.epsg();
+    let to_image = if image.crs.is_wgs84_lonlat() || same_crs {
         None
     } else {
-        Some(LocalProjection::new(
-            Some(image.epsg),
-            Point2::new(0.0, 0.0),
-        )?)
+        Some(LocalProjection::of_crs(&image.crs)?)
     };
     let project = |p: Point2| -> Result<Point2, ProjectionError> {
-        if georef.epsg == Some(image.epsg) {
+        if same_crs {
             return Ok(Point2::new(p.x + georef.origin.x, p.y + georef.origin.y));
         }
         let (lon, lat) = local.local_to_lonlat(georef, p);
