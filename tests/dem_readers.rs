@@ -31,7 +31,10 @@ fn andorra_geotiff_and_srtm_tile() {
         return;
     };
     let t = roadgen_dem::read(&tif, None).unwrap();
-    assert_eq!((t.crs.epsg().unwrap(), t.cols, t.rows, t.voids()), (4326, 552, 372, 785));
+    assert_eq!(
+        (t.crs.epsg().unwrap(), t.cols, t.rows, t.voids()),
+        (4326, 552, 372, 785)
+    );
     assert_eq!(range(&t), (752.0, 3100.0));
     let h = roadgen_dem::read(&hgt, None).unwrap();
     assert_eq!(

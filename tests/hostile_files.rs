@@ -175,15 +175,17 @@ fn geotiff_truncated_anywhere_is_an_error_naming_the_file() {
     roadgen_dem::write_geotiff(&roadgen::demo::dem(), &tif).unwrap();
     let bytes = std::fs::read(&tif).unwrap();
     let n = cuts(bytes.len()).len();
-    assert_eq!(truncated(&bytes, "cut.tif", |p| roadgen_dem::read_geotiff(p, None)), n);
+    assert_eq!(
+        truncated(&bytes, "cut.tif", |p| roadgen_dem::read_geotiff(p, None)),
+        n
+    );
     // Wrong magic: a PNG signature where the TIFF header should be.
     let mut png = bytes.clone();
     png[..8].copy_from_slice(b"\x89PNG\r\n\x1a\n");
-    let text = error_of(roadgen_dem::read_geotiff(&write(
-        dir.path(),
-        "png.tif",
-        &png,
-    ), None));
+    let text = error_of(roadgen_dem::read_geotiff(
+        &write(dir.path(), "png.tif", &png),
+        None,
+    ));
     assert!(text.contains("png.tif"), "{text}");
 }
 

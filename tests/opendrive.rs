@@ -33,14 +33,23 @@ fn assert_faithful(f: &Fidelity) {
 /// gap between linked lanes' centre lines is at most `max_gap`. pyxodr resamples every road at
 /// half a metre and takes a lane's end direction from the last sample step, which is why every
 /// Seg_Axis ends in a straight metre (`stages::ends::STRAIGHT_END`); our exact figure is
-/// `Fidelity::link_gap`.
+/// `Fidelity::link_gap`. Last, libOpenDRIVE (odrviewer.io's and GDAL's reader) loads it without
+/// a single warning.
 fn assert_checks(xodr: &str, dir: &Path, max_gap: &str) {
     let Some(checker) = shared_tool("check-xodr") else {
         return;
     };
     let file = dir.join("out.xodr");
     std::fs::write(&file, xodr).unwrap();
-    let r = run_checker(&checker, &[file.to_str().unwrap(), "--max-gap", max_gap]);
+    let r = run_checker(
+        &checker,
+        &[
+            file.to_str().unwrap(),
+            "--max-gap",
+            max_gap,
+            "--strict-libopendrive",
+        ],
+    );
     assert_eq!(
         r.get("result").map(String::as_str),
         Some("PASS"),
@@ -189,4 +198,25 @@ fn andorra_whole_reads_back() {
             assert_eq!(v, "0", "{key}: {}", r["output"]);
         }
     }
+    libopendrive_loads_without_a_warning(&file);
+}
+
+/// check-xodr's libOpenDRIVE step alone (the schema step of a whole country takes hours): the
+/// file loads, meshes and routes with no warning, linked lanes within 1 cm in 3D.
+fn libopendrive_loads_without_a_warning(file: &Path) {
+    let Some(checker) = shared_tool("check-xodr") else {
+        return;
+    };
+    let r = run_checker(
+        &checker,
+        &[
+            file.to_str().unwrap(),
+            "--libopendrive-only",
+            "--strict-libopendrive",
+            "--max-gap",
+            "0.01",
+        ],
+    );
+    assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    assert_eq!(r["libopendrive_warnings"], "0", "{}", r["output"]);
 }

@@ -161,7 +161,9 @@ impl GeoKeys {
             };
         }
         let method = self.projection_method()?;
-        Ok(SourceCrs::Proj(format!("{method} {datum} {units} +no_defs")))
+        Ok(SourceCrs::Proj(format!(
+            "{method} {datum} {units} +no_defs"
+        )))
     }
 
     /// `+proj=... ` with its parameters, from `ProjCoordTrans` (the GeoTIFF spec's numbers).
@@ -244,7 +246,10 @@ impl GeoKeys {
                         self.first(&[FALSE_ORIGIN_LAT, NAT_ORIGIN_LAT])
                             .unwrap_or(0.0)
                     ),
-                    angle(need(&[FALSE_ORIGIN_LONG, NAT_ORIGIN_LONG], "origin longitude")?),
+                    angle(need(
+                        &[FALSE_ORIGIN_LONG, NAT_ORIGIN_LONG],
+                        "origin longitude"
+                    )?),
                 )
             }
             9 => {
@@ -377,12 +382,10 @@ impl GeoKeys {
     /// The datum part of a PROJ string (`+ellps=... +towgs84=...` or `+a= +rf=`): from an EPSG
     /// geographic CRS, else an EPSG datum, else the ellipsoid's code or its axes.
     fn datum(&self) -> Result<String, String> {
-        let mut s = if let Some(code) = self
-            .short(GEOGRAPHIC_TYPE)
-            .filter(|c| *c != USER_DEFINED)
-        {
-            geographic_datum(code)
-                .ok_or_else(|| format!("GeographicTypeGeoKey {code} is not an EPSG geographic CRS roadgen knows"))?
+        let mut s = if let Some(code) = self.short(GEOGRAPHIC_TYPE).filter(|c| *c != USER_DEFINED) {
+            geographic_datum(code).ok_or_else(|| {
+                format!("GeographicTypeGeoKey {code} is not an EPSG geographic CRS roadgen knows")
+            })?
         } else if let Some(d) = self
             .short(GEOG_GEODETIC_DATUM)
             .filter(|c| *c != USER_DEFINED)
@@ -393,7 +396,11 @@ impl GeoKeys {
         } else {
             self.ellipsoid()?
         };
-        if let Some(t) = self.doubles.get(&GEOG_TOWGS84).filter(|t| matches!(t.len(), 3 | 7)) {
+        if let Some(t) = self
+            .doubles
+            .get(&GEOG_TOWGS84)
+            .filter(|t| matches!(t.len(), 3 | 7))
+        {
             // The file's own shift wins over the EPSG default.
             s = s
                 .split_whitespace()
@@ -403,7 +410,10 @@ impl GeoKeys {
             let t: Vec<String> = t.iter().map(f64::to_string).collect();
             s = format!("{s} +towgs84={}", t.join(","));
         }
-        if let Some(pm) = self.double(GEOG_PRIME_MERIDIAN_LONG).filter(|pm| *pm != 0.0) {
+        if let Some(pm) = self
+            .double(GEOG_PRIME_MERIDIAN_LONG)
+            .filter(|pm| *pm != 0.0)
+        {
             s = format!("{s} +pm={}", pm * self.angular_unit_degrees());
         }
         Ok(s)
@@ -452,17 +462,17 @@ fn geographic_datum(code: u16) -> Option<String> {
 /// Semi-major axis and inverse flattening of the EPSG ellipsoids DEMs are found on.
 fn ellipsoid_axes(code: u16) -> Option<(f64, f64)> {
     Some(match code {
-        7001 => (6_377_563.396, 299.324_964_6),  // Airy 1830
-        7002 => (6_377_340.189, 299.324_964_6),  // Airy Modified 1849
-        7003 => (6_378_160.0, 298.25),           // Australian National Spheroid
-        7004 => (6_377_397.155, 299.152_812_8),  // Bessel 1841
-        7008 => (6_378_206.4, 294.978_698_2),    // Clarke 1866
-        7012 => (6_378_249.145, 293.465),        // Clarke 1880 (RGS)
-        7019 => (6_378_137.0, 298.257_222_101),  // GRS 1980
-        7022 => (6_378_388.0, 297.0),            // International 1924
-        7024 => (6_378_245.0, 298.3),            // Krassowsky 1940
-        7030 => (6_378_137.0, 298.257_223_563),  // WGS 84
-        7043 => (6_378_135.0, 298.26),           // WGS 72
+        7001 => (6_377_563.396, 299.324_964_6), // Airy 1830
+        7002 => (6_377_340.189, 299.324_964_6), // Airy Modified 1849
+        7003 => (6_378_160.0, 298.25),          // Australian National Spheroid
+        7004 => (6_377_397.155, 299.152_812_8), // Bessel 1841
+        7008 => (6_378_206.4, 294.978_698_2),   // Clarke 1866
+        7012 => (6_378_249.145, 293.465),       // Clarke 1880 (RGS)
+        7019 => (6_378_137.0, 298.257_222_101), // GRS 1980
+        7022 => (6_378_388.0, 297.0),           // International 1924
+        7024 => (6_378_245.0, 298.3),           // Krassowsky 1940
+        7030 => (6_378_137.0, 298.257_223_563), // WGS 84
+        7043 => (6_378_135.0, 298.26),          // WGS 72
         _ => return None,
     })
 }
@@ -505,7 +515,14 @@ mod tests {
             32767, 3074, 0, 1, 32767, 3075, 0, 1, 10, 3076, 0, 1, 9001, 3082, 34736, 1, 2, 3083,
             34736, 1, 3, 3088, 34736, 1, 1, 3089, 34736, 1, 0,
         ];
-        let doubles = [52.0, 10.0, 4_321_000.0, 3_210_000.0, 298.257222101004, 6_378_137.0];
+        let doubles = [
+            52.0,
+            10.0,
+            4_321_000.0,
+            3_210_000.0,
+            298.257222101004,
+            6_378_137.0,
+        ];
         let k = GeoKeys::parse(&dir, &doubles, "ETRS89_ETRS_LAEA|ETRS89|");
         let (crs, vertical) = k.crs().unwrap();
         assert_eq!(vertical, 1.0);
@@ -537,14 +554,18 @@ mod tests {
 
     #[test]
     fn unknown_transformation_is_an_error_that_names_the_key() {
-        let dir = [1, 1, 0, 4, 1024, 0, 1, 1, 3072, 0, 1, 32767, 3075, 0, 1, 26, 2056, 0, 1, 7030];
+        let dir = [
+            1, 1, 0, 4, 1024, 0, 1, 1, 3072, 0, 1, 32767, 3075, 0, 1, 26, 2056, 0, 1, 7030,
+        ];
         let e = GeoKeys::parse(&dir, &[], "").crs().unwrap_err();
         assert!(e.contains("ProjCoordTransGeoKey 26"), "{e}");
     }
 
     #[test]
     fn vertical_units_in_feet() {
-        let dir = [1, 1, 0, 3, 1024, 0, 1, 2, 2048, 0, 1, 4326, 4099, 0, 1, 9002];
+        let dir = [
+            1, 1, 0, 3, 1024, 0, 1, 2, 2048, 0, 1, 4326, 4099, 0, 1, 9002,
+        ];
         assert_eq!(GeoKeys::parse(&dir, &[], "").crs().unwrap().1, 0.3048);
     }
 }

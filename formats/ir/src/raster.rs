@@ -1,5 +1,5 @@
-use serde::Serialize;
 use crate::SourceCrs;
+use serde::Serialize;
 
 /// A DEM as a reader found it: a grid of heights in the file's own CRS, sampled at a network's
 /// points through that CRS. Cell (col, row) has its centre at `(x0 + col·dx, y0 − row·dy)`: row 0 is

@@ -27,6 +27,7 @@ pub(crate) fn junctions<'a>(
         .map(|(i, priorities)| {
             let conn: Vec<usize> = i.ilanes.iter().map(|il| il.index()).collect();
             OdrJunction {
+                id: i.id.index(),
                 intersection: i,
                 boundary: boundary(net, i, roads, connecting, &conn),
                 connecting: conn,

@@ -42,7 +42,7 @@ impl<'a> OdrNet<'a> {
     pub fn new(net: &'a Network) -> Self {
         // Fitting the reference lines and lane borders is most of the writer's time; each road
         // on its own, in parallel (rayon keeps the order).
-        let roads: Vec<OdrRoad> = net.roads.par_iter().map(|r| road(net, r)).collect();
+        let mut roads: Vec<OdrRoad> = net.roads.par_iter().map(|r| road(net, r)).collect();
         let mut lane_place: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
             roadgen_ir::IdVec::filled((0usize, 0i32), net.lanes.len());
         for (i, r) in roads.iter().enumerate() {
@@ -59,12 +59,29 @@ impl<'a> OdrNet<'a> {
             .enumerate()
             .map(|(k, il)| connecting_road(net, &roads, &lane_place, roads.len() + k, il))
             .collect();
-        let junctions = junction::junctions(net, &roads, &connecting);
+        let mut junctions = junction::junctions(net, &roads, &connecting);
+        // An Intersection no connecting road crosses (two one-way roads that both end at a
+        // node, say) joins nothing: readers warn of such a junction (libOpenDRIVE: "0
+        // connections"), so it is not written, and its roads end there without a link.
+        let mut joins = vec![true; net.intersections.len()];
+        for j in &junctions {
+            joins[j.id] = !j.connecting.is_empty();
+        }
+        junctions.retain(|j| joins[j.id]);
+        for r in &mut roads {
+            r.predecessor = r.predecessor.filter(|&j| joins[j]);
+            r.successor = r.successor.filter(|&j| joins[j]);
+        }
         let (signals, controllers) = signals::signals(net, &roads);
+        let mut roundabouts = junction::roundabouts(net);
+        for group in &mut roundabouts {
+            group.retain(|&j| joins[j]);
+        }
+        roundabouts.retain(|g| g.len() > 1);
         Self {
             signals,
             controllers,
-            roundabouts: junction::roundabouts(net),
+            roundabouts,
             roads,
             connecting,
             junctions,
@@ -148,6 +165,8 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
         right_width,
         left_width,
         elevation,
+        predecessor: r.start.map(|j| j.index()),
+        successor: r.end.map(|j| j.index()),
     }
 }
 

@@ -20,7 +20,9 @@ pub const WIDTH: f64 = 0.3;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signal {
-    pub id: String,
+    /// A number, unique among the file's signals: OpenDRIVE types ids as strings, but
+    /// CommonRoad, RoadRunner and most readers parse signal and controller ids as integers.
+    pub id: usize,
     /// Index into the network's roads (`OdrNet::roads`, = the xodr road id).
     pub road: usize,
     pub s: f64,
@@ -41,16 +43,18 @@ pub struct Controller {
 /// The signals of all roads, in road order, and a controller per signalised junction in
 /// junction order.
 pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller>) {
-    let signalised =
-        |i: Option<roadgen_ir::IntersectionId>| i.filter(|i| net.intersections[*i].traffic_signals);
+    let signalised = |i: Option<usize>| {
+        i.map(roadgen_ir::IntersectionId::new)
+            .filter(|i| net.intersections[*i].traffic_signals)
+    };
     let mut out = Vec::new();
     let mut per_junction: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
         roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
     for (k, r) in roads.iter().enumerate() {
         // Right lanes travel along s and enter the junction at the end; left lanes at the start.
         let ends = [
-            (signalised(r.road.end), true, r.right.len()),
-            (signalised(r.road.start), false, r.left.len()),
+            (signalised(r.successor), true, r.right.len()),
+            (signalised(r.predecessor), false, r.left.len()),
         ];
         for (junction, at_end, lanes) in ends {
             let Some(j) = junction else { continue };
@@ -69,7 +73,7 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
             };
             per_junction[j].push(out.len());
             out.push(Signal {
-                id: format!("light_{k}_{}", if at_end { "end" } else { "start" }),
+                id: out.len(),
                 road: k,
                 s,
                 t,

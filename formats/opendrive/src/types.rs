@@ -20,6 +20,10 @@ pub struct OdrRoad<'a> {
     pub right_width: Vec<Poly3>,
     pub left_width: Vec<Poly3>,
     pub elevation: Vec<Poly3>,
+    /// The junctions (= Intersection ids) the road's start and end are linked to: none where it
+    /// ends at an Intersection no connecting road leaves or enters.
+    pub predecessor: Option<usize>,
+    pub successor: Option<usize>,
 }
 
 /// Where a connecting road meets an ordinary road.
@@ -62,6 +66,8 @@ pub enum Segment {
 }
 
 pub struct OdrJunction<'a> {
+    /// The junction id: its Intersection's.
+    pub id: usize,
     pub intersection: &'a Intersection,
     /// Indices into the network's connecting roads (`OdrNet::connecting`).
     pub connecting: Vec<usize>,

@@ -31,15 +31,19 @@ pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         let name = format!("traffic lights of junction {}", c.junction);
         open(&mut w, "controller", &[("id", &id), ("name", &name)])?;
         for &s in &c.signals {
-            empty(&mut w, "control", &[("signalId", &m.signals[s].id)])?;
+            empty(
+                &mut w,
+                "control",
+                &[("signalId", &m.signals[s].id.to_string())],
+            )?;
         }
         close(&mut w, "controller")?;
     }
-    for (id, j) in m.junctions.iter().enumerate() {
-        junction(&mut w, &m, id, j)?;
+    for j in &m.junctions {
+        junction(&mut w, &m, j.id, j)?;
     }
     for (k, group) in m.roundabouts.iter().enumerate() {
-        let id = format!("roundabout_{k}");
+        let id = k.to_string();
         open(
             &mut w,
             "junctionGroup",
@@ -106,8 +110,10 @@ fn road_type(class: &str) -> &'static str {
     }
 }
 
+/// A junction has at most one controller, so its number is the controller's (readers parse
+/// controller ids as integers, as for signals).
 fn controller_id(junction: usize) -> String {
-    format!("lights_{junction}")
+    junction.to_string()
 }
 
 fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Result<()> {
@@ -120,12 +126,12 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
         attrs.push(("name", n));
     }
     open(w, "road", &attrs)?;
-    let ends = [("predecessor", r.road.start), ("successor", r.road.end)];
+    let ends = [("predecessor", r.predecessor), ("successor", r.successor)];
     if ends.iter().any(|e| e.1.is_some()) {
         open(w, "link", &[])?;
         for (tag, end) in ends {
             if let Some(j) = end {
-                let j = j.index().to_string();
+                let j = j.to_string();
                 empty(w, tag, &[("elementType", "junction"), ("elementId", &j)])?;
             }
         }
@@ -175,7 +181,7 @@ fn signals<W: Write>(w: &mut Writer<W>, lights: &[&Signal]) -> io::Result<()> {
             w,
             "signal",
             &[
-                ("id", &l.id),
+                ("id", &l.id.to_string()),
                 ("name", "traffic light"),
                 ("s", &num(l.s)),
                 ("t", &num(l.t)),
@@ -213,11 +219,8 @@ fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
         return Ok(());
     }
     let len = num(r.line.length);
-    let id = format!(
-        "{}_{}",
-        if a.bridge { "bridge" } else { "tunnel" },
-        r.road.id.index()
-    );
+    // One object per road at most, so the road's number is the object's.
+    let id = r.road.id.index().to_string();
     open(w, "objects", &[])?;
     if a.bridge {
         empty(
