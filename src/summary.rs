@@ -406,6 +406,13 @@ pub fn table(s: &Summary) -> String {
         q.overlapping_intersections,
         q.seam_gaps
     );
+    if s.network.passes.terrain.is_some() {
+        let _ = writeln!(
+            t,
+            "                 ground mesh: degenerate triangles {}, edges of 3+ triangles {}",
+            q.ground_degenerate_triangles, q.ground_nonmanifold_edges
+        );
+    }
     for (counter, places) in &q.examples {
         let _ = writeln!(t, "  {}: {}", counter.replace('_', " "), places.join("; "));
     }

@@ -23,6 +23,12 @@ fn andorra_glb_and_city_json_are_valid_and_watertight() {
     eprintln!("{} bytes", std::fs::metadata(&file).unwrap().len());
     glb::assert_valid(&file);
     glb::assert_watertight(&file);
+    // Issue 20: 168 degenerate triangles and one edge of four triangles before the ground mesh
+    // was repaired; what is left is where outlines of different heights meet in a point (a
+    // vertical step) or run in line for several vertices.
+    let (degenerate, crowded) = glb::ground_topology(&glb::read(&file));
+    eprintln!("ground: {degenerate} degenerate triangles, {crowded} edges of 3+ triangles");
+    assert!(degenerate <= 5 && crowded <= 1, "{degenerate} {crowded}");
     std::fs::remove_file(&file).unwrap();
     let (worst, off, n) = surface_height_errors(o.network());
     eprintln!("{off} of {n} road vertices more than 1 cm off their surface, worst {worst:.2} m");

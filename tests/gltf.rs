@@ -15,6 +15,7 @@ fn demo_glb_is_valid_and_watertight() {
     let file = write(&o, dir.path());
     assert_valid(&file);
     assert_watertight(&file);
+    glb::assert_clean_ground(&file);
 }
 
 /// Khlong Toei's Sentinel-2 picture on its DEM (no roads): read back from the file, the colour the

@@ -7,6 +7,7 @@ pub mod bezier;
 pub mod coincident;
 pub mod fillet;
 pub mod intersect;
+pub mod mesh_repair;
 pub mod nearest;
 pub mod offset;
 pub mod overlay;

@@ -4,6 +4,7 @@
 //! the demo and on real data. The invariants that are fatal are [`crate::check`].
 
 mod areas;
+mod ground;
 mod overlaps;
 mod polygons;
 mod quality;
@@ -24,5 +25,6 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
     overlaps::links_over_foreign_intersections(net, graph, &links, &intersections, &mut q);
     overlaps::between_intersections(net, graph, &intersections, &mut q);
     areas::intersection_areas(net, &mut q);
+    ground::ground_topology(net, &mut q);
     q
 }

@@ -24,6 +24,10 @@ pub struct Quality {
     pub intersection_area_median: f64,
     pub intersection_area_p95: f64,
     pub intersection_area_max: f64,
+    /// The ground mesh as a 3D reader sees it (float32 positions welded): triangles under 1 mm²
+    /// or with a repeated vertex, and edges of more than two triangles.
+    pub ground_degenerate_triangles: u64,
+    pub ground_nonmanifold_edges: u64,
     /// The first few places behind each non-zero counter, by OSM way id, to look at.
     pub examples: std::collections::BTreeMap<String, Vec<String>>,
 }

@@ -340,3 +340,65 @@ pub fn assert_watertight(file: &Path) {
     );
     assert_eq!(r.terrain_above_road, 0, "terrain above a road");
 }
+
+/// No degenerate triangle and no edge of three or more triangles in the ground ([`ground_topology`]).
+pub fn assert_clean_ground(file: &Path) {
+    assert_eq!(
+        ground_topology(&read(file)),
+        (0, 0),
+        "degenerate triangles, edges of 3+ triangles"
+    );
+}
+
+/// The ground as `check-gltf --ground` reads it: the terrain and every `ground` node but the
+/// markings, positions welded where their float32 values are equal. Returns the triangles under
+/// 1 mm² or with a repeated vertex, and the edges of more than two triangles. (Computed here on
+/// the welded positions themselves: the checker's area test indexes its welded vertex ids into
+/// the unwelded positions.)
+pub fn ground_topology(parts: &[Part]) -> (usize, usize) {
+    let mut ids: HashMap<[u32; 3], u32> = HashMap::new();
+    let mut welded: Vec<[f64; 3]> = Vec::new();
+    let mut id = |p: [f32; 3]| {
+        *ids.entry(p.map(f32::to_bits)).or_insert_with(|| {
+            welded.push(p.map(f64::from));
+            welded.len() as u32 - 1
+        })
+    };
+    let mut triangles = Vec::new();
+    for p in parts {
+        let ground = p.node == "terrain" || p.flag("ground");
+        if !ground || p.material == "road marking" {
+            continue;
+        }
+        for t in p.indices.chunks(3) {
+            triangles.push([0, 1, 2].map(|k| id(p.positions[t[k] as usize])));
+        }
+    }
+    let area = |t: [u32; 3]| {
+        let [a, b, c] = t.map(|v| welded[v as usize]);
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ];
+        0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+    };
+    let mut degenerate = 0;
+    let mut edges: HashMap<(u32, u32), usize> = HashMap::new();
+    for t in triangles {
+        let [a, b, c] = t;
+        let repeated = a == b || b == c || a == c;
+        if repeated || area(t) < 1e-6 {
+            degenerate += 1;
+        }
+        if repeated {
+            continue;
+        }
+        for (u, v) in [(a, b), (b, c), (c, a)] {
+            *edges.entry((u.min(v), u.max(v))).or_insert(0) += 1;
+        }
+    }
+    (degenerate, edges.values().filter(|&&n| n > 2).count())
+}

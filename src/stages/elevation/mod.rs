@@ -388,7 +388,15 @@ fn clear_crossings(net: &mut Network) -> Vec<(i64, i64, f64)> {
     short
 }
 
-/// Heights of every lane point from its road's profile (station of the nearest axis point).
+/// Over this length (metres) from each end of a lane its heights are eased onto its road's
+/// height at the cut (a smooth step, so no kink in the grade).
+const LANE_END_EASING: f64 = 10.0;
+
+/// Heights of every lane point from its road's profile (station of the nearest axis point), its
+/// ends on the road's heights at its cuts exactly: the Intersections' heights, or the dead end's,
+/// where the I_Lanes beyond start and end. A lane's end point projects onto the axis off the cut
+/// where the cut is skewed to the road or the road bends there, which was a step of up to a metre
+/// on a steep road (and two directions ending at different heights at a dead end).
 fn lane_heights(net: &mut Network) {
     for lane in &mut net.lanes {
         let r = &net.roads[lane.road];
@@ -405,6 +413,52 @@ fn lane_heights(net: &mut Network) {
         if !lane.forward {
             heights.reverse();
         }
+        let (first, last) = if lane.forward {
+            (r.cut_start, r.cut_end)
+        } else {
+            (r.cut_end, r.cut_start)
+        };
+        ease_ends(
+            &lane.centre,
+            &mut heights,
+            profile.height_at(first),
+            profile.height_at(last),
+        );
         lane.heights = Some(heights);
+    }
+}
+
+/// Moves the first and last height onto `first` and `last`, the change fading out (smoothstep)
+/// over `LANE_END_EASING` along the line, or over half of it on a short one.
+fn ease_ends(line: &[Point2], heights: &mut [f64], first: f64, last: f64) {
+    let (Some(&h0), Some(&h1)) = (heights.first(), heights.last()) else {
+        return;
+    };
+    let (d0, d1) = (first - h0, last - h1);
+    let mut at = Vec::with_capacity(line.len());
+    let mut s = 0.0;
+    for (k, p) in line.iter().enumerate() {
+        if k > 0 {
+            s += p.distance(line[k - 1]);
+        }
+        at.push(s);
+    }
+    let length = s;
+    let reach = LANE_END_EASING.min(length / 2.0);
+    let weight = |d: f64| {
+        if reach <= 0.0 {
+            return 1.0;
+        }
+        let x = (1.0 - d / reach).clamp(0.0, 1.0);
+        x * x * (3.0 - 2.0 * x)
+    };
+    for (h, s) in heights.iter_mut().zip(at) {
+        *h += d0 * weight(s) + d1 * weight(length - s);
+    }
+    // Exactly, whatever the rounding above.
+    let n = heights.len();
+    heights[0] = first;
+    if n > 1 {
+        heights[n - 1] = last;
     }
 }

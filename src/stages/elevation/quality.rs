@@ -34,7 +34,8 @@ pub struct ElevationStats {
     pub draped: ProfileQuality,
     /// Roads whose grade limit the terrain (or the Intersections at its ends) would not allow.
     pub roads_following_steep_terrain: u64,
-    /// Largest height step where a Link meets an Intersection (metres).
+    /// Largest height step where a road meets its Intersection or a lane its road's end (an
+    /// I_Lane, or the turnaround at a dead end), metres.
     pub max_seam_step: f64,
     /// Crossings of roads on different levels without a junction, the smallest vertical
     /// clearance among them (metres), and how many are under `MIN_CLEARANCE`.
@@ -135,6 +136,9 @@ pub fn measure(net: &Network, dems: &Dems, limits: &[Limits], forced: u64) -> El
         r.profile.as_ref().map_or(0.0, |p| p.height_at(s))
     };
     let draped = |_: &Road, _: f64, p: roadgen_ir::Point2| dems.height(p).unwrap_or(0.0);
+    // At each road end, what meets there: the Intersection (where the I_Lanes are) and every
+    // lane's end (where a reader steps on to an I_Lane, or turns round at a dead end), against
+    // the road's height at its cut.
     let mut seam = 0.0f64;
     for r in &net.roads {
         let Some(p) = &r.profile else { continue };
@@ -142,6 +146,22 @@ pub fn measure(net: &Network, dems: &Dems, limits: &[Limits], forced: u64) -> El
             if let Some(h) = inter.and_then(|i| net.intersections[i].height) {
                 seam = seam.max((p.height_at(s) - h).abs());
             }
+        }
+    }
+    for lane in &net.lanes {
+        let (r, Some(h)) = (&net.roads[lane.road], &lane.heights) else {
+            continue;
+        };
+        let Some(p) = &r.profile else { continue };
+        let (first, last) = if lane.forward {
+            (r.cut_start, r.cut_end)
+        } else {
+            (r.cut_end, r.cut_start)
+        };
+        if let (Some(a), Some(b)) = (h.first(), h.last()) {
+            seam = seam
+                .max((a - p.height_at(first)).abs())
+                .max((b - p.height_at(last)).abs());
         }
     }
     let (crossings, min_clearance, under) = clearances(net);

@@ -28,6 +28,7 @@ mod vertex;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::dems::Dems;
+use crate::geometry::mesh_repair;
 use areas::{Areas, Level};
 use roadgen_ir::{BBox, GroundMesh, Network, Point2, Surface};
 use spade::Triangulation;
@@ -42,6 +43,13 @@ const BRIDGE_STEP: f64 = 5.0;
 /// samples kept where the surface would otherwise leave the profile by more than `ROAD_TOLERANCE`.
 const ROAD_STEP: f64 = super::elevation::STEP;
 const ROAD_TOLERANCE: f64 = 0.01;
+/// Edges and triangles smaller than these are repaired out of the ground mesh: glTF's float32
+/// positions are 4 mm apart 40 km from the origin, and the checkers count triangles under 1 mm².
+const REPAIR_LIMITS: mesh_repair::Limits = mesh_repair::Limits {
+    min_edge: 0.01,
+    min_area: 2e-6,
+    min_altitude: 0.002,
+};
 /// The ground stays this far below a bridge's deck surface (deck and a little air, metres).
 pub const BRIDGE_DEPTH: f64 = 1.5;
 
@@ -149,7 +157,14 @@ fn build_mesh_over(
     let (labels, leaks) = flood::label(&cdt, &outlines, &areas);
     stats.outline_pieces_skipped = skipped as u64;
     stats.fills_cut_by_polygon = leaks as u64;
-    Ok((to_mesh(&cdt, &labels, &areas, extent), leaks + skipped))
+    let mut mesh = to_mesh(&cdt, &labels, &areas, extent);
+    stats.repaired = mesh_repair::repair(
+        &mut mesh.positions,
+        &mut mesh.triangles,
+        &mut mesh.surfaces,
+        REPAIR_LIMITS,
+    );
+    Ok((mesh, leaks + skipped))
 }
 
 fn insert(cdt: &mut Cdt, v: Vertex) -> Result<spade::handles::FixedVertexHandle, BuildError> {

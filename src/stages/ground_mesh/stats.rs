@@ -23,6 +23,9 @@ pub struct TerrainStats {
     pub outlines_not_closed: u64,
     pub outline_pieces_skipped: u64,
     pub fills_cut_by_polygon: u64,
+    /// Degenerate triangles repaired out of the mesh (edges collapsed, slivers flipped) and
+    /// those left.
+    pub repaired: crate::geometry::mesh_repair::Repaired,
     /// The picture: "hillshade" or "imagery FILE", its size, and its pixels from the imagery.
     pub texture: String,
     pub texture_size: [usize; 2],

@@ -1,0 +1,128 @@
+//! What independent readers see in the outputs (issue 20), on real data in 3D: the Andorra la
+//! Vella clip on its GeoTIFF and the Porto Ribeira clip on its two EU-DEM tiles (EPSG:3035 by
+//! parameters). sumolib's 3D seams (`check-sumo-net --max-seam`), the profiles against the DEM
+//! (`check-elevation`, which samples the DEM in lon/lat: the EU-DEM is warped with GDAL first,
+//! `scripts/dem-to-lonlat.py`), and the report's own seam measure agreeing with them.
+
+mod common;
+
+use common::{run_checker, shared_data, shared_tool, sumo_binary};
+use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
+use roadgen::{BuildOptions, Outcome};
+use std::path::{Path, PathBuf};
+
+/// The number after `key: ` in a checker's output (check-elevation prints two on some lines).
+fn number(report: &std::collections::BTreeMap<String, String>, key: &str) -> f64 {
+    let text = &report["output"];
+    let at = text
+        .find(&format!("{key}: "))
+        .unwrap_or_else(|| panic!("no {key}: {text}"));
+    let rest = &text[at + key.len() + 2..];
+    rest.split_whitespace().next().unwrap().parse().unwrap()
+}
+
+fn build_3d(input: &Path, dems: Vec<PathBuf>) -> Outcome {
+    let options = BuildOptions {
+        dems,
+        terrain_mesh: false,
+        ..BuildOptions::default()
+    };
+    roadgen::build(input, &options, &roadgen::pipeline::Silent).unwrap()
+}
+
+fn write_net(o: &Outcome, dir: &Path) -> PathBuf {
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
+    write_outputs(dir, "net", &formats, o, &OutputOptions::default()).unwrap();
+    dir.join("net.net.xml")
+}
+
+/// Every lane meets its internal lanes within 1 cm in height (sumolib, as check-sumo-net reads
+/// the net), the net simulates, and the report's seam measure says the same.
+fn assert_seamless(o: &Outcome, net: &Path) {
+    let report = o.summary().network.passes.elevation.as_ref().unwrap();
+    assert!(report.max_seam_step <= 0.01, "{}", report.max_seam_step);
+    let Some(checker) = shared_tool("check-sumo-net") else {
+        return;
+    };
+    let r = run_checker(&checker, &[net.to_str().unwrap(), "--max-seam", "0.01"]);
+    assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    assert!(number(&r, "seam_max_3d_m") <= 0.01, "{}", r["output"]);
+}
+
+/// check-elevation's figures for the net on `dem` (warped to lon/lat when projected).
+fn elevation_check(
+    net: &Path,
+    dem: &Path,
+    dir: &Path,
+) -> std::collections::BTreeMap<String, String> {
+    let checker = shared_tool("check-elevation").unwrap();
+    // check-elevation installs rasterio into the venv the warp runs in.
+    let sample = shared_tool("samples/ref.net.xml").unwrap();
+    run_checker(&checker, &[sample.to_str().unwrap(), dem.to_str().unwrap()]);
+    let lonlat = dir.join("dem-lonlat.tif");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/dem-to-lonlat.py");
+    common::run_tool(
+        std::process::Command::new(sumo_binary("python"))
+            .arg(&script)
+            .arg(dem)
+            .arg(&lonlat),
+    );
+    run_checker(
+        &checker,
+        &[
+            net.to_str().unwrap(),
+            lonlat.to_str().unwrap(),
+            "--max-seam",
+            "0.01",
+        ],
+    )
+}
+
+#[test]
+fn andorra_clip_in_3d_has_no_seams() {
+    let (Some(clip), Some(tif)) = (
+        shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm"),
+        shared_data("andorra/andorra_srtm3_dem.tif"),
+    ) else {
+        return;
+    };
+    let o = build_3d(&clip, vec![tif.clone()]);
+    let dir = tempfile::tempdir().unwrap();
+    let net = write_net(&o, dir.path());
+    assert_seamless(&o, &net);
+    if shared_tool("check-elevation").is_none() {
+        return;
+    }
+    let r = elevation_check(&net, &tif, dir.path());
+    eprintln!("{}", r["output"]);
+    assert!(number(&r, "seam_step_max_m") <= 0.01, "{}", r["output"]);
+}
+
+/// Porto's steep old town on the EU-DEM: read through its user-defined GeoKeys, the profiles lie
+/// on the DEM as GDAL reprojects it (p90 within 5 m), and no lane steps onto its internal lane.
+#[test]
+fn porto_ribeira_on_the_eu_dem_has_no_seams() {
+    let (Some(clip), Some(porto), Some(gaia)) = (
+        shared_data("porto/porto-ribeira-clip-2015-06-06.osm"),
+        shared_data("porto/porto_eudem_25m_epsg3035.tif"),
+        shared_data("porto/gaia_eudem_25m_epsg3035.tif"),
+    ) else {
+        return;
+    };
+    let o = build_3d(&clip, vec![porto.clone(), gaia]);
+    let dir = tempfile::tempdir().unwrap();
+    let net = write_net(&o, dir.path());
+    assert_seamless(&o, &net);
+    if shared_tool("check-elevation").is_none() {
+        return;
+    }
+    // The clip lies on both tiles, which agree where they overlap: the first is the reference.
+    let r = elevation_check(&net, &porto, dir.path());
+    eprintln!("{}", r["output"]);
+    assert!(number(&r, "seam_step_max_m") <= 0.01, "{}", r["output"]);
+    assert!(
+        number(&r, "dem_deviation_p90_abs_m") <= 5.0,
+        "{}",
+        r["output"]
+    );
+}
