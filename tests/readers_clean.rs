@@ -96,6 +96,14 @@ fn andorra_clip_in_3d_has_no_seams() {
     let r = elevation_check(&net, &tif, dir.path());
     eprintln!("{}", r["output"]);
     assert!(number(&r, "seam_step_max_m") <= 0.01, "{}", r["output"]);
+    // At least 10× smoother than the DEM draped under the same lanes. (Its p90 distance from
+    // the DEM is over 5 m: a tenth of the clip's lanes are the two tubes of the Túnel dels dos
+    // Valires, up to 280 m under the mountain.)
+    assert!(
+        number(&r, "roughness_ratio_draped_over_road") >= 10.0,
+        "{}",
+        r["output"]
+    );
 }
 
 /// Porto's steep old town on the EU-DEM: read through its user-defined GeoKeys, the profiles lie

@@ -38,6 +38,8 @@ const SMOOTHING_ROUNDS: usize = 4;
 const MAX_SMOOTHING_DEVIATION: f64 = 4.0;
 /// Weight of a pinned end against the ground samples' 1.
 const PIN: f64 = 1e8;
+/// Rounds of smoothing the corners the grade limit leaves.
+const LIMIT_ROUNDS: usize = 3;
 /// The grade limit is kept only where it changes no height by more than this (metres).
 const MAX_CUT_FILL: f64 = 3.0;
 /// Steepest road allowed between two Intersections' heights, and the rounds spent getting there.
@@ -326,6 +328,32 @@ fn fit(
         .zip(&h)
         .all(|(a, b)| (a - b).abs() <= MAX_CUT_FILL);
     let kept = if feasible && small {
+        // The limit clips the profile into straight grades with corners where it starts to
+        // hold: smoothed again round them (ends pinned) and held again, a few rounds, the
+        // corners become vertical curves.
+        let mut pins = vec![1.0; n];
+        if a.is_some() {
+            pins[0] = PIN;
+        }
+        if z.is_some() {
+            pins[n - 1] = PIN;
+        }
+        for _ in 0..LIMIT_ROUNDS {
+            if n < 3 {
+                break;
+            }
+            let mut again = smooth::whittaker(&limited, &pins, base);
+            if let Some(v) = a {
+                again[0] = v;
+            }
+            if let Some(v) = z {
+                again[n - 1] = v;
+            }
+            if !smooth::limit_grade(&mut again, grade * step, (a.is_some(), z.is_some())) {
+                break;
+            }
+            limited = again;
+        }
         h = limited;
         true
     } else {
@@ -389,8 +417,10 @@ fn clear_crossings(net: &mut Network) -> Vec<(i64, i64, f64)> {
 }
 
 /// Over this length (metres) from each end of a lane its heights are eased onto its road's
-/// height at the cut (a smooth step, so no kink in the grade).
-const LANE_END_EASING: f64 = 10.0;
+/// height at the cut: linearly, so a lane shorter than twice this takes the two ends' corrections
+/// as one straight change of grade, and a longer one bends by no more than a correction over
+/// this length (on a steep street the correction is the grade times the cut's skew, decimetres).
+const LANE_END_EASING: f64 = 50.0;
 
 /// Heights of every lane point from its road's profile (station of the nearest axis point), its
 /// ends on the road's heights at its cuts exactly: the Intersections' heights, or the dead end's,
@@ -406,7 +436,8 @@ fn lane_heights(net: &mut Network) {
         if !lane.forward {
             along.reverse();
         }
-        let mut heights: Vec<f64> = polyline::project_along(&r.axis, &along)
+        let stations = smooth_stations(&along, polyline::project_along(&r.axis, &along));
+        let mut heights: Vec<f64> = stations
             .into_iter()
             .map(|s| profile.height_at(s.clamp(r.cut_start, r.cut_end)))
             .collect();
@@ -428,8 +459,58 @@ fn lane_heights(net: &mut Network) {
     }
 }
 
-/// Moves the first and last height onto `first` and `last`, the change fading out (smoothstep)
-/// over `LANE_END_EASING` along the line, or over half of it on a short one.
+/// Lane points are found on the axis by their nearest point, which sticks at the axis' vertices
+/// outside a bend and jumps inside one: heights taken there rise in steps on a steep street. The
+/// stations are smoothed along the lane instead (a local linear fit, Gaussian weights of
+/// `STATION_SMOOTHING`), which keeps a straight run's stations as they are.
+const STATION_SMOOTHING: f64 = 2.5;
+
+fn smooth_stations(line: &[Point2], stations: Vec<f64>) -> Vec<f64> {
+    let n = line.len();
+    if n < 3 {
+        return stations;
+    }
+    let mut d = Vec::with_capacity(n);
+    let mut acc = 0.0;
+    for (k, p) in line.iter().enumerate() {
+        if k > 0 {
+            acc += p.distance(line[k - 1]);
+        }
+        d.push(acc);
+    }
+    let reach = 3.0 * STATION_SMOOTHING;
+    let mut out = Vec::with_capacity(n);
+    let mut lo = 0;
+    for i in 0..n {
+        while d[i] - d[lo] > reach {
+            lo += 1;
+        }
+        // Weighted least squares of s ≈ a + b·(d − dᵢ); the station is a.
+        let (mut sw, mut sx, mut sxx, mut sy, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for j in lo..n {
+            let x = d[j] - d[i];
+            if x > reach {
+                break;
+            }
+            let w = (-0.5 * (x / STATION_SMOOTHING).powi(2)).exp();
+            sw += w;
+            sx += w * x;
+            sxx += w * x * x;
+            sy += w * stations[j];
+            sxy += w * x * stations[j];
+        }
+        let det = sw * sxx - sx * sx;
+        out.push(if det.abs() > 1e-12 * sw * sw {
+            (sxx * sy - sx * sxy) / det
+        } else {
+            sy / sw
+        });
+    }
+    out
+}
+
+/// Moves the first and last height onto `first` and `last`, the change fading out linearly over
+/// `LANE_END_EASING` along the line, or over the whole of a shorter one.
 fn ease_ends(line: &[Point2], heights: &mut [f64], first: f64, last: f64) {
     let (Some(&h0), Some(&h1)) = (heights.first(), heights.last()) else {
         return;
@@ -444,13 +525,12 @@ fn ease_ends(line: &[Point2], heights: &mut [f64], first: f64, last: f64) {
         at.push(s);
     }
     let length = s;
-    let reach = LANE_END_EASING.min(length / 2.0);
+    let reach = LANE_END_EASING.min(length);
     let weight = |d: f64| {
         if reach <= 0.0 {
             return 1.0;
         }
-        let x = (1.0 - d / reach).clamp(0.0, 1.0);
-        x * x * (3.0 - 2.0 * x)
+        (1.0 - d / reach).clamp(0.0, 1.0)
     };
     for (h, s) in heights.iter_mut().zip(at) {
         *h += d0 * weight(s) + d1 * weight(length - s);
