@@ -8,7 +8,7 @@ use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
     Built, Context, PassId, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
-    intersections, junctions, lanes, links, merge, roads, surfaces, topology, widths,
+    intersections, junctions, lanes, links, merge, outlines, roads, surfaces, topology, widths,
 };
 use crate::summary::{SourceSummary, Summary};
 use crate::{BuildError, BuildOptions};
@@ -72,6 +72,7 @@ pub fn build(
     })?;
     run.apply(PassId::Links, &mut b, links::run)?;
     run.apply(PassId::Clearance, &mut b, clearance::run)?;
+    run.apply(PassId::Outlines, &mut b, outlines::run)?;
     run.apply(PassId::Lanes, &mut b, lanes::run)?;
     run.apply(PassId::ILanes, &mut b, ilanes::run)?;
     run.apply(PassId::Conflicts, &mut b, conflicts::run)?;

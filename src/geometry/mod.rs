@@ -13,6 +13,7 @@ pub mod offset;
 pub mod overlay;
 pub mod polygon;
 pub mod polyline;
+pub mod ring_clean;
 pub mod ring_insert;
 pub mod segment_index;
 pub mod simplify;

@@ -11,6 +11,7 @@
 //! | [`merge`] (driven by the pipeline) | the roads and their planned cuts | junctions at too short roads merged; the final [`intersections::cuts::Cuts`] |
 //! | [`intersections`] | the cuts | Seg_Axes and Intersection polygons |
 //! | [`links`], [`clearance`] | Seg_Axes, polygons | the Links; overlaps cut back |
+//! | [`outlines`] | Link and Intersection polygons | the same, cleaned of centimetre zigzags and spikes |
 //! | [`lanes`], [`ilanes`], [`conflicts`] | Links | L_Lanes; I_Lanes and Connectors; right of way |
 //! | [`elevation`] | the network, the DEMs | profiles and heights; the [`crate::dems::Dems`] it read |
 //! | [`ground_mesh`] | the network, the DEMs | the terrain with the roads cut in |
@@ -34,6 +35,7 @@ pub mod junctions;
 pub mod lanes;
 pub mod links;
 pub mod merge;
+pub mod outlines;
 mod pass;
 pub mod roads;
 mod state;

@@ -20,6 +20,8 @@ pub enum PassId {
     Links,
     /// Overlapping surfaces cut back.
     Clearance,
+    /// Link and Intersection outlines cleaned of what a writer's rounding makes invalid.
+    Outlines,
     /// L_Lanes.
     Lanes,
     /// Bezier I_Lanes and Connectors.
@@ -48,6 +50,7 @@ impl PassId {
             PassId::Intersections => "intersections",
             PassId::Links => "links",
             PassId::Clearance => "clearance",
+            PassId::Outlines => "outlines",
             PassId::Lanes => "lanes",
             PassId::ILanes => "ilanes",
             PassId::Conflicts => "conflicts",

@@ -43,6 +43,8 @@ pub struct Stats {
     pub merged_for_short_roads: u64,
     /// Intersections cut back where they reached over a road passing by that they do not join.
     pub clipped_intersections: u64,
+    /// Outline points the `outlines` stage dropped (merged, spikes, back and forth).
+    pub outline_points_dropped: u64,
     /// The profiles' quality against the draped DEM (only with a DEM).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub elevation: Option<super::elevation::quality::ElevationStats>,

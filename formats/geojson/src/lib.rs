@@ -8,7 +8,7 @@ use roadgen_ir::{AttributeMapping, LineSetBuilder, Location, ReadError, SourceCr
 use std::fs::File;
 use std::io::BufReader;
 use std::path::Path;
-pub use write::{ToLonLat, write_geojson};
+pub use write::{ToLonLat, write_geojson, written, written_ring};
 
 /// Recognises GeoJSON from the first bytes of a file.
 pub fn sniff(head: &[u8]) -> bool {

@@ -9,11 +9,34 @@ use std::io::{self, Write};
 /// Local coordinates to lon/lat degrees; the writer knows no projection.
 pub type ToLonLat<'a> = &'a dyn Fn(Point2) -> (f64, f64);
 
-fn coord(f: ToLonLat, p: Point2) -> Value {
+/// A point as written: lon/lat to 7 decimals (about a centimetre, as OSM stores coordinates).
+pub fn written(f: ToLonLat, p: Point2) -> [f64; 2] {
     let (lon, lat) = f(p);
-    // 7 decimals: about a centimetre, as OSM stores coordinates.
     let r = |v: f64| (v * 1e7).round() / 1e7;
-    json!([r(lon), r(lat)])
+    [r(lon), r(lat)]
+}
+
+fn coord(f: ToLonLat, p: Point2) -> Value {
+    json!(written(f, p))
+}
+
+/// A polygon's ring as written, closed: its points rounded, and a point rounded onto the one
+/// before it left out (a repeated point is a self-intersection to GEOS).
+pub fn written_ring(f: ToLonLat, ring: &[Point2]) -> Vec<[f64; 2]> {
+    let mut out: Vec<[f64; 2]> = Vec::with_capacity(ring.len() + 1);
+    for p in ring {
+        let c = written(f, *p);
+        if out.last() != Some(&c) {
+            out.push(c);
+        }
+    }
+    while out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
+    if let Some(first) = out.first().copied() {
+        out.push(first);
+    }
+    out
 }
 
 fn line(f: ToLonLat, pts: &[Point2]) -> Value {
@@ -21,11 +44,7 @@ fn line(f: ToLonLat, pts: &[Point2]) -> Value {
 }
 
 fn polygon(f: ToLonLat, ring: &[Point2]) -> Value {
-    let mut c: Vec<Value> = ring.iter().map(|p| coord(f, *p)).collect();
-    if let Some(first) = c.first().cloned() {
-        c.push(first);
-    }
-    json!({"type": "Polygon", "coordinates": [c]})
+    json!({"type": "Polygon", "coordinates": [written_ring(f, ring)]})
 }
 
 fn sign(s: Sign) -> &'static str {
