@@ -398,11 +398,12 @@ pub fn table(s: &Summary) -> String {
     }
     let _ = writeln!(
         t,
-        "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {}, overlapping Intersection pairs {}, seam gaps {}",
+        "checks           invalid polygons {} Links / {} Intersections, overlapping Link pairs {}, Links over other Intersections {} / over their own {}, overlapping Intersection pairs {}, seam gaps {}",
         q.invalid_link_polygons,
         q.invalid_intersection_polygons,
         q.overlapping_links,
         q.links_overlapping_foreign_intersections,
+        q.links_overlapping_own_intersections,
         q.overlapping_intersections,
         q.seam_gaps
     );

@@ -2,7 +2,8 @@
 //! Vella clip on its GeoTIFF and the Porto Ribeira clip on its two EU-DEM tiles (EPSG:3035 by
 //! parameters). sumolib's 3D seams (`check-sumo-net --max-seam`), the profiles against the DEM
 //! (`check-elevation`, which samples the DEM in lon/lat: the EU-DEM is warped with GDAL first,
-//! `scripts/dem-to-lonlat.py`), and the report's own seam measure agreeing with them.
+//! `scripts/dem-to-lonlat.py`), and the report's own seam measure agreeing with them; GEOS on
+//! the clip's GeoJSON (`check-geojson`).
 
 mod common;
 
@@ -133,4 +134,32 @@ fn porto_ribeira_on_the_eu_dem_has_no_seams() {
         "{}",
         r["output"]
     );
+}
+
+/// The clip's GeoJSON read with GEOS (shapely), as PostGIS, QGIS and GDAL read it: every Link and
+/// Intersection polygon OGC-valid on the coordinates as written, and the report counting the same.
+/// (Same-level overlaps, which check-geojson also counts, are not yet all gone: the limit here is
+/// lifted to look at validity alone.)
+#[test]
+fn andorra_clip_polygons_are_valid_as_written() {
+    let Some(clip) = shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else {
+        return;
+    };
+    let o = roadgen::build(&clip, &BuildOptions::default(), &roadgen::pipeline::Silent).unwrap();
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (q.invalid_link_polygons, q.invalid_intersection_polygons),
+        (0, 0)
+    );
+    let Some(checker) = shared_tool("check-geojson") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "geojson").collect();
+    write_outputs(dir.path(), "clip", &formats, &o, &OutputOptions::default()).unwrap();
+    let file = dir.path().join("clip.geojson");
+    let r = run_checker(&checker, &[file.to_str().unwrap(), "--max-overlap", "1e9"]);
+    assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    assert_eq!(number(&r, "invalid_link_polygons"), 0.0);
+    assert_eq!(number(&r, "invalid_intersection_polygons"), 0.0);
 }

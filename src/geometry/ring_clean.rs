@@ -24,7 +24,7 @@ pub const TOLERANCES: Tolerances = Tolerances {
     merge: 0.02,
     collinear: 0.002,
     spike_angle: 0.5,
-    spike_arm: 0.25,
+    spike_arm: 0.5,
 };
 
 /// The ring (closed, first point not repeated) with merged, spiked and collinear points dropped,

@@ -22,7 +22,7 @@ pub fn measure(net: &Network, graph: &RoadGraph) -> Quality {
     overlaps::between_links(net, graph, &links, &mut q);
     seams::count_gaps(net, graph, &mut q);
     let intersections = overlaps::IntersectionIndex::new(net);
-    overlaps::links_over_foreign_intersections(net, graph, &links, &intersections, &mut q);
+    overlaps::links_over_intersections(net, graph, &links, &intersections, &mut q);
     overlaps::between_intersections(net, graph, &intersections, &mut q);
     areas::intersection_areas(net, &mut q);
     ground::ground_topology(net, &mut q);

@@ -1,6 +1,8 @@
-//! Surfaces on one level that overlap by more than rounding ([`OVERLAP_TOLERANCE`]): Links of
-//! different roads, Links over an Intersection that is not at either end of their road, and
-//! Intersections over each other.
+//! Surfaces on one level that overlap by more than rounding ([`OVERLAP_TOLERANCE`]): Links
+//! (the two of one road too: they should share only their Seg_Axis), Links over an Intersection
+//! that is not at either end of their road, Links over their own Intersections (they should share
+//! only the cut line), and Intersections over each other. The pairs GEOS finds over 0.5 m² in the
+//! GeoJSON (`check-geojson`) are among these.
 
 use super::quality::{Quality, example, node_of};
 use crate::geometry::overlay::{OVERLAP_TOLERANCE, envelope, to_geo};
@@ -33,8 +35,8 @@ impl IntersectionIndex {
     }
 }
 
-/// Links of different roads on one level, wherever they are (not only around a shared
-/// Intersection: parallel roads mapped too close overlap without meeting).
+/// Links on one level, wherever they are (not only around a shared Intersection: parallel roads
+/// mapped too close overlap without meeting), a road's two Links among them.
 pub(super) fn between_links(
     net: &Network,
     graph: &RoadGraph,
@@ -58,7 +60,7 @@ pub(super) fn between_links(
                 .filter_map(|hit| {
                     let b = hit.data;
                     let rb = &net.roads[net.links[b].road];
-                    if b <= a || ra.id == rb.id || ra.attrs.level() != rb.attrs.level() {
+                    if b <= a || ra.attrs.level() != rb.attrs.level() {
                         return None;
                     }
                     let o = overlap(&link_polys[a], &link_polys[b]);
@@ -90,15 +92,17 @@ pub(super) fn between_links(
     }
 }
 
-/// Links against Intersections away from their own road's ends, on the same level.
-pub(super) fn links_over_foreign_intersections(
+/// Links against Intersections on the same level: those away from their own road's ends
+/// (`links_overlapping_foreign_intersections`), and their own beyond the cut line
+/// (`links_overlapping_own_intersections`).
+pub(super) fn links_over_intersections(
     net: &Network,
     graph: &RoadGraph,
     link_polys: &[geo::Polygon<f64>],
     tree: &IntersectionIndex,
     q: &mut Quality,
 ) {
-    let foreign: Vec<Vec<(roadgen_ir::IntersectionId, f64)>> = net
+    let hits: Vec<Vec<(roadgen_ir::IntersectionId, f64)>> = net
         .links
         .par_iter()
         .enumerate()
@@ -108,9 +112,6 @@ pub(super) fn links_over_foreign_intersections(
                 .locate_in_envelope_intersecting(envelope(&link.polygon))
                 .filter_map(|hit| {
                     let id = hit.data;
-                    if r.start == Some(id) || r.end == Some(id) {
-                        return None;
-                    }
                     let inter = &net.intersections[id];
                     let same_level = inter.links.iter().any(|(l, _)| {
                         net.roads[net.links[*l].road.index()].attrs.level() == r.attrs.level()
@@ -124,9 +125,21 @@ pub(super) fn links_over_foreign_intersections(
                 .collect()
         })
         .collect();
-    for (li, hits) in foreign.into_iter().enumerate() {
+    for (li, hits) in hits.into_iter().enumerate() {
         let r = &net.roads[net.links[li].road];
         for (id, o) in hits {
+            if r.start == Some(id) || r.end == Some(id) {
+                q.links_overlapping_own_intersections += 1;
+                q.max_own_overlap = q.max_own_overlap.max(o);
+                example(q, "links_overlapping_own_intersections", || {
+                    format!(
+                        "way {} over its junction at node {}: {o:.2} m²",
+                        r.way_id,
+                        node_of(net, graph, id)
+                    )
+                });
+                continue;
+            }
             q.links_overlapping_foreign_intersections += 1;
             q.max_foreign_overlap = q.max_foreign_overlap.max(o);
             example(q, "links_overlapping_foreign_intersections", || {

@@ -8,13 +8,16 @@ use roadgen_ir::{IntersectionId, Network, RoadGraph};
 pub struct Quality {
     pub invalid_link_polygons: u64,
     pub invalid_intersection_polygons: u64,
-    /// Pairs of Links of different roads on one level whose polygons overlap, and the largest
-    /// such area (m²).
+    /// Pairs of Links on one level whose polygons overlap (a road's own two too), and the
+    /// largest such area (m²).
     pub overlapping_links: u64,
     pub max_link_overlap: f64,
     /// Links overlapping an Intersection that is not at either end of their road (same layer).
     pub links_overlapping_foreign_intersections: u64,
     pub max_foreign_overlap: f64,
+    /// Links overlapping their own Intersection beyond the cut line they share (same level).
+    pub links_overlapping_own_intersections: u64,
+    pub max_own_overlap: f64,
     /// Pairs of Intersections sharing a level whose polygons overlap, and the largest such area.
     pub overlapping_intersections: u64,
     pub max_intersection_overlap: f64,

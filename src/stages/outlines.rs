@@ -10,40 +10,66 @@ use crate::BuildError;
 use crate::geometry::polygon::is_simple;
 use crate::geometry::ring_clean::{TOLERANCES, clean};
 use roadgen_ir::Point2;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 
-fn key(p: Point2) -> (u64, u64) {
-    (p.x.to_bits(), p.y.to_bits())
+/// Points closer than this are one (metres).
+const SAME: f64 = 1e-6;
+
+/// Points in cells of `SAME`, for finding one within `SAME`.
+#[derive(Default)]
+struct Near(HashMap<(i64, i64), Vec<Point2>>);
+
+impl Near {
+    fn cell(p: Point2) -> (i64, i64) {
+        ((p.x / SAME).floor() as i64, (p.y / SAME).floor() as i64)
+    }
+
+    fn add(&mut self, p: Point2) {
+        self.0.entry(Self::cell(p)).or_default().push(p);
+    }
+
+    fn holds(&self, p: Point2) -> bool {
+        let (cx, cy) = Self::cell(p);
+        (-1..=1).any(|dx| {
+            (-1..=1).any(|dy| {
+                self.0
+                    .get(&(cx + dx, cy + dy))
+                    .is_some_and(|v| v.iter().any(|q| q.distance(p) <= SAME))
+            })
+        })
+    }
 }
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
-    // Points in more than one polygon, and every cut point.
-    let mut seen: HashMap<(u64, u64), u32> = HashMap::new();
-    let rings = net
+    // Points in more than one polygon, and every cut point: within a micrometre (the seams are
+    // measured so), not only bit for bit.
+    let mut kept = Near::default();
+    let rings: Vec<&Vec<Point2>> = net
         .links
         .iter()
         .map(|l| &l.polygon)
-        .chain(net.intersections.iter().map(|i| &i.polygon));
-    for ring in rings {
-        let mine: HashSet<(u64, u64)> = ring.iter().map(|p| key(*p)).collect();
-        for k in mine {
-            *seen.entry(k).or_insert(0) += 1;
+        .chain(net.intersections.iter().map(|i| &i.polygon))
+        .collect();
+    let mut seen = Near::default();
+    for ring in &rings {
+        for p in ring.iter() {
+            if seen.holds(*p) {
+                kept.add(*p);
+            }
+        }
+        for p in ring.iter() {
+            seen.add(*p);
         }
     }
-    let mut kept: HashSet<(u64, u64)> = seen
-        .into_iter()
-        .filter(|&(_, n)| n > 1)
-        .map(|(k, _)| k)
-        .collect();
     for r in &net.roads {
         for at_end in [false, true] {
             let (_, right, left) = cut_points(r, at_end);
-            kept.insert(key(right));
-            kept.insert(key(left));
+            kept.add(right);
+            kept.add(left);
         }
     }
-    let keep = |p: Point2| kept.contains(&key(p));
+    let keep = |p: Point2| kept.holds(p);
     let mut dropped = 0;
     let mut tidy = |ring: &mut Vec<Point2>| {
         let (cleaned, n) = clean(ring, &keep, TOLERANCES);
