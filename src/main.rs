@@ -87,7 +87,7 @@ enum Command {
         #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
         imagery_crs: Option<u32>,
         /// CRS of the GeoTIFF DEMs, for files whose GeoKeys say nothing or say it wrongly.
-        #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+        #[arg(long, value_name = "EPSG", value_parser = parse_known_epsg)]
         dem_crs: Option<u32>,
         /// Local metric CRS (default: the UTM zone of the area's centre).
         #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
@@ -167,7 +167,7 @@ struct GraphArgs {
     dems: Vec<PathBuf>,
     /// CRS of the GeoTIFF DEMs, for files whose GeoKeys say nothing or say it wrongly (GeoKeys
     /// with an EPSG code or a user-defined CRS by its parameters are read without it).
-    #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
+    #[arg(long, value_name = "EPSG", value_parser = parse_known_epsg)]
     dem_crs: Option<u32>,
     /// Height (m) for road points no DEM covers, instead of failing.
     #[arg(long, value_name = "METRES")]
@@ -184,6 +184,13 @@ struct GraphArgs {
     /// GeoTIFF's GeoKeys say.
     #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
     imagery_crs: Option<u32>,
+}
+
+/// An EPSG code roadgen can project from (its CRS table), for the rasters' CRSs.
+fn parse_known_epsg(s: &str) -> Result<u32, String> {
+    let code = parse_epsg(s)?;
+    roadgen::projection::epsg_definition(code).map_err(|e| e.to_string())?;
+    Ok(code)
 }
 
 fn parse_epsg(s: &str) -> Result<u32, String> {

@@ -449,3 +449,18 @@ fn terrain_alone_from_a_dem() {
         .success();
     assert_eq!(listing(&out), vec!["hill.glb"]);
 }
+
+/// `--dem-crs` takes only a CRS roadgen can project from: an unknown code is refused before
+/// anything is read.
+#[test]
+fn an_unknown_dem_crs_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "good.osm", GOOD.as_bytes());
+    let f = build_fails(&input, &dir.path().join("out"), &["--dem-crs", "99999"]);
+    assert!(
+        f.stderr.contains("--dem-crs") && f.stderr.contains("EPSG:99999"),
+        "{}",
+        f.stderr
+    );
+    assert_eq!(f.code, Some(2));
+}
