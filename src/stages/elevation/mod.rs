@@ -40,6 +40,8 @@ const MAX_SMOOTHING_DEVIATION: f64 = 4.0;
 const PIN: f64 = 1e8;
 /// Rounds of smoothing the corners the grade limit leaves.
 const LIMIT_ROUNDS: usize = 3;
+/// Half the length of the vertical curve that rounds a corner left at the grade limit (metres).
+const CORNER_HALF_LENGTH: f64 = 20.0;
 /// The grade limit is kept only where it changes no height by more than this (metres).
 const MAX_CUT_FILL: f64 = 3.0;
 /// Steepest road allowed between two Intersections' heights, and the rounds spent getting there.
@@ -360,6 +362,9 @@ fn fit(
         h.windows(2)
             .all(|w| (w[1] - w[0]).abs() <= grade * step + 1e-9)
     };
+    // What corners are left (where the limit starts to hold, or where the profile follows a
+    // ground steeper than it) become vertical curves.
+    let h = smooth::round_corners(&h, (CORNER_HALF_LENGTH / step).round() as usize);
     Ok((
         Profile {
             s0,
@@ -416,6 +421,9 @@ fn clear_crossings(net: &mut Network) -> Vec<(i64, i64, f64)> {
     short
 }
 
+/// How far (metres) a lane's heights may leave linear interpolation between its points.
+const LANE_HEIGHT_TOLERANCE: f64 = 0.002;
+
 /// Over this length (metres) from each end of a lane its heights are eased onto its road's
 /// height at the cut: linearly, so a lane shorter than twice this takes the two ends' corrections
 /// as one straight change of grade, and a longer one bends by no more than a correction over
@@ -431,6 +439,7 @@ fn lane_heights(net: &mut Network) {
     for lane in &mut net.lanes {
         let r = &net.roads[lane.road];
         let profile = r.profile.as_ref().expect("every road has a profile");
+        lane.centre = densify(&lane.centre, STEP);
         // Backward lanes run against the axis: project them in the axis' direction.
         let mut along: Vec<Point2> = lane.centre.clone();
         if !lane.forward {
@@ -455,8 +464,72 @@ fn lane_heights(net: &mut Network) {
             profile.height_at(first),
             profile.height_at(last),
         );
-        lane.heights = Some(heights);
+        let keep = needed(&lane.centre, &heights);
+        lane.centre = keep.iter().map(|&k| lane.centre[k]).collect();
+        lane.heights = Some(keep.iter().map(|&k| heights[k]).collect());
     }
+}
+
+/// Lane points every `step` or less along each segment, marked: a reader interpolates heights
+/// linearly between a lane's points, and a long straight lane has few (the 2D shape needs no
+/// more), so its profile's vertical curves need points of their own.
+fn densify(line: &[Point2], step: f64) -> Vec<Point2> {
+    let mut out = Vec::with_capacity(line.len());
+    for (k, w) in line.windows(2).enumerate() {
+        let (a, b) = (w[0], w[1]);
+        let n = (a.distance(b) / step).ceil().max(1.0) as usize;
+        if k == 0 {
+            out.push(a);
+        }
+        for j in 1..=n {
+            out.push(if j == n {
+                b
+            } else {
+                a.lerp(b, j as f64 / n as f64)
+            });
+        }
+    }
+    if line.len() == 1 {
+        out.push(line[0]);
+    }
+    out
+}
+
+/// The points of a densified lane that its heights need (within `LANE_HEIGHT_TOLERANCE` of linear
+/// interpolation between those kept), with every point where the 2D line bends.
+fn needed(line: &[Point2], heights: &[f64]) -> Vec<usize> {
+    let n = line.len();
+    if n <= 2 {
+        return (0..n).collect();
+    }
+    let mut along = Vec::with_capacity(n);
+    let mut s = 0.0;
+    for (k, p) in line.iter().enumerate() {
+        if k > 0 {
+            s += p.distance(line[k - 1]);
+        }
+        along.push(s);
+    }
+    // Runs between bends: the points where the direction changes stay.
+    let bends: Vec<usize> = (0..n)
+        .filter(|&k| {
+            k == 0
+                || k == n - 1
+                || (line[k] - line[k - 1]).cross(line[k + 1] - line[k]).abs() > 1e-9
+        })
+        .collect();
+    let mut out = Vec::with_capacity(bends.len());
+    for w in bends.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let samples: Vec<(f64, f64)> = (a..=b).map(|k| (along[k], heights[k])).collect();
+        let keep = roadgen_ir::samples_to_keep(&samples, LANE_HEIGHT_TOLERANCE);
+        for k in keep {
+            if out.last() != Some(&(a + k)) {
+                out.push(a + k);
+            }
+        }
+    }
+    out
 }
 
 /// Lane points are found on the axis by their nearest point, which sticks at the axis' vertices

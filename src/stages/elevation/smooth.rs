@@ -103,9 +103,54 @@ pub fn limit_grade(h: &mut [f64], max_rise: f64, fixed: (bool, bool)) -> bool {
     true
 }
 
+/// Each height the mean of the `half` heights either side and itself, the window narrowed near
+/// the ends so the ends keep their heights. A symmetric mean keeps straight grades as they are and
+/// turns a corner between two into a parabola (a vertical curve) `2·half` stations long; every
+/// grade it makes is a mean of grades before, so a grade limit still holds.
+pub fn round_corners(h: &[f64], half: usize) -> Vec<f64> {
+    let n = h.len();
+    let mut sum = vec![0.0; n + 1];
+    for (i, v) in h.iter().enumerate() {
+        sum[i + 1] = sum[i] + v;
+    }
+    (0..n)
+        .map(|i| {
+            let k = half.min(i).min(n - 1 - i);
+            (sum[i + k + 1] - sum[i - k]) / (2 * k + 1) as f64
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_corner_becomes_a_curve_and_lines_stay() {
+        // 5 % then 10 % over 40 stations: the corner at 20 is rounded, the grades stay within
+        // 10 %, the ends and the straight runs away from the corner keep their heights.
+        let h: Vec<f64> = (0..41)
+            .map(|i| {
+                if i <= 20 {
+                    0.05 * i as f64
+                } else {
+                    1.0 + 0.1 * (i - 20) as f64
+                }
+            })
+            .collect();
+        let r = round_corners(&h, 4);
+        assert_eq!((r[0], r[40]), (h[0], h[40]));
+        for i in (0..15).chain(26..41) {
+            assert!((r[i] - h[i]).abs() < 1e-12, "{i}");
+        }
+        assert!(r.windows(2).all(|w| w[1] - w[0] <= 0.1 + 1e-12));
+        let kink = |v: &[f64]| {
+            (1..v.len() - 1)
+                .map(|i| (v[i - 1] - 2.0 * v[i] + v[i + 1]).abs())
+                .fold(0.0, f64::max)
+        };
+        assert!(kink(&r) < kink(&h) / 5.0, "{} {}", kink(&r), kink(&h));
+    }
 
     #[test]
     fn a_line_is_its_own_smoothing() {
