@@ -96,14 +96,7 @@ impl<L: Copy> Mesh<'_, L> {
 
     fn area(&self, t: usize) -> f64 {
         let [a, b, c] = self.triangles[t].map(|v| self.pos(v));
-        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [
-            u[1] * w[2] - u[2] * w[1],
-            u[2] * w[0] - u[0] * w[2],
-            u[0] * w[1] - u[1] * w[0],
-        ];
-        0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+        triangle_area(a, b, c)
     }
 
     fn degenerate(&self, t: usize, limits: Limits) -> bool {
@@ -261,6 +254,18 @@ impl<L: Copy> Mesh<'_, L> {
         }
         flipped
     }
+}
+
+/// The area of a triangle in 3D.
+pub fn triangle_area(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> f64 {
+    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    let n = [
+        u[1] * w[2] - u[2] * w[1],
+        u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0],
+    ];
+    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }
 
 /// Drops dead triangles and the vertices no live triangle uses; vertices renumbered in their

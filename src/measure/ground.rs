@@ -3,6 +3,7 @@
 //! repeated vertex, and edges of more than two triangles.
 
 use super::quality::Quality;
+use crate::geometry::mesh_repair::triangle_area;
 use roadgen_ir::Network;
 use std::collections::HashMap;
 
@@ -28,7 +29,11 @@ pub(super) fn ground_topology(net: &Network, q: &mut Quality) {
     let mut edges: HashMap<(u32, u32), u32> = HashMap::with_capacity(g.triangles.len() * 2);
     for (t, tri) in g.triangles.iter().enumerate() {
         let [a, b, c] = tri.map(|v| ids[v as usize]);
-        if a == b || b == c || a == c || area(&welded, [a, b, c]) < MIN_AREA {
+        if a == b
+            || b == c
+            || a == c
+            || triangle_area(welded[a as usize], welded[b as usize], welded[c as usize]) < MIN_AREA
+        {
             q.ground_degenerate_triangles += 1;
             let p = g.positions[tri[0] as usize];
             super::quality::example(q, "ground_degenerate_triangles", || {
@@ -55,16 +60,4 @@ pub(super) fn ground_topology(net: &Network, q: &mut Quality) {
             format!("edge at ({:.2}, {:.2})", p[0], p[2])
         });
     }
-}
-
-fn area(p: &[[f64; 3]], t: [u32; 3]) -> f64 {
-    let [a, b, c] = t.map(|v| p[v as usize]);
-    let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-    let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    let n = [
-        u[1] * w[2] - u[2] * w[1],
-        u[2] * w[0] - u[0] * w[2],
-        u[0] * w[1] - u[1] * w[0],
-    ];
-    0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
 }

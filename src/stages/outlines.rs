@@ -7,69 +7,41 @@
 use super::ends::cut_points;
 use super::{Built, Context};
 use crate::BuildError;
+use crate::geometry::coincident::PointIndex;
 use crate::geometry::polygon::is_simple;
 use crate::geometry::ring_clean::{TOLERANCES, clean};
 use roadgen_ir::Point2;
-use std::collections::HashMap;
 
-/// Points closer than this are one (metres).
+/// Points closer than this are one (metres): the seams' own tolerance.
 const SAME: f64 = 1e-6;
-
-/// Points in cells of `SAME`, for finding one within `SAME`.
-#[derive(Default)]
-struct Near(HashMap<(i64, i64), Vec<Point2>>);
-
-impl Near {
-    fn cell(p: Point2) -> (i64, i64) {
-        ((p.x / SAME).floor() as i64, (p.y / SAME).floor() as i64)
-    }
-
-    fn add(&mut self, p: Point2) {
-        self.0.entry(Self::cell(p)).or_default().push(p);
-    }
-
-    fn holds(&self, p: Point2) -> bool {
-        let (cx, cy) = Self::cell(p);
-        (-1..=1).any(|dx| {
-            (-1..=1).any(|dy| {
-                self.0
-                    .get(&(cx + dx, cy + dy))
-                    .is_some_and(|v| v.iter().any(|q| q.distance(p) <= SAME))
-            })
-        })
-    }
-}
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
-    // Points in more than one polygon, and every cut point: within a micrometre (the seams are
-    // measured so), not only bit for bit.
-    let mut kept = Near::default();
-    let rings: Vec<&Vec<Point2>> = net
+    // Points in more than one polygon, and every cut point: within a micrometre, not only bit
+    // for bit.
+    let (points, ring_of): (Vec<Point2>, Vec<usize>) = net
         .links
         .iter()
         .map(|l| &l.polygon)
         .chain(net.intersections.iter().map(|i| &i.polygon))
+        .enumerate()
+        .flat_map(|(k, ring)| ring.iter().map(move |p| (*p, k)))
+        .unzip();
+    let index = PointIndex::new(&points);
+    let mut kept: Vec<Point2> = points
+        .iter()
+        .zip(&ring_of)
+        .filter(|&(p, k)| index.within(*p, SAME).any(|j| ring_of[j] != *k))
+        .map(|(p, _)| *p)
         .collect();
-    let mut seen = Near::default();
-    for ring in &rings {
-        for p in ring.iter() {
-            if seen.holds(*p) {
-                kept.add(*p);
-            }
-        }
-        for p in ring.iter() {
-            seen.add(*p);
-        }
-    }
     for r in &net.roads {
         for at_end in [false, true] {
             let (_, right, left) = cut_points(r, at_end);
-            kept.add(right);
-            kept.add(left);
+            kept.extend([right, left]);
         }
     }
-    let keep = |p: Point2| kept.holds(p);
+    let kept = PointIndex::new(&kept);
+    let keep = |p: Point2| kept.first_within(p, SAME).is_some();
     let mut dropped = 0;
     let mut tidy = |ring: &mut Vec<Point2>| {
         let (cleaned, n) = clean(ring, &keep, TOLERANCES);

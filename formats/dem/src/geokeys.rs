@@ -8,9 +8,9 @@
 use roadgen_ir::SourceCrs;
 use std::collections::BTreeMap;
 
-const GT_MODEL_TYPE: u16 = 1024;
+pub(crate) const GT_MODEL_TYPE: u16 = 1024;
 pub(crate) const GT_RASTER_TYPE: u16 = 1025;
-const GEOGRAPHIC_TYPE: u16 = 2048;
+pub(crate) const GEOGRAPHIC_TYPE: u16 = 2048;
 const GEOG_GEODETIC_DATUM: u16 = 2050;
 const GEOG_PRIME_MERIDIAN_LONG: u16 = 2061;
 const GEOG_ANGULAR_UNITS: u16 = 2054;
@@ -19,7 +19,7 @@ const GEOG_SEMI_MAJOR_AXIS: u16 = 2057;
 const GEOG_SEMI_MINOR_AXIS: u16 = 2058;
 const GEOG_INV_FLATTENING: u16 = 2059;
 const GEOG_TOWGS84: u16 = 2062;
-const PROJECTED_CS_TYPE: u16 = 3072;
+pub(crate) const PROJECTED_CS_TYPE: u16 = 3072;
 const PROJECTION: u16 = 3074;
 const PROJ_COORD_TRANS: u16 = 3075;
 const PROJ_LINEAR_UNITS: u16 = 3076;
@@ -43,6 +43,10 @@ const SCALE_AT_CENTER: u16 = 3093;
 const AZIMUTH_ANGLE: u16 = 3094;
 const STRAIGHT_VERT_POLE_LONG: u16 = 3095;
 const VERTICAL_UNITS: u16 = 4099;
+
+/// The TIFF tags holding the GeoKeys' double and string values.
+pub(crate) const GEO_DOUBLE_PARAMS: u16 = 34736;
+pub(crate) const GEO_ASCII_PARAMS: u16 = 34737;
 
 pub(crate) const MODEL_PROJECTED: u16 = 1;
 pub(crate) const MODEL_GEOGRAPHIC: u16 = 2;
@@ -71,12 +75,12 @@ impl GeoKeys {
                 0 if count == 1 => {
                     keys.shorts.insert(id, k[3]);
                 }
-                34736 => {
+                GEO_DOUBLE_PARAMS => {
                     if let Some(v) = doubles.get(value..value + count) {
                         keys.doubles.insert(id, v.to_vec());
                     }
                 }
-                34737 => {
+                GEO_ASCII_PARAMS => {
                     if let Some(s) = ascii.get(value..value + count) {
                         let s = s.trim_end_matches(['|', '\0']).to_owned();
                         keys.ascii.insert(id, s);

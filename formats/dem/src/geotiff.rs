@@ -9,14 +9,9 @@ use tiff::decoder::{Decoder, DecodingResult};
 use tiff::tags::Tag;
 
 use crate::geokeys::{
-    GT_RASTER_TYPE, GeoKeys, MODEL_GEOGRAPHIC, MODEL_PROJECTED, RASTER_PIXEL_IS_POINT,
+    GEO_ASCII_PARAMS, GEO_DOUBLE_PARAMS, GEOGRAPHIC_TYPE, GT_MODEL_TYPE, GT_RASTER_TYPE, GeoKeys,
+    MODEL_GEOGRAPHIC, MODEL_PROJECTED, PROJECTED_CS_TYPE, RASTER_PIXEL_IS_POINT,
 };
-
-const GT_MODEL_TYPE: u16 = 1024;
-const GEOGRAPHIC_TYPE: u16 = 2048;
-const PROJECTED_CS_TYPE: u16 = 3072;
-const GEO_DOUBLE_PARAMS: u16 = 34736;
-const GEO_ASCII_PARAMS: u16 = 34737;
 
 /// Where a GeoTIFF's pixels are: its CRS, the centre of its north-western pixel and the pixel
 /// size; and the factor that turns its values into metres (its vertical unit).

@@ -502,14 +502,7 @@ fn needed(line: &[Point2], heights: &[f64]) -> Vec<usize> {
     if n <= 2 {
         return (0..n).collect();
     }
-    let mut along = Vec::with_capacity(n);
-    let mut s = 0.0;
-    for (k, p) in line.iter().enumerate() {
-        if k > 0 {
-            s += p.distance(line[k - 1]);
-        }
-        along.push(s);
-    }
+    let along = polyline::stations(line);
     // Runs between bends: the points where the direction changes stay.
     let bends: Vec<usize> = (0..n)
         .filter(|&k| {
@@ -543,14 +536,7 @@ fn smooth_stations(line: &[Point2], stations: Vec<f64>) -> Vec<f64> {
     if n < 3 {
         return stations;
     }
-    let mut d = Vec::with_capacity(n);
-    let mut acc = 0.0;
-    for (k, p) in line.iter().enumerate() {
-        if k > 0 {
-            acc += p.distance(line[k - 1]);
-        }
-        d.push(acc);
-    }
+    let d = polyline::stations(line);
     let reach = 3.0 * STATION_SMOOTHING;
     let mut out = Vec::with_capacity(n);
     let mut lo = 0;
@@ -589,15 +575,8 @@ fn ease_ends(line: &[Point2], heights: &mut [f64], first: f64, last: f64) {
         return;
     };
     let (d0, d1) = (first - h0, last - h1);
-    let mut at = Vec::with_capacity(line.len());
-    let mut s = 0.0;
-    for (k, p) in line.iter().enumerate() {
-        if k > 0 {
-            s += p.distance(line[k - 1]);
-        }
-        at.push(s);
-    }
-    let length = s;
+    let at = polyline::stations(line);
+    let length = at.last().copied().unwrap_or(0.0);
     let reach = LANE_END_EASING.min(length);
     let weight = |d: f64| {
         if reach <= 0.0 {
