@@ -95,6 +95,10 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             // surface), cutting one leaves a sliver around its point; cutting the other as well
             // removes most of it.
             for (a, by) in [(first, second), (second, first)] {
+                // A Link keeps its cut line on its own Intersection.
+                if own(net, a, by) {
+                    continue;
+                }
                 let Some((taken, left)) = cut_back(net, a, by) else {
                     continue;
                 };
@@ -118,9 +122,53 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
 }
 
 fn overlap(net: &Network, a: Surface, b: Surface) -> f64 {
-    to_geo(ring(net, a))
-        .intersection(&to_geo(ring(net, b)))
+    surface_against(net, a, b)
+        .intersection(&surface_against(net, b, a))
         .unsigned_area()
+}
+
+/// How far beyond its cut line a Link is taken as overlapping its own Intersection (metres):
+/// along the line itself the two only touch, and a boolean cut there would leave slivers
+/// thinner than a writer's rounding.
+const OWN_CUT_MARGIN: f64 = 0.05;
+
+/// Surface `s` as `other` sees it: a Link against its own Intersection without the strip along
+/// their common cut line (its part within `OWN_CUT_MARGIN` of the line), else the whole surface.
+fn surface_against(net: &Network, s: Surface, other: Surface) -> geo::Polygon<f64> {
+    let whole = to_geo(ring(net, s));
+    let (Surface::Link(l), Surface::Intersection(i)) = (s, other) else {
+        return whole;
+    };
+    let (road, id) = (road_of(net, l), net.intersections[i].id);
+    let at_end = if road.start == Some(id) {
+        false
+    } else if road.end == Some(id) {
+        true
+    } else {
+        return whole;
+    };
+    let axis = &road.seg_axis;
+    let n = axis.len();
+    // Into the road from its cut line.
+    let (from, inward) = if at_end {
+        (axis[n - 1], (axis[n - 2] - axis[n - 1]).unit())
+    } else {
+        (axis[0], (axis[1] - axis[0]).unit())
+    };
+    let box_: roadgen_ir::BBox = ring(net, s).iter().copied().collect();
+    let far = box_.diagonal() + 10.0;
+    let (start, across) = (from + inward * OWN_CUT_MARGIN, inward.left() * far);
+    let beyond = to_geo(&[
+        start - across,
+        start + across,
+        start + across + inward * far,
+        start - across + inward * far,
+    ]);
+    let kept = whole.intersection(&beyond);
+    kept.0
+        .into_iter()
+        .max_by(|a, b| a.unsigned_area().total_cmp(&b.unsigned_area()))
+        .unwrap_or(whole)
 }
 
 fn ring(net: &Network, s: Surface) -> &[Point2] {
@@ -153,12 +201,22 @@ fn apart(net: &Network, a: Surface, b: Surface) -> bool {
         (Surface::Link(l), Surface::Intersection(i))
         | (Surface::Intersection(i), Surface::Link(l)) => {
             let (road, id) = (road_of(net, l), net.intersections[i].id);
-            road.start != Some(id)
-                && road.end != Some(id)
+            // A road's Link and its own Intersection only share their cut line; a road with both
+            // ends on one Intersection (a loop) is left as it is.
+            !(road.start == Some(id) && road.end == Some(id))
                 && levels(i).contains(&road.attrs.level())
         }
         (Surface::Intersection(a), Surface::Intersection(b)) => !levels(a).is_disjoint(&levels(b)),
     }
+}
+
+/// Whether `a` is a Link and `b` the Intersection its road ends on.
+fn own(net: &Network, a: Surface, b: Surface) -> bool {
+    let (Surface::Link(l), Surface::Intersection(i)) = (a, b) else {
+        return false;
+    };
+    let (road, id) = (road_of(net, l), Some(net.intersections[i].id));
+    road.start == id || road.end == id
 }
 
 /// Whether `a` is the one cut back first where it overlaps `b`.
@@ -189,7 +247,7 @@ fn gives_way(net: &Network, a: Surface, b: Surface) -> bool {
 /// must stay (Seg_Axis and cut points of a Link; all cut points of an Intersection) and overlapping
 /// `by` less than before. Returns the area taken away and the overlap left.
 fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
-    let theirs = to_geo(ring(net, by));
+    let theirs = surface_against(net, by, a);
     let rest = to_geo(ring(net, a)).difference(&theirs);
     // Slivers the overlay leaves along a shared edge are not pieces.
     let pieces: Vec<&geo::Polygon<f64>> = rest
@@ -256,6 +314,12 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
     if !polygon::is_simple(&cut) || left >= before - OVERLAP_TOLERANCE {
         return None;
     }
+    // An Intersection cut must not turn what a writer rounds invalid (a Link's cut is rebuilt on
+    // its normals below, which leaves no necks).
+    let written_ok = |r: &[Point2]| valid_when_rounded(r) && no_neck(r);
+    if matches!(a, Surface::Intersection(_)) && !written_ok(&cut) && written_ok(ring(net, a)) {
+        return None;
+    }
     match a {
         Surface::Link(l) => {
             let (road, side) = (road_of(net, l), net.links[l].side);
@@ -276,6 +340,44 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
         Surface::Intersection(i) => net.intersections[i].polygon = cut,
     }
     Some((before - left, left))
+}
+
+/// The grid a writer's rounding is taken as (metres): 7 decimals of a degree are 1.1 cm or less.
+const WRITTEN_GRID: f64 = 0.02;
+
+/// Whether the ring stays OGC-valid (`geo`'s validation) when its points are rounded to
+/// `WRITTEN_GRID`: a cut along another surface's edge can leave a sliver thinner than that, which
+/// a writer's rounding folds into a self-intersection.
+fn valid_when_rounded(ring: &[Point2]) -> bool {
+    use geo::Validation;
+    let snap = |v: f64| (v / WRITTEN_GRID).round() * WRITTEN_GRID;
+    let mut coords: Vec<(f64, f64)> = ring.iter().map(|p| (snap(p.x), snap(p.y))).collect();
+    coords.dedup();
+    geo::Polygon::new(geo::LineString::from(coords), vec![]).is_valid()
+}
+
+/// Whether no point of the ring comes within `WRITTEN_GRID` of an edge two or more places away
+/// along it: a neck or a near touch that rounding can close (rounding moves each point by up to
+/// half the grid).
+fn no_neck(ring: &[Point2]) -> bool {
+    use geo::{Distance, Euclidean};
+    let n = ring.len();
+    let geo_point = |p: Point2| geo::Point::new(p.x, p.y);
+    (0..n).all(|k| {
+        (0..n)
+            .filter(|&i| {
+                let d = (i + n - k) % n;
+                // Edge i runs from point i to point i + 1: skip the edges within two places of k.
+                (3..=n - 3).contains(&d)
+            })
+            .all(|i| {
+                let edge = geo::Line::new(
+                    geo::coord! { x: ring[i].x, y: ring[i].y },
+                    geo::coord! { x: ring[(i + 1) % n].x, y: ring[(i + 1) % n].y },
+                );
+                Euclidean.distance(&geo_point(ring[k]), &edge) >= WRITTEN_GRID
+            })
+    })
 }
 
 /// The ring without spikes (out to a point and straight back) and, where it passes through one
