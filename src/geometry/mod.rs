@@ -18,6 +18,7 @@ pub mod ring_insert;
 pub mod segment_index;
 pub mod simplify;
 pub mod smooth;
+pub mod written;
 
 use roadgen_ir::Point2;
 

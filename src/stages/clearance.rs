@@ -316,8 +316,14 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
     }
     // An Intersection cut must not turn what a writer rounds invalid (a Link's cut is rebuilt on
     // its normals below, which leaves no necks).
-    let written_ok = |r: &[Point2]| valid_when_rounded(r) && no_neck(r);
-    if matches!(a, Surface::Intersection(_)) && !written_ok(&cut) && written_ok(ring(net, a)) {
+    let shared: Vec<Point2> = keep.iter().chain(ring(net, by)).copied().collect();
+    let written_ok = |r: &[Point2]| crate::geometry::written::stays_valid_cleaned(r, &shared);
+    // (Cut by its own Link, the ring must be valid after: that cut is only a nicety; by another
+    // surface, no worse than before.)
+    if matches!(a, Surface::Intersection(_))
+        && !written_ok(&cut)
+        && (own(net, by, a) || matches!(by, Surface::Intersection(_)) || written_ok(ring(net, a)))
+    {
         return None;
     }
     match a {
@@ -340,44 +346,6 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
         Surface::Intersection(i) => net.intersections[i].polygon = cut,
     }
     Some((before - left, left))
-}
-
-/// The grid a writer's rounding is taken as (metres): 7 decimals of a degree are 1.1 cm or less.
-const WRITTEN_GRID: f64 = 0.02;
-
-/// Whether the ring stays OGC-valid (`geo`'s validation) when its points are rounded to
-/// `WRITTEN_GRID`: a cut along another surface's edge can leave a sliver thinner than that, which
-/// a writer's rounding folds into a self-intersection.
-fn valid_when_rounded(ring: &[Point2]) -> bool {
-    use geo::Validation;
-    let snap = |v: f64| (v / WRITTEN_GRID).round() * WRITTEN_GRID;
-    let mut coords: Vec<(f64, f64)> = ring.iter().map(|p| (snap(p.x), snap(p.y))).collect();
-    coords.dedup();
-    geo::Polygon::new(geo::LineString::from(coords), vec![]).is_valid()
-}
-
-/// Whether no point of the ring comes within `WRITTEN_GRID` of an edge two or more places away
-/// along it: a neck or a near touch that rounding can close (rounding moves each point by up to
-/// half the grid).
-fn no_neck(ring: &[Point2]) -> bool {
-    use geo::{Distance, Euclidean};
-    let n = ring.len();
-    let geo_point = |p: Point2| geo::Point::new(p.x, p.y);
-    (0..n).all(|k| {
-        (0..n)
-            .filter(|&i| {
-                let d = (i + n - k) % n;
-                // Edge i runs from point i to point i + 1: skip the edges within two places of k.
-                (3..=n - 3).contains(&d)
-            })
-            .all(|i| {
-                let edge = geo::Line::new(
-                    geo::coord! { x: ring[i].x, y: ring[i].y },
-                    geo::coord! { x: ring[(i + 1) % n].x, y: ring[(i + 1) % n].y },
-                );
-                Euclidean.distance(&geo_point(ring[k]), &edge) >= WRITTEN_GRID
-            })
-    })
 }
 
 /// The ring without spikes (out to a point and straight back) and, where it passes through one

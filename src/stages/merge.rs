@@ -11,8 +11,10 @@ use super::intersections::cuts::Cuts;
 use crate::geometry::polyline;
 use roadgen_ir::{Road, RoadGraph};
 
-/// Junctions merged because of a short road between them may span at most this (metres).
-const MAX_MERGED_EXTENT: f64 = 80.0;
+/// Junctions merged because of a short road between them may span at most this (metres): a
+/// large urban junction, not a wedge of carriageways and ramps running side by side (at 80 m,
+/// whole Andorra had Intersections of 3,000 m²).
+const MAX_MERGED_EXTENT: f64 = 40.0;
 /// A roundabout ring piece shorter than this (metres; an exit a car length after an entry) is
 /// no Link of its own: its two junctions are merged like any other too short road's.
 const SHORT_RING_PIECE: f64 = 6.0;

@@ -129,7 +129,11 @@ pub(super) fn corner(a: &Leg, b: &Leg, limit: f64) -> Option<Corner> {
         return None;
     }
     let radius = a.radius.min(b.radius);
-    let mut d = radius / (theta / 2.0).tan();
+    // The kerb's tangent points lie at most `radius` from where the boundaries cross (as at a
+    // right angle): at an acute corner (a fork, a slip road leaving a carriageway) the arc of the
+    // full radius would run tens of metres along both roads, and the Intersection would fill the
+    // wedge between them; there the kerb is the gore's nose, of the radius that fits.
+    let mut d = (radius / (theta / 2.0).tan()).min(radius);
     // Arc lengths along the boundaries from the node (the boundaries start BACK behind it).
     let (na, nb) = (sa - BACK, sb - BACK);
     let mut clamped = false;

@@ -6,8 +6,11 @@
 //!
 //! Beyond the paper: a leg is also cut no nearer than where its surface stops overlapping the
 //! other legs' (slip roads drawn alongside a carriageway, forks whose boundaries never cross), up
-//! to `GORE_MAX`; very acute corners have their tangent distances limited to `MAX_CUT` from the
-//! junction (plus a joined junction's extent) and are counted as clamped. Junctions joined by a
+//! to `GORE_MAX`. A kerb's tangent points lie at most its radius from where the two boundaries
+//! cross (at an acute corner, a fork or a slip road, the full-radius arc would run tens of metres
+//! along both roads and the Intersection would fill the wedge between them: there the kerb is the
+//! gore's nose), and never farther than `MAX_CUT` from the junction (plus a joined junction's
+//! extent), where they are counted as clamped. Junctions joined by a
 //! road too short for both of their Intersections were merged before ([`crate::stages::merge`]);
 //! roads that still are too short (roundabout rings, bridges, merges that would grow too large)
 //! have their cuts shortened in proportion. The outline (`outline`) falls back to a straight

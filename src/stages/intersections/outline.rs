@@ -3,6 +3,7 @@
 
 use super::legs::{BACK, Corner, Leg};
 use super::limits::MIN_CUT;
+use crate::geometry::written::stays_valid_cleaned;
 use crate::geometry::{offset, polygon, polyline};
 use crate::stages::ends::cut_points;
 use roadgen_ir::{Point2, Road};
@@ -107,12 +108,15 @@ pub(super) fn polygon_of(
             }
         }
     }
-    if let Some(ring) = closed_simple(ring) {
+    // The rounded outline, if it stays valid once cleaned and rounded (tiny gore corners can
+    // fold it back onto itself).
+    let exact: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
+    if let Some(ring) = closed_simple(ring).filter(|r| stays_valid_cleaned(r, &exact)) {
         return (ring, clamped, false);
     }
     // Without the kerb arcs: straight from cut to cut, which keeps the seams with the Links.
     let straight: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
-    if let Some(ring) = closed_simple(straight.clone()) {
+    if let Some(ring) = closed_simple(straight.clone()).filter(|r| stays_valid_cleaned(r, &exact)) {
         return (ring, clamped + k as u32, false);
     }
     // The cut points in angular order around their mean: a star-shaped ring that still keeps every
@@ -130,12 +134,14 @@ pub(super) fn polygon_of(
             .atan2(a.x - mean.x)
             .total_cmp(&(b.y - mean.y).atan2(b.x - mean.x))
     });
-    if let Some(ring) = closed_simple(star) {
+    if let Some(ring) = closed_simple(star).filter(|r| stays_valid_cleaned(r, &exact)) {
         return (ring, clamped + k as u32, false);
     }
     // The union of the pieces the Intersection is made of: each leg's surface up to its cut, the
     // kerb corners, the middle between the legs, and roads inside a joined junction.
-    if let Some(ring) = union_outline(legs, corners, &cuts, internal) {
+    if let Some(ring) =
+        union_outline(legs, corners, &cuts, internal).filter(|r| stays_valid_cleaned(r, &exact))
+    {
         return (ring, clamped + k as u32, false);
     }
     // The paper's convex polygon of the cut points, when nothing else gives a simple outline.
