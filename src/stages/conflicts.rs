@@ -3,7 +3,9 @@
 //! class wins (a roundabout's ring outranks its entries, the main road through the junction its side
 //! roads of the same class); between equal approaches straight on beats a
 //! right turn, which beats a left turn, and otherwise traffic from the right goes first (right
-//! before left).
+//! before left). At traffic signals, approaches from opposite directions get green together, so
+//! there the turns alone decide: a left turn yields to the oncoming through traffic whatever the
+//! classes of the two roads.
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -49,7 +51,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     continue;
                 };
                 let yields = (kind != ConflictKind::Diverging).then(|| {
-                    if gives_way(net, &main, a, c) {
+                    if gives_way(net, &main, inter.traffic_signals, a, c) {
                         a.id
                     } else {
                         c.id
@@ -150,10 +152,10 @@ fn rank(net: &Network, main: &[LegKey], il: &ILane) -> i32 {
         + if main.contains(&leg) { 1 } else { 0 }
 }
 
-/// Whether `a` gives way to `b`.
-fn gives_way(net: &Network, main: &[LegKey], a: &ILane, b: &ILane) -> bool {
+/// Whether `a` gives way to `b` (at a signalised Intersection or not).
+fn gives_way(net: &Network, main: &[LegKey], signalised: bool, a: &ILane, b: &ILane) -> bool {
     let (ra, rb) = (rank(net, main, a), rank(net, main, b));
-    if ra != rb {
+    if ra != rb && !signalised {
         return ra < rb;
     }
     // Straight on beats turning right, which beats turning left (a left turn crosses the

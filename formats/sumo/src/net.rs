@@ -97,9 +97,14 @@ fn mps(kmh: f64) -> f64 {
     kmh / 3.6
 }
 
+/// Changes of heading up to this (radians: 15°, netconvert's `junctions.limit-turn-speed.min-angle`)
+/// do not limit the speed, and it is taken off larger ones: a lane that bends a little at a node
+/// where a way is split is driven at the road's speed.
+const TURN_MIN_ANGLE: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
 /// The speed a vehicle can take an I_Lane at: v = √(a·R), with R its mean radius (length over the
-/// change of heading, as netconvert computes it for its connections), capped by the speed limits of
-/// the lanes it joins.
+/// change of heading less `TURN_MIN_ANGLE`, as netconvert computes it for its connections), capped
+/// by the speed limits of the lanes it joins.
 fn turn_speed(link: &Link, limit: f64) -> f64 {
     let c = &link.centre;
     let heading = |p: Point2, q: Point2| (q.y - p.y).atan2(q.x - p.x);
@@ -108,6 +113,7 @@ fn turn_speed(link: &Link, limit: f64) -> f64 {
     if turn > std::f64::consts::PI {
         turn = std::f64::consts::TAU - turn;
     }
+    let turn = turn - TURN_MIN_ANGLE;
     if turn < 1e-3 {
         return limit;
     }
