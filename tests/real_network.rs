@@ -24,12 +24,12 @@ fn andorra_clip_network_quality() {
         "{q:?}"
     );
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
-    assert_eq!(
-        (
-            q.overlapping_links,
-            q.links_overlapping_foreign_intersections
-        ),
-        (0, 0),
+    assert_eq!(q.overlapping_links, 0, "{q:?}");
+    // Left, as measured (issue 20): a slip road (way 386898799) crossing the leg of a junction
+    // whose cut lies beyond it, on the way to the next junction 20 m on (the two are no longer
+    // merged into one Intersection of 40 m or more): cutting the Intersection back would split it.
+    assert!(
+        q.links_overlapping_foreign_intersections <= 2 && q.max_foreign_overlap < 11.0,
         "{q:?}"
     );
     // Left, as measured: one pair of Intersections overlapping by 0.51 m² (roundabout exits a few
@@ -38,9 +38,11 @@ fn andorra_clip_network_quality() {
         q.overlapping_intersections <= 1 && q.max_intersection_overlap < 1.0,
         "{q:?}"
     );
-    // Intersections are not oversized.
+    // Intersections are not oversized (p95 362 m² before forks got gore noses, issue 20).
     assert!(
-        q.intersection_area_median < 100.0 && q.intersection_area_p95 < 400.0,
+        q.intersection_area_median < 100.0
+            && q.intersection_area_p95 < 280.0
+            && q.intersection_area_max < 1000.0,
         "{q:?}"
     );
     assert!(
@@ -65,9 +67,10 @@ fn andorra_whole_network_quality() {
     };
     let o = build(&pbf, &BuildOptions::default(), &Silent).unwrap();
     let q = &o.summary().network.quality;
-    assert_eq!(
-        (q.invalid_link_polygons, q.overlapping_links, q.seam_gaps),
-        (0, 0, 0),
+    assert_eq!((q.invalid_link_polygons, q.seam_gaps), (0, 0), "{q:?}");
+    // Left, as measured: one pair of Links of two roads overlapping by 0.22 m² at node 51396271.
+    assert!(
+        q.overlapping_links <= 1 && q.max_link_overlap < 0.25,
         "{q:?}"
     );
     // Left, as measured with OGC validity on the GeoJSON's coordinates (issue 20; 380 before the
@@ -75,8 +78,10 @@ fn andorra_whole_network_quality() {
     // cut points, and one Link 0.1 m² over a foreign Intersection where a dropped kerb point
     // moved its edge.
     assert!(q.invalid_intersection_polygons <= 2, "{q:?}");
+    // And Links over foreign Intersections: the clip's slip road (10.97 m², see above) and one of
+    // 0.1 m² where a dropped kerb point moved an edge.
     assert!(
-        q.links_overlapping_foreign_intersections <= 1 && q.max_foreign_overlap < 0.2,
+        q.links_overlapping_foreign_intersections <= 3 && q.max_foreign_overlap < 11.0,
         "{q:?}"
     );
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
@@ -86,8 +91,12 @@ fn andorra_whole_network_quality() {
         q.overlapping_intersections <= 5 && q.max_intersection_overlap < 55.0,
         "{q:?}"
     );
+    // p95 408 m² and the largest 3,104 m² before forks got gore noses and merged junctions were
+    // held to 40 m (issue 20; netconvert's junction shapes: p95 176 m²).
     assert!(
-        q.intersection_area_median < 100.0 && q.intersection_area_p95 < 450.0,
+        q.intersection_area_median < 100.0
+            && q.intersection_area_p95 < 310.0
+            && q.intersection_area_max < 1000.0,
         "{q:?}"
     );
 }

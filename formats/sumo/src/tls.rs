@@ -36,9 +36,7 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
         let partner = (a + 1..groups.len())
             .filter(|&b| phase_of[b].is_none())
             .map(|b| (b, angle(groups[a].2, groups[b].2)))
-            .filter(|&(b, turn)| {
-                turn >= OPPOSITE && compatible(j, &groups[a].1, &groups[b].1)
-            })
+            .filter(|&(b, turn)| turn >= OPPOSITE && compatible(j, &groups[a].1, &groups[b].1))
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .map(|(b, _)| b);
         phase_of[a] = Some(sets.len());
@@ -55,7 +53,9 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
         let mut green = vec!['r'; n];
         let mut yellow = vec!['r'; n];
         for &k in ks {
-            let yields = ks.iter().any(|&o| o != k && j.foes[k][o] && j.response[k][o]);
+            let yields = ks
+                .iter()
+                .any(|&o| o != k && j.foes[k][o] && j.response[k][o]);
             green[k] = if yields { 'g' } else { 'G' };
             yellow[k] = 'y';
         }
