@@ -29,7 +29,7 @@ const WRITTEN_GRID: f64 = 0.02;
 /// Whether the ring stays OGC-valid (`geo`'s validation) when its points are rounded to
 /// `WRITTEN_GRID`: a cut along another surface's edge can leave a sliver thinner than that, which
 /// a writer's rounding folds into a self-intersection.
-pub fn valid_when_rounded(ring: &[Point2]) -> bool {
+fn valid_when_rounded(ring: &[Point2]) -> bool {
     use geo::Validation;
     let snap = |v: f64| (v / WRITTEN_GRID).round() * WRITTEN_GRID;
     let mut coords: Vec<(f64, f64)> = ring.iter().map(|p| (snap(p.x), snap(p.y))).collect();
@@ -40,18 +40,18 @@ pub fn valid_when_rounded(ring: &[Point2]) -> bool {
 /// Whether no point of the ring comes within `within` of an edge two or more places away
 /// along it: a neck or a near touch that rounding can close (rounding moves each point by up to
 /// half the grid).
-pub fn no_neck(ring: &[Point2], within: f64) -> bool {
+fn no_neck(ring: &[Point2], within: f64) -> bool {
     use geo::{Distance, Euclidean};
     let n = ring.len();
     let geo_point = |p: Point2| geo::Point::new(p.x, p.y);
     (0..n).all(|k| {
+        let (next, prev) = ((k + 1) % n, (k + n - 1) % n);
+        let near = |j: usize| ring[k].distance(ring[j]) < within;
         (0..n)
             .filter(|&i| {
                 // Edge i runs from point i to point i + 1: skip the two edges of point k, and
                 // the next ones where k's neighbour on them is within reach anyway (points a
                 // few millimetres apart, which cleaning merges).
-                let (next, prev) = ((k + 1) % n, (k + n - 1) % n);
-                let near = |j: usize| ring[k].distance(ring[j]) < within;
                 i != k
                     && (i + 1) % n != k
                     && !(i == next && near(next))

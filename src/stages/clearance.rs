@@ -139,15 +139,10 @@ fn surface_against(net: &Network, s: Surface, other: Surface) -> geo::Polygon<f6
     let (Surface::Link(l), Surface::Intersection(i)) = (s, other) else {
         return whole;
     };
-    let (road, id) = (road_of(net, l), net.intersections[i].id);
-    let at_end = if road.start == Some(id) {
-        false
-    } else if road.end == Some(id) {
-        true
-    } else {
+    let Some(at_end) = own_end(net, l, i) else {
         return whole;
     };
-    let axis = &road.seg_axis;
+    let axis = &road_of(net, l).seg_axis;
     let n = axis.len();
     // Into the road from its cut line.
     let (from, inward) = if at_end {
@@ -212,11 +207,20 @@ fn apart(net: &Network, a: Surface, b: Surface) -> bool {
 
 /// Whether `a` is a Link and `b` the Intersection its road ends on.
 fn own(net: &Network, a: Surface, b: Surface) -> bool {
-    let (Surface::Link(l), Surface::Intersection(i)) = (a, b) else {
-        return false;
-    };
+    matches!((a, b), (Surface::Link(l), Surface::Intersection(i)) if own_end(net, l, i).is_some())
+}
+
+/// Which end of Link `l`'s road is on Intersection `i` (true: its end), if one is; the start
+/// first, as for a loop.
+fn own_end(net: &Network, l: usize, i: usize) -> Option<bool> {
     let (road, id) = (road_of(net, l), Some(net.intersections[i].id));
-    road.start == id || road.end == id
+    if road.start == id {
+        Some(false)
+    } else if road.end == id {
+        Some(true)
+    } else {
+        None
+    }
 }
 
 /// Whether `a` is the one cut back first where it overlaps `b`.

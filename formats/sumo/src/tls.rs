@@ -27,22 +27,22 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
         }
     }
     // Each approach with its most opposite free partner, in link order.
-    let mut phase_of: Vec<Option<usize>> = vec![None; groups.len()];
+    let mut taken = vec![false; groups.len()];
     let mut sets: Vec<Vec<usize>> = Vec::new();
     for a in 0..groups.len() {
-        if phase_of[a].is_some() {
+        if taken[a] {
             continue;
         }
         let partner = (a + 1..groups.len())
-            .filter(|&b| phase_of[b].is_none())
+            .filter(|&b| !taken[b])
             .map(|b| (b, angle(groups[a].2, groups[b].2)))
             .filter(|&(b, turn)| turn >= OPPOSITE && compatible(j, &groups[a].1, &groups[b].1))
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .map(|(b, _)| b);
-        phase_of[a] = Some(sets.len());
+        taken[a] = true;
         let mut links = groups[a].1.clone();
         if let Some(b) = partner {
-            phase_of[b] = Some(sets.len());
+            taken[b] = true;
             links.extend(&groups[b].1);
         }
         sets.push(links);

@@ -108,15 +108,17 @@ pub(super) fn polygon_of(
             }
         }
     }
+    // The cut points, in ring order: what every outline keeps exactly.
+    let straight: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
     // The rounded outline, if it stays valid once cleaned and rounded (tiny gore corners can
     // fold it back onto itself).
-    let exact: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
-    if let Some(ring) = closed_simple(ring).filter(|r| stays_valid_cleaned(r, &exact)) {
+    if let Some(ring) = closed_simple(ring).filter(|r| stays_valid_cleaned(r, &straight)) {
         return (ring, clamped, false);
     }
     // Without the kerb arcs: straight from cut to cut, which keeps the seams with the Links.
-    let straight: Vec<Point2> = cuts.iter().flat_map(|c| [c.1, c.2]).collect();
-    if let Some(ring) = closed_simple(straight.clone()).filter(|r| stays_valid_cleaned(r, &exact)) {
+    if let Some(ring) =
+        closed_simple(straight.clone()).filter(|r| stays_valid_cleaned(r, &straight))
+    {
         return (ring, clamped + k as u32, false);
     }
     // The cut points in angular order around their mean: a star-shaped ring that still keeps every
@@ -134,13 +136,13 @@ pub(super) fn polygon_of(
             .atan2(a.x - mean.x)
             .total_cmp(&(b.y - mean.y).atan2(b.x - mean.x))
     });
-    if let Some(ring) = closed_simple(star).filter(|r| stays_valid_cleaned(r, &exact)) {
+    if let Some(ring) = closed_simple(star).filter(|r| stays_valid_cleaned(r, &straight)) {
         return (ring, clamped + k as u32, false);
     }
     // The union of the pieces the Intersection is made of: each leg's surface up to its cut, the
     // kerb corners, the middle between the legs, and roads inside a joined junction.
     if let Some(ring) =
-        union_outline(legs, corners, &cuts, internal).filter(|r| stays_valid_cleaned(r, &exact))
+        union_outline(legs, corners, &cuts, internal).filter(|r| stays_valid_cleaned(r, &straight))
     {
         return (ring, clamped + k as u32, false);
     }
