@@ -119,6 +119,10 @@ fn porto_ribeira_on_the_eu_dem_has_no_seams() {
         return;
     };
     let o = build_3d(&clip, vec![porto.clone(), gaia]);
+    // No Link over its own Intersection by more than 4 m² (28.5 m² before an Intersection cut in
+    // pieces by a Link entering at a shallow angle kept its piece with the cut points).
+    let q = &o.summary().network.quality;
+    assert!(q.max_own_overlap < 4.0, "{q:?}");
     let dir = tempfile::tempdir().unwrap();
     let net = write_net(&o, dir.path());
     assert_seamless(&o, &net);

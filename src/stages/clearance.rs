@@ -6,10 +6,10 @@
 //!
 //! Who gives way: an Intersection to a Link passing by; between two Links, the lower class (then
 //! the narrower road, then the later way). If that cut would break the shape, the other one is cut
-//! instead. A cut is only made if what is left is one simple polygon that keeps the Seg_Axis and
-//! every cut point exactly, so the seams between Links and Intersections hold; what cannot be cut
-//! is left for the quality measure to count. Every cut of a Link is a repair in the warning
-//! summary, with its area.
+//! instead. A cut is only made if what is left is one simple polygon (of an Intersection cut in
+//! pieces, the one piece holding cut points) that keeps the Seg_Axis and every cut point exactly,
+//! so the seams between Links and Intersections hold; what cannot be cut is left for the quality
+//! measure to count. Every cut of a Link is a repair in the warning summary, with its area.
 
 use super::ends::cut_points;
 use super::{Built, Context};
@@ -259,9 +259,6 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
         .iter()
         .filter(|p| p.unsigned_area() > OVERLAP_TOLERANCE)
         .collect();
-    let [only] = pieces.as_slice() else {
-        return None;
-    };
     let keep: Vec<Point2> = match a {
         Surface::Link(l) => {
             // The cut points where the road meets an Intersection (a dead end has no seam).
@@ -284,6 +281,21 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
                 [right, left]
             })
             .collect(),
+    };
+    let only = match pieces.as_slice() {
+        [only] => *only,
+        // An Intersection cut in pieces keeps the one holding its cut points if none of the others
+        // holds one: they are ground between a Link entering at a shallow angle and a chord of
+        // the outline, not pavement of any road.
+        many if matches!(a, Surface::Intersection(_)) => {
+            let holds = |p: &&&geo::Polygon<f64>| keep.iter().any(|q| touches(p, *q));
+            let mut holding = many.iter().filter(holds);
+            match (holding.next(), holding.next()) {
+                (Some(one), None) => *one,
+                _ => return None,
+            }
+        }
+        _ => return None,
     };
     let exact: Vec<Point2> = ring(net, a).iter().chain(&keep).copied().collect();
     let mut cut = outer_ring(only, &exact);
@@ -350,6 +362,12 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
         Surface::Intersection(i) => net.intersections[i].polygon = cut,
     }
     Some((before - left, left))
+}
+
+/// Whether `q` is in `piece` or on its edge (within the snapping distance of `outer_ring`).
+fn touches(piece: &geo::Polygon<f64>, q: Point2) -> bool {
+    use geo::{Distance, Euclidean};
+    Euclidean.distance(&geo::Point::new(q.x, q.y), piece) <= 1e-3
 }
 
 /// The ring without spikes (out to a point and straight back) and, where it passes through one
