@@ -64,6 +64,8 @@ measure netconvert "$WORK/nc.net.xml" netconvert --osm-files "$xml" -o "$WORK/nc
 
 echo "== simulation: --trips $TRIPS --period-end $TRIPS --end 7200, seeds $SEEDS =="
 printf '%-12s %6s %12s %10s %8s %10s %10s\n' net seed "time loss s" "speed m/s" arrived teleports collisions
+# val KEY FILE : the number after "KEY: " in a check-sumo-net output.
+val() { sed -n "s/^$1: \([-0-9.e+]*\).*/\1/p" "$2" | head -1; }
 declare -A SUM
 for net in roadgen netconvert; do
   file=$WORK/rg/$name.net.xml; [[ $net == netconvert ]] && file=$WORK/nc.net.xml
@@ -72,10 +74,10 @@ for net in roadgen netconvert; do
     out=$WORK/sim-$net-$seed.txt
     "$TOOLS/check-sumo-net" "$file" --trips "$TRIPS" --period-end "$TRIPS" --end 7200 \
       --seed "$seed" --min-arrived 0 >"$out" 2>&1 || true
-    val() { sed -n "s/^$1: \([-0-9.e+]*\).*/\1/p" "$out" | head -1; }
-    loss=$(val mean_timeloss_s)
-    printf '%-12s %6s %12s %10s %8s %10s %10s\n' "$net" "$seed" "${loss:-?}" "$(val mean_speed_mps)" \
-      "$(val vehicles_arrived)" "$(val teleports)" "$(val collisions)"
+    loss=$(val mean_timeloss_s "$out")
+    printf '%-12s %6s %12s %10s %8s %10s %10s\n' "$net" "$seed" "${loss:-?}" \
+      "$(val mean_speed_mps "$out")" "$(val vehicles_arrived "$out")" "$(val teleports "$out")" \
+      "$(val collisions "$out")"
     SUM[$net]=$(awk -v a="${SUM[$net]}" -v b="${loss:-0}" 'BEGIN { print a + b }')
   done
 done

@@ -7,13 +7,17 @@ use roadgen_ir::{BBox, Point2};
 /// leaves them, the quality measures do not count them.
 pub const OVERLAP_TOLERANCE: f64 = 0.1;
 
+/// How near an overlay's vertex must be to an exact point to be moved onto it (metres): the
+/// boolean operations' snapping is well under this.
+pub const SNAP_DISTANCE: f64 = 1e-3;
+
 /// A ring (first point not repeated) as a `geo` polygon.
 pub fn to_geo(ring: &[Point2]) -> geo::Polygon<f64> {
     geo::Polygon::new(ring.iter().map(|p| (p.x, p.y)).collect(), Vec::new())
 }
 
-/// The outer ring of a `geo` polygon, first point not repeated, with every vertex within 1 mm of
-/// one of `exact` moved onto it.
+/// The outer ring of a `geo` polygon, first point not repeated, with every vertex within
+/// [`SNAP_DISTANCE`] of one of `exact` moved onto it.
 pub fn outer_ring(poly: &geo::Polygon<f64>, exact: &[Point2]) -> Vec<Point2> {
     let mut ring: Vec<Point2> = poly
         .exterior()
@@ -23,7 +27,7 @@ pub fn outer_ring(poly: &geo::Polygon<f64>, exact: &[Point2]) -> Vec<Point2> {
     ring.pop();
     let index = super::coincident::PointIndex::new(exact);
     for p in &mut ring {
-        if let Some(k) = index.first_within(*p, 1e-3) {
+        if let Some(k) = index.first_within(*p, SNAP_DISTANCE) {
             *p = exact[k];
         }
     }

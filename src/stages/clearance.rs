@@ -16,7 +16,7 @@ use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::coincident::PointIndex;
 use crate::geometry::overlay::OVERLAP_TOLERANCE;
-use crate::geometry::overlay::{envelope, outer_ring, to_geo};
+use crate::geometry::overlay::{SNAP_DISTANCE, envelope, outer_ring, to_geo};
 use crate::geometry::{polygon, polyline};
 use geo::{Area, BooleanOps};
 use roadgen_ir::{Network, Point2, Road, RoadGraph, Side};
@@ -288,10 +288,12 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
         // holds one: they are ground between a Link entering at a shallow angle and a chord of
         // the outline, not pavement of any road.
         many if matches!(a, Surface::Intersection(_)) => {
-            let holds = |p: &&&geo::Polygon<f64>| keep.iter().any(|q| touches(p, *q));
-            let mut holding = many.iter().filter(holds);
+            let mut holding = many
+                .iter()
+                .copied()
+                .filter(|p| keep.iter().any(|q| touches(p, *q)));
             match (holding.next(), holding.next()) {
-                (Some(one), None) => *one,
+                (Some(one), None) => one,
                 _ => return None,
             }
         }
@@ -364,10 +366,10 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
     Some((before - left, left))
 }
 
-/// Whether `q` is in `piece` or on its edge (within the snapping distance of `outer_ring`).
+/// Whether `q` is in `piece` or on its edge (within the distance `outer_ring` snaps over).
 fn touches(piece: &geo::Polygon<f64>, q: Point2) -> bool {
     use geo::{Distance, Euclidean};
-    Euclidean.distance(&geo::Point::new(q.x, q.y), piece) <= 1e-3
+    Euclidean.distance(&geo::Point::new(q.x, q.y), piece) <= SNAP_DISTANCE
 }
 
 /// The ring without spikes (out to a point and straight back) and, where it passes through one
