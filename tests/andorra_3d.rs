@@ -24,11 +24,11 @@ fn andorra_glb_and_city_json_are_valid_and_watertight() {
     glb::assert_valid(&file);
     glb::assert_watertight(&file);
     // Issue 20: 168 degenerate triangles and one edge of four triangles before the ground mesh
-    // was repaired; what is left is where outlines of different heights meet in a point (a
-    // vertical step) or run in line for several vertices.
+    // was repaired, and then a few where the outlines of two roads side by side at heights a
+    // metre apart cross (vertices a fraction of a millimetre apart in plan, collapsed since).
     let (degenerate, crowded) = glb::ground_topology(&glb::read(&file));
     eprintln!("ground: {degenerate} degenerate triangles, {crowded} edges of 3+ triangles");
-    assert!(degenerate <= 5 && crowded <= 1, "{degenerate} {crowded}");
+    assert_eq!((degenerate, crowded), (0, 0));
     std::fs::remove_file(&file).unwrap();
     let (worst, off, n) = surface_height_errors(o.network());
     eprintln!("{off} of {n} road vertices more than 1 cm off their surface, worst {worst:.2} m");

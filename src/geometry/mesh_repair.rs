@@ -1,5 +1,5 @@
 //! Degenerate triangles out of a watertight triangle mesh, keeping it watertight and
-//! 2-manifold: edges shorter than a limit are collapsed (their two vertices become one), and
+//! 2-manifold: edges shorter than a limit in plan are collapsed (their two vertices become one), and
 //! slivers (a vertex on the opposite edge: the triangle has no area though its edges are long) are
 //! flipped away with the triangle across their longest edge. A constrained triangulation makes
 //! both where outlines pass millimetres from each other; readers that weld float32 positions see
@@ -19,7 +19,10 @@ pub struct Repaired {
     pub left: u64,
 }
 
-/// The mesh's limits: edges shorter than `min_edge`, triangles smaller than `min_area` (3D) or
+/// The mesh's limits: edges shorter than `min_edge` in plan (a height field has one height at a
+/// point: two vertices a fraction of a millimetre apart at heights a metre apart, where the
+/// outlines of two roads side by side at different heights cross, are one point to a reader
+/// rounding to float32, and the triangles between them a fold), triangles smaller than `min_area` (3D) or
 /// with a vertex nearer than `min_altitude` to the line of its opposite edge (what rounding to
 /// float32 makes collinear).
 #[derive(Clone, Copy, Debug)]
@@ -142,6 +145,11 @@ impl<L: Copy> Mesh<'_, L> {
             .any(|u| self.with_edge(v, u).len() != 2)
     }
 
+    fn plan_length(&self, a: u32, b: u32) -> f64 {
+        let (p, q) = (self.pos(a), self.pos(b));
+        (p[0] - q[0]).hypot(p[1] - q[1])
+    }
+
     fn collapse_short_edges(&mut self, min_edge: f64) -> u64 {
         let mut short: Vec<(f64, u32, u32)> = Vec::new();
         for (t, tri) in self.triangles.iter().enumerate() {
@@ -150,7 +158,7 @@ impl<L: Copy> Mesh<'_, L> {
             }
             for k in 0..3 {
                 let (a, b) = (tri[k].min(tri[(k + 1) % 3]), tri[k].max(tri[(k + 1) % 3]));
-                let len = self.length(a, b);
+                let len = self.plan_length(a, b);
                 if len < min_edge {
                     short.push((len, a, b));
                 }
@@ -359,6 +367,34 @@ mod tests {
         let counts = edge_counts(&t);
         assert_eq!(counts.values().filter(|&&n| n == 1).count(), 4);
         assert!(counts.values().all(|&n| n <= 2));
+    }
+
+    /// The same square, with the fifth vertex a metre above the centre (two outlines at
+    /// different heights crossing): 1 mm apart in plan, it is collapsed all the same.
+    #[test]
+    fn an_edge_short_in_plan_collapses_whatever_its_heights() {
+        let mut p = vec![
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [2.0, 2.0, 0.0],
+            [0.0, 2.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [1.001, 1.0, 1.0],
+        ];
+        let mut t = vec![
+            [0, 1, 5],
+            [0, 5, 4],
+            [1, 2, 5],
+            [2, 4, 5],
+            [2, 3, 4],
+            [3, 0, 4],
+        ];
+        let mut labels: Vec<usize> = (0..t.len()).collect();
+        let r = repair(&mut p, &mut t, &mut labels, LIMITS);
+        assert_eq!((r.edges_collapsed, r.left), (1, 0));
+        assert_eq!((t.len(), p.len()), (4, 5));
+        assert!(t.iter().all(|&tri| area2d(&p, tri) > 0.1));
+        assert!(edge_counts(&t).values().all(|&n| n <= 2));
     }
 
     /// A triangle whose apex lies on its long edge (a T where an outline meets another) is
