@@ -53,8 +53,9 @@ fn andorra_on_the_srtm_geotiff() {
         e.ours.roads_over_grade_limit <= e.roads_following_steep_terrain + e.level_crossings,
         "{e:?}"
     );
-    // Crossings of levels keep 4.5 m unless too near a junction for a bump (4 measured).
-    assert!(e.crossings_under_clearance <= 4, "{e:?}");
+    // Crossings of levels keep 4.5 m unless too near a junction for a bump (5 measured; the fifth,
+    // 0.1 m short, since merged junctions are held to 25 m: way 764357533 over way 361530087).
+    assert!(e.crossings_under_clearance <= 5, "{e:?}");
     assert!(e.bridge_mean_above_ground > 1.0, "{e:?}");
     assert!(e.tunnel_mean_below_ground > 10.0, "{e:?}");
     assert!(e.level_crossings > 0);

@@ -24,25 +24,23 @@ fn andorra_clip_network_quality() {
         "{q:?}"
     );
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
+    // No two Links overlap (ways 270166515 and 656707525, one street drawn twice between two
+    // junctions, did by 1.4 m² until such twins were merged into one Intersection); no Link over a
+    // foreign Intersection (the slip road 386898799 crossed one by
+    // 10.97 m² while merged junctions reached 40 m); Links over their own Intersection beyond the
+    // cut line by at most 4.51 m² (way 176491682 at node 281059704; parking aisles drawn twice
+    // side by side made Intersections 50 m long and such overlaps of 2.75 m² while a gore could
+    // reach 80 m).
     assert_eq!(q.overlapping_links, 0, "{q:?}");
-    // Left, as measured (issue 20): a slip road (way 386898799) crossing the leg of a junction
-    // whose cut lies beyond it, on the way to the next junction 20 m on (the two are no longer
-    // merged into one Intersection of 40 m or more): cutting the Intersection back would split it.
-    assert!(
-        q.links_overlapping_foreign_intersections <= 2 && q.max_foreign_overlap < 11.0,
-        "{q:?}"
-    );
-    // Left, as measured: one pair of Intersections overlapping by 1.99 m² (the two ends of a road
-    // 3 m long, way 762680100, whose junctions cannot be cut back without losing a cut point).
-    assert!(
-        q.overlapping_intersections <= 1 && q.max_intersection_overlap < 2.5,
-        "{q:?}"
-    );
-    // Intersections are not oversized (p95 362 m² before forks got gore noses, issue 20).
+    assert_eq!(q.links_overlapping_foreign_intersections, 0, "{q:?}");
+    assert!(q.max_own_overlap < 4.6, "{q:?}");
+    assert_eq!(q.overlapping_intersections, 0, "{q:?}");
+    // Intersections are not oversized (p95 362 m² before forks got gore noses, 265 m² with merged
+    // junctions up to 40 m across and gores up to 80 m long, issue 20).
     assert!(
         q.intersection_area_median < 100.0
-            && q.intersection_area_p95 < 280.0
-            && q.intersection_area_max < 1000.0,
+            && q.intersection_area_p95 < 245.0
+            && q.intersection_area_max < 850.0,
         "{q:?}"
     );
     assert!(
@@ -68,35 +66,31 @@ fn andorra_whole_network_quality() {
     let o = build(&pbf, &BuildOptions::default(), &Silent).unwrap();
     let q = &o.summary().network.quality;
     assert_eq!((q.invalid_link_polygons, q.seam_gaps), (0, 0), "{q:?}");
-    // Left, as measured: one pair of Links of two roads overlapping by 0.22 m² at node 51396271.
+    // No two Links overlap (as in the clip).
+    assert_eq!(q.overlapping_links, 0, "{q:?}");
+    // OGC validity on the GeoJSON's coordinates (issue 20; 380 invalid before the outlines stage).
+    assert_eq!(q.invalid_intersection_polygons, 0, "{q:?}");
+    // And one Link 0.1 m² over a foreign Intersection where a dropped kerb point moved its edge
+    // (way 761847578); Links over their own Intersection by at most 4.51 m², as in the clip.
     assert!(
-        q.overlapping_links <= 1 && q.max_link_overlap < 0.25,
+        q.links_overlapping_foreign_intersections <= 1 && q.max_foreign_overlap < 0.15,
         "{q:?}"
     );
-    // Left, as measured with OGC validity on the GeoJSON's coordinates (issue 20; 380 before the
-    // outlines stage): two Intersections whose outline goes back and forth by 30 cm between two
-    // cut points, and one Link 0.1 m² over a foreign Intersection where a dropped kerb point
-    // moved its edge.
-    assert!(q.invalid_intersection_polygons <= 2, "{q:?}");
-    // And Links over foreign Intersections: the clip's slip road (10.97 m², see above) and one of
-    // 0.1 m² where a dropped kerb point moved an edge.
-    assert!(
-        q.links_overlapping_foreign_intersections <= 3 && q.max_foreign_overlap < 11.0,
-        "{q:?}"
-    );
+    assert!(q.max_own_overlap < 4.6, "{q:?}");
     assert_eq!(o.summary().network.passes.convex_fallbacks, 0);
-    // Left, as measured: five pairs of Intersections overlapping, the largest 52 m² (the two ends
-    // of a parking-aisle loop a few metres long), the others under 7 m².
+    // Left, as measured: five pairs of Intersections overlapping, the largest 6.82 m² (nodes
+    // 51581699 and 354962603), the others under 2 m².
     assert!(
-        q.overlapping_intersections <= 5 && q.max_intersection_overlap < 55.0,
+        q.overlapping_intersections <= 5 && q.max_intersection_overlap < 7.0,
         "{q:?}"
     );
     // p95 408 m² and the largest 3,104 m² before forks got gore noses and merged junctions were
-    // held to 40 m (issue 20; netconvert's junction shapes: p95 176 m²).
+    // held to 40 m, then to 25 m with gores up to 50 m long, p95 256 m² and the largest 808 m²
+    // (issue 20; netconvert's junction shapes: p95 176 m², and the issue's limit 1.5 times that).
     assert!(
         q.intersection_area_median < 100.0
-            && q.intersection_area_p95 < 310.0
-            && q.intersection_area_max < 1000.0,
+            && q.intersection_area_p95 < 260.0
+            && q.intersection_area_max < 850.0,
         "{q:?}"
     );
 }

@@ -133,7 +133,9 @@ fn overlap(net: &Network, a: Surface, b: Surface) -> f64 {
 const OWN_CUT_MARGIN: f64 = 0.05;
 
 /// Surface `s` as `other` sees it: a Link against its own Intersection without the strip along
-/// their common cut line (its part within `OWN_CUT_MARGIN` of the line), else the whole surface.
+/// their common cut line (within `OWN_CUT_MARGIN` of the line from the Seg_Axis's end to the
+/// boundary's), else the whole surface. (A half-plane through the cut line would also drop the
+/// part of a Link curving back behind it, where a shallow leg runs along its Intersection.)
 fn surface_against(net: &Network, s: Surface, other: Surface) -> geo::Polygon<f64> {
     let whole = to_geo(ring(net, s));
     let (Surface::Link(l), Surface::Intersection(i)) = (s, other) else {
@@ -142,24 +144,16 @@ fn surface_against(net: &Network, s: Surface, other: Surface) -> geo::Polygon<f6
     let Some(at_end) = own_end(net, l, i) else {
         return whole;
     };
-    let axis = &road_of(net, l).seg_axis;
-    let n = axis.len();
-    // Into the road from its cut line.
-    let (from, inward) = if at_end {
-        (axis[n - 1], (axis[n - 2] - axis[n - 1]).unit())
-    } else {
-        (axis[0], (axis[1] - axis[0]).unit())
+    let (axis, boundary) = (&road_of(net, l).seg_axis, &net.links[l].boundary);
+    let end = |line: &[Point2]| if at_end { line.last() } else { line.first() }.copied();
+    let (Some(a), Some(b)) = (end(axis), end(boundary)) else {
+        return whole;
     };
-    let box_: roadgen_ir::BBox = ring(net, s).iter().copied().collect();
-    let far = box_.diagonal() + 10.0;
-    let (start, across) = (from + inward * OWN_CUT_MARGIN, inward.left() * far);
-    let beyond = to_geo(&[
-        start - across,
-        start + across,
-        start + across + inward * far,
-        start - across + inward * far,
-    ]);
-    let kept = whole.intersection(&beyond);
+    let along = (b - a).unit();
+    let across = along.left() * OWN_CUT_MARGIN;
+    let (a, b) = (a - along * OWN_CUT_MARGIN, b + along * OWN_CUT_MARGIN);
+    let strip = to_geo(&[a - across, b - across, b + across, a + across]);
+    let kept = whole.difference(&strip);
     kept.0
         .into_iter()
         .max_by(|a, b| a.unsigned_area().total_cmp(&b.unsigned_area()))

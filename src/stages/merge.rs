@@ -13,8 +13,14 @@ use roadgen_ir::{Road, RoadGraph};
 
 /// Junctions merged because of a short road between them may span at most this (metres): a
 /// large urban junction, not a wedge of carriageways and ramps running side by side (at 80 m,
-/// whole Andorra had Intersections of 3,000 m²).
-const MAX_MERGED_EXTENT: f64 = 40.0;
+/// whole Andorra had Intersections of 3,000 m²). At 40 m, simulated traffic queued where a minor
+/// road gives way across a merged junction 30 m long, and a slip road passing one was overlapped
+/// by it. At 25 m the whole extract's simulated mean time loss is 6 % lower (over three seeds),
+/// closer to what two junctions a short road apart cost in reality.
+const MAX_MERGED_EXTENT: f64 = 25.0;
+/// Junctions joined by two roads too short for them (see [`short_roads`]) are merged up to this
+/// span (metres): beyond it, a run of such pairs would make one Intersection of a whole street.
+const TWINS_MERGED_EXTENT: f64 = 50.0;
 /// A roundabout ring piece shorter than this (metres; an exit a car length after an entry) is
 /// no Link of its own: its two junctions are merged like any other too short road's.
 const SHORT_RING_PIECE: f64 = 6.0;
@@ -49,14 +55,29 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     // Legs leading out of each group: a merge must leave at least two, or the group would no
     // longer be an Intersection and its roads would vanish from the network.
     let mut legs: Vec<usize> = graph.junctions.iter().map(|j| j.legs.len()).collect();
+    let too_short = |r: &Road| {
+        ws[r.id] + we[r.id] > room(r)
+            && !(r.attrs.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
+    };
+    let ends = |r: &Road| {
+        let s = graph.segment(r.segment);
+        let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
+        (ja.min(jb), ja.max(jb))
+    };
+    // Two junctions joined by two or more roads too short for them (one street drawn twice, a
+    // carriageway pair a metre apart) are one paved area, up to `TWINS_MERGED_EXTENT`: kept
+    // apart, the twins' Links overlap each other over their whole length.
+    let mut joining = std::collections::BTreeMap::new();
+    for r in roads.iter().filter(|r| too_short(r)) {
+        *joining.entry(ends(r)).or_insert(0usize) += 1;
+    }
     let mut merged = 0;
     for r in roads {
         let a = &r.attrs;
-        if ws[r.id] + we[r.id] <= room(r)
-            || (a.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
-        {
+        if !too_short(r) {
             continue;
         }
+        let twins = joining.get(&ends(r)).is_some_and(|&n| n >= 2);
         let s = graph.segment(r.segment);
         let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
         // A short bridge or tunnel between junctions at other levels is a structure of its own;
@@ -82,7 +103,12 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
         );
         let both = extent[x as usize].union(extent[y as usize]);
         let legs_after = (legs[x as usize] + legs[y as usize]).saturating_sub(2);
-        if x == y || both.diagonal() > MAX_MERGED_EXTENT || legs_after < 2 {
+        let cap = if twins {
+            TWINS_MERGED_EXTENT
+        } else {
+            MAX_MERGED_EXTENT
+        };
+        if x == y || both.diagonal() > cap || legs_after < 2 {
             continue;
         }
         let (keep, gone) = (x.min(y), x.max(y));

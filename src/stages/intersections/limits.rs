@@ -3,7 +3,12 @@
 /// The paper's L_dis: the size an Intersection may reach from its junction (metres).
 pub const MAX_CUT: f64 = 30.0;
 /// Where two boundaries only part farther out than `MAX_CUT` (very acute forks), the legs are cut
-/// where they part, up to this far: the gore between them belongs to the Intersection.
-pub const GORE_MAX: f64 = 80.0;
+/// where they part, up to this far: the gore between them belongs to the Intersection. Beyond it
+/// the two are roads side by side, and `clearance` cuts one back where they still overlap. (At
+/// 80 m, a parking aisle drawn twice between two junctions 50 m apart was one Intersection over
+/// its whole length, and the 95th percentile of whole Andorra's Intersection areas was 281 m²
+/// against 255 m² at 50 m; at 40 m, a service road forking off at 3° overlapped the other road's
+/// Link by 24 m², which no cut can take back without losing the road's axis.)
+pub const GORE_MAX: f64 = 50.0;
 /// Every leg is cut at least this far from its node, so an Intersection always has an area.
 pub const MIN_CUT: f64 = 1.0;
