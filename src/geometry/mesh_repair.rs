@@ -1,6 +1,6 @@
 //! Degenerate triangles out of a watertight triangle mesh, keeping it watertight and
-//! 2-manifold: edges shorter than a limit in plan are collapsed (their two vertices become one), and
-//! slivers (a vertex on the opposite edge: the triangle has no area though its edges are long) are
+//! 2-manifold: edges shorter than a limit in plan are collapsed (their two vertices become one),
+//! and slivers (a vertex on the opposite edge: the triangle has no area though its edges are long) are
 //! flipped away with the triangle across their longest edge. A constrained triangulation makes
 //! both where outlines pass millimetres from each other; readers that weld float32 positions see
 //! the first as triangles with a repeated vertex, GIS and 3D checkers both as zero-area faces.
@@ -22,9 +22,9 @@ pub struct Repaired {
 /// The mesh's limits: edges shorter than `min_edge` in plan (a height field has one height at a
 /// point: two vertices a fraction of a millimetre apart at heights a metre apart, where the
 /// outlines of two roads side by side at different heights cross, are one point to a reader
-/// rounding to float32, and the triangles between them a fold), triangles smaller than `min_area` (3D) or
-/// with a vertex nearer than `min_altitude` to the line of its opposite edge (what rounding to
-/// float32 makes collinear).
+/// rounding to float32, and the triangles between them a fold), triangles smaller than
+/// `min_area` (3D) or with a vertex nearer than `min_altitude` to the line of its opposite edge
+/// (what rounding to float32 makes collinear).
 #[derive(Clone, Copy, Debug)]
 pub struct Limits {
     pub min_edge: f64,
@@ -336,18 +336,17 @@ mod tests {
     }
 
     /// A square of four triangles round a centre vertex, with a fifth vertex 1 mm from the
-    /// centre splitting one of them: a 1 mm edge and two tiny triangles.
-    #[test]
-    fn a_short_edge_collapses_and_the_sheet_stays_closed() {
-        let mut p = vec![
+    /// centre (at height `h`) splitting one of them: a 1 mm edge in plan and two tiny triangles.
+    fn square_with_a_vertex_beside_its_centre(h: f64) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+        let p = vec![
             [0.0, 0.0, 0.0],
             [2.0, 0.0, 0.0],
             [2.0, 2.0, 0.0],
             [0.0, 2.0, 0.0],
             [1.0, 1.0, 0.0],
-            [1.001, 1.0, 0.0],
+            [1.001, 1.0, h],
         ];
-        let mut t = vec![
+        let t = vec![
             [0, 1, 5],
             [0, 5, 4],
             [1, 2, 5],
@@ -355,6 +354,12 @@ mod tests {
             [2, 3, 4],
             [3, 0, 4],
         ];
+        (p, t)
+    }
+
+    #[test]
+    fn a_short_edge_collapses_and_the_sheet_stays_closed() {
+        let (mut p, mut t) = square_with_a_vertex_beside_its_centre(0.0);
         let mut labels: Vec<usize> = (0..t.len()).collect();
         let total: f64 = t.iter().map(|&tri| area2d(&p, tri)).sum();
         let r = repair(&mut p, &mut t, &mut labels, LIMITS);
@@ -373,22 +378,7 @@ mod tests {
     /// different heights crossing): 1 mm apart in plan, it is collapsed all the same.
     #[test]
     fn an_edge_short_in_plan_collapses_whatever_its_heights() {
-        let mut p = vec![
-            [0.0, 0.0, 0.0],
-            [2.0, 0.0, 0.0],
-            [2.0, 2.0, 0.0],
-            [0.0, 2.0, 0.0],
-            [1.0, 1.0, 0.0],
-            [1.001, 1.0, 1.0],
-        ];
-        let mut t = vec![
-            [0, 1, 5],
-            [0, 5, 4],
-            [1, 2, 5],
-            [2, 4, 5],
-            [2, 3, 4],
-            [3, 0, 4],
-        ];
+        let (mut p, mut t) = square_with_a_vertex_beside_its_centre(1.0);
         let mut labels: Vec<usize> = (0..t.len()).collect();
         let r = repair(&mut p, &mut t, &mut labels, LIMITS);
         assert_eq!((r.edges_collapsed, r.left), (1, 0));

@@ -59,17 +59,18 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
         ws[r.id] + we[r.id] > room(r)
             && !(r.attrs.roundabout && polyline::length(&r.axis) > SHORT_RING_PIECE)
     };
-    let ends = |r: &Road| {
+    let junctions = |r: &Road| {
         let s = graph.segment(r.segment);
-        let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
-        (ja.min(jb), ja.max(jb))
+        (graph.node(s.from).junction, graph.node(s.to).junction)
     };
+    let pair =
+        |(ja, jb): (roadgen_ir::JunctionId, roadgen_ir::JunctionId)| (ja.min(jb), ja.max(jb));
     // Two junctions joined by two or more roads too short for them (one street drawn twice, a
     // carriageway pair a metre apart) are one paved area, up to `TWINS_MERGED_EXTENT`: kept
     // apart, the twins' Links overlap each other over their whole length.
     let mut joining = std::collections::BTreeMap::new();
     for r in roads.iter().filter(|r| too_short(r)) {
-        *joining.entry(ends(r)).or_insert(0usize) += 1;
+        *joining.entry(pair(junctions(r))).or_insert(0usize) += 1;
     }
     let mut merged = 0;
     for r in roads {
@@ -77,9 +78,8 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
         if !too_short(r) {
             continue;
         }
-        let twins = joining.get(&ends(r)).is_some_and(|&n| n >= 2);
-        let s = graph.segment(r.segment);
-        let (ja, jb) = (graph.node(s.from).junction, graph.node(s.to).junction);
+        let (ja, jb) = junctions(r);
+        let twins = joining.get(&pair((ja, jb))).is_some_and(|&n| n >= 2);
         // A short bridge or tunnel between junctions at other levels is a structure of its own;
         // between junctions on its own level (a roundabout on a bridge) it is just a short road.
         let level_of_all = |j: roadgen_ir::JunctionId| {
