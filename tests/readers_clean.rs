@@ -120,9 +120,16 @@ fn porto_ribeira_on_the_eu_dem_has_no_seams() {
     };
     let o = build_3d(&clip, vec![porto.clone(), gaia]);
     // No Link over its own Intersection by more than 4 m² (28.5 m² before an Intersection cut in
-    // pieces by a Link entering at a shallow angle kept its piece with the cut points).
+    // pieces by a Link entering at a shallow angle kept its piece with the cut points), and every
+    // polygon valid: a hairpin 4.5 m across on a 5 m road (way 313476528) once gave a Link whose
+    // inner boundary crossed its own cut line.
     let q = &o.summary().network.quality;
     assert!(q.max_own_overlap < 4.0, "{q:?}");
+    assert_eq!(
+        (q.invalid_link_polygons, q.invalid_intersection_polygons),
+        (0, 0),
+        "{q:?}"
+    );
     let dir = tempfile::tempdir().unwrap();
     let net = write_net(&o, dir.path());
     assert_seamless(&o, &net);

@@ -60,6 +60,18 @@ pub fn point_at(points: &[Point2], s: f64, distance: f64) -> Point2 {
     p + (t.left() * distance)
 }
 
+/// `points` with the loops cut out, as [`offset`] cuts them (its first and last points stay): for a
+/// line assembled from an offset and exact end points computed apart from it.
+pub fn without_loops(points: Vec<Point2>) -> Vec<Point2> {
+    let st = super::polyline::stations(&points);
+    let pts = points
+        .into_iter()
+        .zip(st)
+        .map(|(p, s)| OffsetPoint { p, s })
+        .collect();
+    remove_loops(pts).into_iter().map(|o| o.p).collect()
+}
+
 /// Cuts out the loops of an offset line: where piece i crosses a later piece j, the vertices in
 /// between are replaced by the crossing point.
 fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {

@@ -119,5 +119,16 @@ fn boundary(r: &Road, side: Side) -> Vec<Point2> {
     );
     out.push(seg_end_point(r, true, d));
     polyline::dedup(&mut out);
-    out
+    // On the inside of a hairpin whose arms are closer than the road is wide, the far arm's
+    // boundary crosses the near arm's cut line: the Link's outline, Seg_Axis end to cut line to
+    // boundary, is cut where it loops, and its boundary starts where it crosses the cut line.
+    let (Some(&first), Some(&last)) = (r.seg_axis.first(), r.seg_axis.last()) else {
+        return out;
+    };
+    let path: Vec<Point2> = std::iter::once(first)
+        .chain(out)
+        .chain(std::iter::once(last))
+        .collect();
+    let untangled = offset::without_loops(path);
+    untangled[1..untangled.len() - 1].to_vec()
 }

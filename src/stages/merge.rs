@@ -18,7 +18,7 @@ use roadgen_ir::{Road, RoadGraph};
 /// by it. At 25 m the whole extract's simulated mean time loss is 6 % lower (over three seeds),
 /// closer to what two junctions a short road apart cost in reality.
 const MAX_MERGED_EXTENT: f64 = 25.0;
-/// Junctions joined by two roads too short for them (see [`short_roads`]) are merged up to this
+/// Junctions joined by two roads, one too short for them (see [`short_roads`]), are merged up to this
 /// span (metres): beyond it, a run of such pairs would make one Intersection of a whole street.
 const TWINS_MERGED_EXTENT: f64 = 50.0;
 /// A roundabout ring piece shorter than this (metres; an exit a car length after an entry) is
@@ -65,11 +65,12 @@ pub fn short_roads(graph: &RoadGraph, roads: &[Road], cuts: &Cuts) -> Option<Mer
     };
     let pair =
         |(ja, jb): (roadgen_ir::JunctionId, roadgen_ir::JunctionId)| (ja.min(jb), ja.max(jb));
-    // Two junctions joined by two or more roads too short for them (one street drawn twice, a
-    // carriageway pair a metre apart) are one paved area, up to `TWINS_MERGED_EXTENT`: kept
-    // apart, the twins' Links overlap each other over their whole length.
+    // Two junctions joined by a road too short for them and by another road (one street drawn
+    // twice, a carriageway pair a metre apart, a parking aisle along a street) are one paved
+    // area, up to `TWINS_MERGED_EXTENT`: kept apart, the twins' Links overlap each other, and the
+    // corner between them lies where they meet again at the far junction.
     let mut joining = std::collections::BTreeMap::new();
-    for r in roads.iter().filter(|r| too_short(r)) {
+    for r in roads {
         *joining.entry(pair(junctions(r))).or_insert(0usize) += 1;
     }
     let mut merged = 0;

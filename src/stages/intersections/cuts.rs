@@ -61,7 +61,12 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
                     // boundaries never cross).
                     let overlap = (0..k)
                         .filter(|&o| o != i)
-                        .map(|o| overlap_extent(&reaches[i], &reaches[o]))
+                        .map(|o| {
+                            // Two legs meeting at one node touch from the first section on;
+                            // legs of joined nodes may start the node group's extent apart.
+                            let start = legs[i].half_width + legs[o].half_width + extent.diagonal();
+                            overlap_extent(&reaches[i], &reaches[o], start)
+                        })
                         .fold(0.0, f64::max);
                     let want = left
                         .max(right)

@@ -225,22 +225,31 @@ pub(super) fn reach(leg: &Leg) -> Reach {
 }
 
 /// How far along leg `a` (from its node) its surface still overlaps leg `b`'s, up to `GORE_MAX`:
-/// the farthest cross-section of `a` that touches `b`'s surface, plus one step.
-pub(super) fn overlap_extent(a: &Reach, b: &Reach) -> f64 {
+/// the end of the run of cross-sections of `a` touching `b`'s surface that begins within
+/// `start_within` metres of the node, plus one step. Only that run is the gore: where the two
+/// legs meet again farther on (the two ends of a loop, a road that bends back beside another),
+/// they are apart at the junction and the Intersection must not reach out to there.
+pub(super) fn overlap_extent(a: &Reach, b: &Reach, start_within: f64) -> f64 {
     if b.surface.len() < 3 {
         return 0.0;
     }
     let in_box = |p: &Point2| {
         p.x >= b.bbox.min_x && p.x <= b.bbox.max_x && p.y >= b.bbox.min_y && p.y <= b.bbox.max_y
     };
-    let last = a
+    let touches = |(_, l, r): &&(f64, Point2, Point2)| {
+        (in_box(l) || in_box(r) || in_box(&l.lerp(*r, 0.5)))
+            && polygon::segment_touches_ring(*l, *r, &b.surface)
+    };
+    let mut run = a
         .sections
         .iter()
-        .rev()
-        .find(|(_, l, r)| {
-            (in_box(l) || in_box(r) || in_box(&l.lerp(*r, 0.5)))
-                && polygon::segment_touches_ring(*l, *r, &b.surface)
-        })
-        .map_or(0.0, |(s, _, _)| *s);
+        .skip_while(|s| !touches(s) && s.0 <= start_within);
+    let last = match run.next() {
+        Some(first) if first.0 <= start_within && touches(&first) => run
+            .take_while(touches)
+            .last()
+            .map_or(first.0, |(s, _, _)| *s),
+        _ => 0.0,
+    };
     if last > 0.0 { last + OVERLAP_STEP } else { 0.0 }
 }
