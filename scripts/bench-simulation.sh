@@ -3,7 +3,8 @@
 #  roadgen and netconvert on the same extract, side by side in one run (issue 20):
 #  1. build: roadgen's .net.xml (and .geojson) from INPUT (with the DEMs given), netconvert's from
 #     the same data as OSM XML (osmium converts a PBF; netconvert with its defaults, the eclipse-sumo
-#     wheel that ../shared/tools/check-sumo-net installs): wall time, peak memory, file size;
+#     wheel that ../shared/tools/check-sumo-net installs, and --lefthand where roadgen's net is
+#     left-hand): wall time, peak memory, file size;
 #  2. simulation: ../shared/tools/check-sumo-net --trips N --period-end N --end 7200 on both nets
 #     for each seed: mean time loss, mean speed, arrived, teleports, collisions; and the mean over
 #     the seeds (one seed's figure moves by a few seconds with any change of the net);
@@ -13,7 +14,7 @@
 #  For extracts too big for the tests (Porto's PBF); nothing is committed, outputs stay in --work.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n '2,14s/^# \{0,1\}//p' "$0"; exit 2; }
+usage() { sed -n '2,15s/^# \{0,1\}//p' "$0"; exit 2; }
 [[ $# -ge 1 ]] || usage
 INPUT=$1; shift
 DEMS=() SEEDS=42 TRIPS=1000 WORK="${TMPDIR:-/tmp}/roadgen-bench-sim" GEOS=1
@@ -60,7 +61,10 @@ esac
 echo "== build: $INPUT =="
 measure roadgen "$WORK/rg/$name.net.xml" "$ROADGEN" build "$INPUT" "${DEMS[@]}" \
   --allow-missing-nodes --formats sumo,geojson -o "$WORK/rg" --name "$name" -q
-measure netconvert "$WORK/nc.net.xml" netconvert --osm-files "$xml" -o "$WORK/nc.net.xml"
+# The same rule of the road for netconvert as roadgen found (left-hand traffic: --lefthand).
+NC_SIDE=()
+grep -q -m1 'lefthand="true"' "$WORK/rg/$name.net.xml" && NC_SIDE=(--lefthand)
+measure netconvert "$WORK/nc.net.xml" netconvert --osm-files "$xml" "${NC_SIDE[@]}" -o "$WORK/nc.net.xml"
 
 echo "== simulation: --trips $TRIPS --period-end $TRIPS --end 7200, seeds $SEEDS =="
 printf '%-12s %6s %12s %10s %8s %10s %10s\n' net seed "time loss s" "speed m/s" arrived teleports collisions

@@ -17,6 +17,7 @@
 pub mod check;
 pub mod demo;
 pub mod dems;
+pub mod driving_side;
 mod error;
 pub mod geometry;
 pub mod measure;

@@ -32,7 +32,8 @@ enum Command {
   roadgen build andorra.osm.pbf --dem N42E001.hgt.zip --formats sumo,profiles -o out
   roadgen build andorra.osm.pbf --dem andorra_dem.tif --formats opendrive -o out
   roadgen build roads.shp --crs 25831 --formats report -o out
-  roadgen build city.osm --typemap my-types.toml --classes track --name city -o out")]
+  roadgen build city.osm --typemap my-types.toml --classes track --name city -o out
+  roadgen build oakham.osm --driving-side left --formats sumo,opendrive -o out")]
     Build {
         /// Road axes: .osm, .osm.gz, .osm.pbf, .shp (with .dbf and .prj), .geojson.
         input: PathBuf,
@@ -184,6 +185,17 @@ struct GraphArgs {
     /// GeoTIFF's GeoKeys say.
     #[arg(long, value_name = "EPSG", value_parser = parse_epsg)]
     imagery_crs: Option<u32>,
+    /// The side of the road traffic keeps to (default: the side of the country the data's centre
+    /// lies in; the report says which and why).
+    #[arg(long, value_name = "SIDE")]
+    driving_side: Option<SideArg>,
+}
+
+/// `--driving-side`'s values.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum SideArg {
+    Left,
+    Right,
 }
 
 /// An EPSG code roadgen can project from (its CRS table), for the rasters' CRSs.
@@ -241,6 +253,10 @@ impl GraphArgs {
             imagery: self.imagery.clone(),
             imagery_crs: self.imagery_crs,
             dem_crs: self.dem_crs,
+            driving_side: self.driving_side.map(|s| match s {
+                SideArg::Left => roadgen_ir::DrivingSide::Left,
+                SideArg::Right => roadgen_ir::DrivingSide::Right,
+            }),
         })
     }
 }

@@ -37,6 +37,9 @@ pub struct BuildOptions {
     /// The CRS of the GeoTIFF DEMs, replacing what their GeoKeys say (for files that say nothing
     /// or say it wrongly).
     pub dem_crs: Option<u32>,
+    /// The side of the road traffic keeps to (`--driving-side`); `None`: the side of the country
+    /// the data lies in ([`crate::driving_side`]).
+    pub driving_side: Option<roadgen_ir::DrivingSide>,
 }
 
 impl Default for BuildOptions {
@@ -56,6 +59,7 @@ impl Default for BuildOptions {
             imagery: None,
             imagery_crs: None,
             dem_crs: None,
+            driving_side: None,
         }
     }
 }

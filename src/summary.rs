@@ -21,6 +21,8 @@ pub struct Summary {
 /// measures.
 #[derive(Clone, Debug, Serialize)]
 pub struct NetworkSummary {
+    /// The rule of the road (why: `passes.driving_side`).
+    pub driving_side: roadgen_ir::DrivingSide,
     pub roads: u64,
     pub links: u64,
     pub intersections: u64,
@@ -277,6 +279,7 @@ fn network_summary(
         *v = round(*v, 2);
     }
     NetworkSummary {
+        driving_side: net.driving_side,
         roads: net.roads.len() as u64,
         links: net.links.len() as u64,
         intersections: net.intersections.len() as u64,

@@ -52,7 +52,7 @@ fn turn_lanes_decide_which_lane_turns_where() {
         .collect();
     assert_eq!(lanes.len(), 2);
     let turns_from = |index: u8| -> Vec<Turn> {
-        let lane = lanes.iter().find(|l| l.index_from_right == index).unwrap();
+        let lane = lanes.iter().find(|l| l.index_from_kerb == index).unwrap();
         n.ilanes
             .iter()
             .filter(|i| i.from == lane.id)

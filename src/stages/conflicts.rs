@@ -5,7 +5,8 @@
 //! right turn, which beats a left turn, and otherwise traffic from the right goes first (right
 //! before left). At traffic signals, approaches from opposite directions get green together, so
 //! there the turns alone decide: a left turn yields to the oncoming through traffic whatever the
-//! classes of the two roads.
+//! classes of the two roads. Under left-hand traffic all of it is mirrored (left turns before
+//! right turns, traffic from the left first, right turns yield to the oncoming traffic).
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -158,23 +159,26 @@ fn gives_way(net: &Network, main: &[LegKey], signalised: bool, a: &ILane, b: &IL
     if ra != rb && !signalised {
         return ra < rb;
     }
-    // Straight on beats turning right, which beats turning left (a left turn crosses the
-    // oncoming traffic and merges behind the oncoming right turn).
+    // Straight on beats the kerb-side turn, which beats the turn across the oncoming traffic
+    // (which merges behind the oncoming kerb-side turn): right before left under right-hand
+    // traffic, left before right under left-hand.
+    let side = net.driving_side;
     let order = |t: Turn| match t {
         Turn::Straight => 3,
-        Turn::Right => 2,
-        Turn::Left => 1,
         Turn::UTurn => 0,
+        t if t == side.kerb_turn() => 2,
+        _ => 1,
     };
     if order(a.turn) != order(b.turn) {
         return order(a.turn) < order(b.turn);
     }
-    // Right before left: `a` yields when `b` comes from its right.
+    // Priority to the right (to the left under left-hand traffic): `a` yields when `b` comes
+    // from that side.
     let heading = (a.control[1] - a.control[0]).unit();
     let towards_b = b.control[0] - a.control[0];
-    let from_right = heading.cross(towards_b) < 0.0;
+    let from_priority_side = side.sign() * heading.cross(towards_b) < 0.0;
     if towards_b.norm() < 1e-9 {
         return a.id > b.id;
     }
-    from_right
+    from_priority_side
 }

@@ -4,7 +4,8 @@
 //!
 //! Lane choice, in the spirit of the paper's Algorithm 1 (lanes paired in order, counts clamped):
 //! right turns leave from the rightmost lane into the rightmost lane, left turns from the leftmost
-//! into the leftmost, straight movements pair lanes in order; OSM `turn:lanes` overrides this where
+//! into the leftmost (both as seen from the kerb: mirrored under left-hand traffic, where the
+//! leftmost lane is the kerb's), straight movements pair lanes in order; OSM `turn:lanes` overrides this where
 //! tagged. No U-turns. Lanes that no rule served are connected afterwards so that every incoming lane
 //! has an exit and every outgoing lane an entry where the law allows one.
 
@@ -56,6 +57,7 @@ fn class_code(t: Turn) -> u8 {
 
 pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
+    let side = net.driving_side;
     let mut ilanes = Vec::new();
     let mut connectors = BTreeSet::new();
     let mut incoming: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
@@ -70,14 +72,14 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     }
     for inter in 0..net.intersections.len() {
         let lane = |id: LaneId| &net.lanes[id];
-        // Group by road (a leg), lanes ordered from the right.
+        // Group by road (a leg), lanes ordered from the kerb.
         let group = |ids: &[LaneId]| -> BTreeMap<RoadId, Vec<LaneId>> {
             let mut g: BTreeMap<RoadId, Vec<LaneId>> = BTreeMap::new();
             for &id in ids {
                 g.entry(lane(id).road).or_default().push(id);
             }
             for v in g.values_mut() {
-                v.sort_by_key(|id| lane(*id).index_from_right);
+                v.sort_by_key(|id| lane(*id).index_from_kerb);
             }
             g
         };
@@ -121,19 +123,23 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 } else {
                     Vec::new()
                 };
+                // Lanes are numbered from the kerb: the kerb-side turn (right under right-hand
+                // traffic) leaves from lane 0 into lane 0, the turn across the oncoming traffic
+                // (and a U-turn) from the innermost lane into the innermost.
+                let kerb_side = *turn == side.kerb_turn();
                 if from.is_empty() {
                     from = match turn {
-                        Turn::Right => vec![0],
-                        Turn::Left | Turn::UTurn => vec![n - 1],
                         Turn::Straight => (0..n).collect(),
+                        _ if kerb_side => vec![0],
+                        _ => vec![n - 1],
                     };
                 }
                 let m = from.len();
                 for (rank, &k) in from.iter().enumerate() {
                     let target = match turn {
-                        Turn::Right => rank.min(p - 1),
-                        Turn::Left | Turn::UTurn => p.saturating_sub(m - rank).min(p - 1),
                         Turn::Straight => (rank * p / m).min(p - 1),
+                        _ if kerb_side => rank.min(p - 1),
+                        _ => p.saturating_sub(m - rank).min(p - 1),
                     };
                     pairs.insert((in_lanes[k], out_lanes[target]), *turn);
                 }

@@ -1,16 +1,18 @@
 //! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction. The carriageway is
-//! divided evenly: forward lanes fill it from the right edge, backward lanes from the left edge
-//! (right-hand traffic), so on two-way roads the divider is the Seg_Axis when both directions have
-//! as many lanes. Lane centre lines are offsets of the Seg_Axis.
+//! divided evenly: under right-hand traffic forward lanes fill it from the right edge and backward
+//! lanes from the left edge (left-hand traffic mirrors it), so on two-way roads the divider is the
+//! Seg_Axis when both directions have as many lanes. Lanes are numbered from the kerb. Lane
+//! centre lines are offsets of the Seg_Axis.
 
 use super::ends::seg_end_point;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::offset;
-use roadgen_ir::{Lane, LaneId, Side};
+use roadgen_ir::{DrivingSide, Lane, LaneId, Side};
 
 pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
+    let side = net.driving_side;
     let mut lanes = Vec::new();
     for r in &net.roads {
         let a = &r.attrs;
@@ -18,13 +20,16 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let lw = a.width / f64::from(f + bw);
         let half = a.width / 2.0;
         let turns = |tag: &Option<String>, count: u8| -> Vec<Option<String>> {
-            // turn:lanes lists lanes left to right; ours are numbered from the right.
+            // turn:lanes lists lanes left to right; ours are numbered from the kerb.
             match tag {
-                Some(t) if t.split('|').count() == count as usize => t
-                    .split('|')
-                    .rev()
-                    .map(|s| Some(s.trim().to_owned()))
-                    .collect(),
+                Some(t) if t.split('|').count() == count as usize => {
+                    let mut list: Vec<_> =
+                        t.split('|').map(|s| Some(s.trim().to_owned())).collect();
+                    if side == DrivingSide::Right {
+                        list.reverse();
+                    }
+                    list
+                }
                 _ => vec![None; count as usize],
             }
         };
@@ -32,11 +37,13 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let bwd_turns = turns(&a.turn_lanes_backward, bw);
         for (forward, count, turn_list) in [(true, f, fwd_turns), (false, bw, bwd_turns)] {
             for k in 0..count {
-                let off = if forward {
-                    -half + (f64::from(k) + 0.5) * lw
-                } else {
-                    half - (f64::from(k) + 0.5) * lw
-                };
+                // From the right edge forward and the left edge backward, mirrored on the left.
+                let off = side.sign()
+                    * if forward {
+                        -half + (f64::from(k) + 0.5) * lw
+                    } else {
+                        half - (f64::from(k) + 0.5) * lw
+                    };
                 let mut centre: Vec<_> = offset::offset(&r.seg_axis, off)
                     .into_iter()
                     .map(|o| o.p)
@@ -54,12 +61,17 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 if !forward {
                     centre.reverse();
                 }
-                let side = if off < 0.0 || (off == 0.0 && forward) {
+                // A lane on the axis (the one lane of a one-way road) is its direction's.
+                let half_of = if off < 0.0 {
                     Side::Right
-                } else {
+                } else if off > 0.0 {
                     Side::Left
+                } else if forward {
+                    side.forward_side()
+                } else {
+                    side.forward_side().other()
                 };
-                let link = if side == Side::Left {
+                let link = if half_of == Side::Left {
                     r.left_link
                 } else {
                     r.right_link
@@ -70,7 +82,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     road: r.id,
                     link,
                     forward,
-                    index_from_right: k,
+                    index_from_kerb: k,
                     offset: off,
                     width: lw,
                     centre,

@@ -8,7 +8,7 @@ use super::ends::{seg_end_point, straight_end};
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{offset, polygon, polyline, simplify};
-use roadgen_ir::{Link, Point2, Road, Side, Sign};
+use roadgen_ir::{DrivingSide, Link, Point2, Road, Side, Sign};
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let tolerance = cx.options.simplify_tolerance;
@@ -61,8 +61,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             });
         }
     }
-    // Clockwise around each Intersection: its legs are stored counter-clockwise, and at each leg the
-    // Link whose traffic flows in (+) comes first going clockwise (right-hand traffic).
+    // Clockwise around each Intersection: its legs are stored counter-clockwise.
     let mut per: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
         roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
     let road_of_segment: std::collections::HashMap<_, _> =
@@ -74,14 +73,21 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 continue;
             };
             let at_end = leg.end == roadgen_ir::End::End;
-            // Into the end: the right Link's traffic arrives; into the start: the left Link's.
-            let (plus, minus) = if at_end {
+            // Clockwise at a leg: the right Link then the left one where the road ends, the left
+            // then the right where it starts. The first carries traffic in under right-hand
+            // traffic (into the end the right Link's, into the start the left Link's), out under
+            // left-hand.
+            let (first, second) = if at_end {
                 (r.right_link, r.left_link)
             } else {
                 (r.left_link, r.right_link)
             };
-            per[inter.id].push((plus, Sign::Plus));
-            per[inter.id].push((minus, Sign::Minus));
+            let (a, b) = match net.driving_side {
+                DrivingSide::Right => (Sign::Plus, Sign::Minus),
+                DrivingSide::Left => (Sign::Minus, Sign::Plus),
+            };
+            per[inter.id].push((first, a));
+            per[inter.id].push((second, b));
         }
     }
     for (inter, list) in net.intersections.iter_mut().zip(per) {

@@ -113,10 +113,13 @@ pub fn run(cx: &mut Context, graph: RoadGraph) -> Result<Built, BuildError> {
         cx.diagnostics.warn(TIGHT_BEND, || format!("way {way}"));
     }
     let axes = Axes::new(axes);
+    let side = crate::driving_side::decide(cx.options.driving_side, &graph.georef.lonlat_bbox);
     let network = Network {
         roads: roads_of(&graph, &axes),
+        driving_side: side.side,
         ..Network::empty(graph.georef.clone())
     };
+    cx.stats.driving_side = Some(side);
     Ok(Built {
         graph,
         axes,

@@ -27,6 +27,8 @@ pub struct Built {
 /// Figures the stages measure on the way, for the report.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Stats {
+    /// The side of the road traffic keeps to, and why (`roads` stage).
+    pub driving_side: Option<crate::driving_side::Decision>,
     /// Largest distance from a smoothed axis to its input polyline (metres).
     pub max_smoothing_deviation: f64,
     /// Roads whose tight bends were eased (turning tighter than half their width), and the

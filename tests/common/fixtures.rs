@@ -4,10 +4,18 @@
 
 /// An OSM XML node `x`, `y` metres east and north of 42.5 N, 1.5 E (the fixtures' origin).
 pub fn osm_node(id: i64, x: f64, y: f64) -> String {
-    let lat = 42.5 + y / 111_320.0;
-    let lon = 1.5 + x / (111_320.0 * 42.5f64.to_radians().cos());
+    node_near(id, x, y, (42.5, 1.5))
+}
+
+/// An OSM XML node `x`, `y` metres east and north of `origin` (lat, lon).
+pub fn node_near(id: i64, x: f64, y: f64, origin: (f64, f64)) -> String {
+    let lat = origin.0 + y / 111_320.0;
+    let lon = origin.1 + x / (111_320.0 * origin.0.to_radians().cos());
     format!("<node id=\"{id}\" lat=\"{lat:.9}\" lon=\"{lon:.9}\"/>\n")
 }
+
+/// Where the left-hand fixtures lie: Oakham, England (the country decides the driving side).
+pub const ENGLAND: (f64, f64) = (52.67, -0.73);
 
 /// An OSM XML way.
 pub fn osm_way(id: i64, refs: &[i64], tags: &[(&str, &str)]) -> String {
@@ -50,6 +58,8 @@ pub fn named(name: &str) -> String {
             (240.0, "residential"),
         ]),
         "roundabout" => roundabout(),
+        "left-t" => left_t(),
+        "left-roundabout" => left_roundabout(),
         "bridge" => bridge(),
         "t-dead-ends" => t_dead_ends(),
         "thirty" => {
@@ -69,6 +79,8 @@ pub const NAMES: &[&str] = &[
     "five",
     "skewed",
     "roundabout",
+    "left-t",
+    "left-roundabout",
     "bridge",
     "t-dead-ends",
     "thirty",
@@ -107,6 +119,37 @@ pub fn star(legs: &[(f64, &str)]) -> String {
 }
 
 pub fn roundabout() -> String {
+    ring_of_four(false, (42.5, 1.5))
+}
+
+/// The roundabout in England: its ring drawn clockwise, as left-hand traffic runs round it.
+pub fn left_roundabout() -> String {
+    ring_of_four(true, ENGLAND)
+}
+
+/// A T in England: a primary road east-west with two lanes each way, a residential road from
+/// the north.
+pub fn left_t() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, 0.0, 0.0),
+        (2, 60.0, 0.0),
+        (3, 0.0, 60.0),
+        (4, -60.0, 0.0),
+    ] {
+        s += &node_near(id, x, y, ENGLAND);
+    }
+    let primary = [("highway", "primary"), ("lanes", "4")];
+    s += &way(10, &[1, 2], &primary);
+    s += &way(11, &[1, 3], &[("highway", "residential")]);
+    s += &way(12, &[1, 4], &primary);
+    s + "</osm>\n"
+}
+
+/// A ring of twelve nodes 15 m from the centre (counter-clockwise, or clockwise), four secondary
+/// legs 70 m long.
+fn ring_of_four(clockwise: bool, origin: (f64, f64)) -> String {
+    let node = |id, x, y| node_near(id, x, y, origin);
     let mut s = String::from("<osm version=\"0.6\">\n");
     let ring: Vec<i64> = (0..12).map(|k| 100 + k).collect();
     for (k, id) in ring.iter().enumerate() {
@@ -115,6 +158,9 @@ pub fn roundabout() -> String {
     }
     let mut refs = ring.clone();
     refs.push(ring[0]);
+    if clockwise {
+        refs.reverse();
+    }
     s += &way(
         1,
         &refs,

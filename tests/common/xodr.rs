@@ -153,7 +153,13 @@ pub fn measure(net: &Network, xml: &str) -> Fidelity {
             let number = lane_number(r, l.offset, s_road);
             let p_road = r.point(s_road, r.lane_centre_t(s_road, number));
             let s_conn = if at_start { 0.0 } else { c.length };
-            let p_conn = c.point(s_conn, c.lane_centre_t(s_conn, -1));
+            // The connecting road's one lane travels along it: a right lane under right-hand
+            // traffic, a left one under left-hand.
+            let own = match net.driving_side {
+                roadgen_ir::DrivingSide::Right => -1,
+                roadgen_ir::DrivingSide::Left => 1,
+            };
+            let p_conn = c.point(s_conn, c.lane_centre_t(s_conn, own));
             f.link_gap = f.link_gap.max(p_road.distance(p_conn));
             f.link_step = f.link_step.max((r.z(s_road) - c.z(s_conn)).abs());
         }
@@ -169,7 +175,9 @@ fn check_signals(net: &Network, road: &roadgen_ir::Road, x: &ReadRoad, f: &mut F
     };
     let lanes = |right: bool| x.widths.keys().filter(|id| (**id < 0) == right).count() as i32;
     let mut placed = 0;
-    for (at_end, right) in [(true, true), (false, false)] {
+    // The lanes travelling along s (the right ones under right-hand traffic) enter at the end.
+    let rht = net.driving_side == roadgen_ir::DrivingSide::Right;
+    for (at_end, right) in [(true, rht), (false, !rht)] {
         let n = lanes(right);
         if n == 0 || !signalised(if at_end { road.end } else { road.start }) {
             continue;
@@ -179,7 +187,7 @@ fn check_signals(net: &Network, road: &roadgen_ir::Road, x: &ReadRoad, f: &mut F
         let want = if right { (-n, -1) } else { (1, n) };
         let found = x.signals.iter().filter(|g| {
             g.dynamic
-                && g.orientation == if right { "+" } else { "-" }
+                && g.orientation == if at_end { "+" } else { "-" }
                 && (g.s - s).abs() < 1e-6
                 && (g.t - x.border_t(s, right)).abs() < 1e-6
                 && g.lanes == Some(want)

@@ -164,6 +164,7 @@ fn section(
             "lanes_backward": a.lanes_backward, "oneway": a.oneway, "width": a.width,
             "speed_kmh": a.speed_kmh, "layer": a.layer, "bridge": a.bridge, "tunnel": a.tunnel,
             "elevated": a.is_elevated(), "roundabout": a.roundabout,
+            "driving_side": net.driving_side,
             "start": r.start.map(|i| format!("intersection-{}", i.index())),
             "end": r.end.map(|i| format!("intersection-{}", i.index())),
         }),

@@ -110,6 +110,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "bridge": a.bridge, "tunnel": a.tunnel, "roundabout": a.roundabout,
                 "left_link": r.left_link.index(), "right_link": r.right_link.index(),
                 "start_intersection": r.start.map(|x| x.index()), "end_intersection": r.end.map(|x| x.index()),
+                "driving_side": net.driving_side,
             }),
         )?;
     }
@@ -119,7 +120,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             line(f, &l.centre),
             json!({
                 "layer": "lanes", "id": l.id.index(), "road": l.road.index(), "link": l.link.index(), "forward": l.forward,
-                "index": l.index_from_right, "width": (l.width * 100.0).round() / 100.0,
+                "index": l.index_from_kerb, "width": (l.width * 100.0).round() / 100.0,
                 "from_intersection": l.from.map(|x| x.index()), "to_intersection": l.to.map(|x| x.index()), "turns": l.turns,
             }),
         )?;

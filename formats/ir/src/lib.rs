@@ -40,7 +40,7 @@ pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
-    Conflict, ConflictKind, Connector, ILane, ILaneId, Intersection, IntersectionId, Lane, LaneId,
-    Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
+    Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,
+    Lane, LaneId, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
 };
 pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};

@@ -2,13 +2,15 @@
 //! CRS of its [`Georef`], with the heights' road mask, the ground mesh and the scene when the
 //! stages made them.
 
-use crate::{Conflict, Connector, Georef, ILane, Intersection, Lane, Link, Road};
+use crate::{Conflict, Connector, DrivingSide, Georef, ILane, Intersection, Lane, Link, Road};
 use serde::Serialize;
 
 /// The semantic network every writer consumes.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Network {
     pub georef: Georef,
+    /// The rule of the road every stage and writer follows (see [`DrivingSide`]).
+    pub driving_side: DrivingSide,
     pub roads: Vec<Road>,
     pub links: Vec<Link>,
     pub intersections: Vec<Intersection>,
@@ -34,6 +36,7 @@ impl Network {
     pub fn empty(georef: Georef) -> Self {
         Self {
             georef,
+            driving_side: DrivingSide::Right,
             roads: Vec::new(),
             links: Vec::new(),
             intersections: Vec::new(),

@@ -20,6 +20,64 @@ pub enum Side {
     Right,
 }
 
+impl Side {
+    /// The other half.
+    pub fn other(self) -> Side {
+        match self {
+            Side::Left => Side::Right,
+            Side::Right => Side::Left,
+        }
+    }
+}
+
+/// The side of the road traffic keeps to: the network's rule of the road (OpenDRIVE's `rule`,
+/// SUMO's `lefthand`). Left-hand traffic mirrors what the right-hand rule decides, and nothing
+/// else: a road's forward lanes lie left of its axis and its backward lanes right, lanes are
+/// counted from the left kerb, the turn towards the kerb (crossing no oncoming traffic) is the
+/// left one, and traffic from the left has priority where no sign or class decides.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DrivingSide {
+    #[default]
+    Right,
+    Left,
+}
+
+impl DrivingSide {
+    /// The side of its axis a road's forward lanes lie on.
+    pub fn forward_side(self) -> Side {
+        match self {
+            DrivingSide::Right => Side::Right,
+            DrivingSide::Left => Side::Left,
+        }
+    }
+
+    /// +1 under right-hand traffic, −1 under left-hand: what turns a rule stated for the right
+    /// (an offset or an angle, left positive) into its mirror.
+    pub fn sign(self) -> f64 {
+        match self {
+            DrivingSide::Right => 1.0,
+            DrivingSide::Left => -1.0,
+        }
+    }
+
+    /// The turn towards the kerb: right under right-hand traffic, left under left-hand.
+    pub fn kerb_turn(self) -> Turn {
+        match self {
+            DrivingSide::Right => Turn::Right,
+            DrivingSide::Left => Turn::Left,
+        }
+    }
+
+    /// The turn across the oncoming traffic: the mirror of [`DrivingSide::kerb_turn`].
+    pub fn far_turn(self) -> Turn {
+        match self {
+            DrivingSide::Right => Turn::Left,
+            DrivingSide::Left => Turn::Right,
+        }
+    }
+}
+
 /// The paper's signed Link–Intersection (and L_Lane–Intersection) relation: `Plus` when traffic
 /// in the Link flows into the Intersection, `Minus` when it flows out of it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -144,8 +202,9 @@ pub struct Lane {
     pub link: LinkId,
     /// True when it runs along the road axis (start to end).
     pub forward: bool,
-    /// 0 is the rightmost lane in its direction of travel (SUMO's index 0).
-    pub index_from_right: u8,
+    /// 0 is the lane at the kerb: the rightmost in its direction of travel under right-hand
+    /// traffic, the leftmost under left-hand (SUMO's index 0 in both).
+    pub index_from_kerb: u8,
     /// Signed offset of the lane centre from the axis, left positive (metres).
     pub offset: f64,
     pub width: f64,

@@ -2,7 +2,7 @@
 //! I_Lane conflicts, its 1.8 boundary, and the roundabout groups.
 
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
-use roadgen_ir::{Intersection, Network};
+use roadgen_ir::{DrivingSide, Intersection, Network};
 use std::collections::{BTreeMap, BTreeSet};
 
 pub(crate) fn junctions<'a>(
@@ -93,18 +93,26 @@ fn boundary(
             found.sort_by_key(|c| (-c.from.lane.abs(), -c.to.lane.abs(), c.id));
             found.first().map(|c| c.id)
         };
-        if let Some(id) = between(a, b) {
+        // Between two legs, the kerb-side turn's outer edge: from `a` to `b` under right-hand
+        // traffic (its lane −1's right border), from `b` to `a` under left-hand (its lane 1's left
+        // border, walked backwards); else the turn the other way, by its inner edge (the centre
+        // lane's border).
+        let (kerb, other) = match net.driving_side {
+            DrivingSide::Right => (between(a, b), between(b, a)),
+            DrivingSide::Left => (between(b, a), between(a, b)),
+        };
+        let right_hand = net.driving_side == DrivingSide::Right;
+        if let Some(id) = kerb {
             out.push(Segment::Lane {
                 road: id,
-                lane: -1,
-                reversed: false,
+                lane: if right_hand { -1 } else { 1 },
+                reversed: !right_hand,
             });
-        } else if let Some(id) = between(b, a) {
-            // Its left edge (the centre lane's border), walked backwards.
+        } else if let Some(id) = other {
             out.push(Segment::Lane {
                 road: id,
                 lane: 0,
-                reversed: true,
+                reversed: right_hand,
             });
         }
     }

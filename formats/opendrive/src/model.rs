@@ -1,13 +1,15 @@
 //! OpenDRIVE's view of a roadgen network, built once before writing:
 //! - a `road` per road segment, its reference line the Seg_Axis, right lanes (negative ids) the
-//!   forward L_Lanes and left lanes the backward ones (right-hand traffic), a `laneOffset` where
+//!   forward L_Lanes and left lanes the backward ones (`rule="RHT"`; under left-hand traffic,
+//!   `rule="LHT"`, the other way round, as the standard has it), a `laneOffset` where
 //!   the divider is not on the axis (one-way roads, uneven lane counts), the lane widths following
 //!   the Link boundaries where those are not the plain offset of the axis ([`crate::borders`]),
 //!   the elevation as a reader sees our profile ([`crate::profile`]);
 //! - a `junction` per Intersection, a connecting road per I_Lane: its reference line the I_Lane's
 //!   Bezier, started and ended on the lane centres the incoming and outgoing roads' records give
-//!   (so linked lanes meet to float precision), one lane `-1` centred on it (`laneOffset` = half
-//!   its width, widths eased from the incoming to the outgoing lane's);
+//!   (so linked lanes meet to float precision), one lane centred on it travelling along it (`-1`,
+//!   or `1` under left-hand traffic; `laneOffset` = half its width, widths eased from the incoming
+//!   to the outgoing lane's);
 //! - priorities from the I_Lane conflicts, the 1.8 `boundary` around each junction, and a
 //!   `junctionGroup` per roundabout.
 
@@ -91,15 +93,18 @@ impl<'a> OdrNet<'a> {
 
 fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     let line = ReferenceLine::fit(&r.seg_axis, REFERENCE_LINE_TOLERANCE, cut_tangents(net, r));
+    // Right lanes (forward under right-hand traffic, backward under left-hand, as the `rule`
+    // says) from the centre out, then the left ones. By direction, not by Link: the lanes of a
+    // one-way road span both of its Links.
+    let rht = net.driving_side == roadgen_ir::DrivingSide::Right;
     let lanes: Vec<&Lane> = [r.left_link, r.right_link]
         .iter()
         .flat_map(|l| net.links[*l].lanes.iter())
         .map(|id| &net.lanes[*id])
         .collect();
-    // Right lanes from the centre out: the forward lane furthest left first.
-    let mut right: Vec<&Lane> = lanes.iter().copied().filter(|l| l.forward).collect();
+    let mut right: Vec<&Lane> = lanes.iter().copied().filter(|l| l.forward == rht).collect();
     right.sort_by(|a, b| b.offset.total_cmp(&a.offset));
-    let mut left: Vec<&Lane> = lanes.iter().copied().filter(|l| !l.forward).collect();
+    let mut left: Vec<&Lane> = lanes.iter().copied().filter(|l| l.forward != rht).collect();
     left.sort_by(|a, b| a.offset.total_cmp(&b.offset));
     let boundary = |link: roadgen_ir::LinkId| {
         borders::road_coordinates(&line, &net.links[link].boundary, r.attrs.width / 2.0)
@@ -158,6 +163,7 @@ fn road<'a>(net: &'a Network, r: &'a Road) -> OdrRoad<'a> {
     };
     OdrRoad {
         road: r,
+        side: net.driving_side,
         line,
         lane_offset,
         right,
@@ -249,12 +255,17 @@ impl OdrRoad<'_> {
     fn lane_end(&self, lane: i32, at_end: bool) -> (Point2, f64) {
         let s = self.end_s(at_end);
         let (_, hdg) = self.line.pose(s);
-        let travel = if lane < 0 {
+        let travel = if (lane < 0) == self.right_forward() {
             hdg
         } else {
             hdg + std::f64::consts::PI
         };
         (self.line.point(s, self.lane_centre_t(lane, s)), travel)
+    }
+
+    /// Whether the right lanes travel along s (right-hand traffic) or the left ones do.
+    pub fn right_forward(&self) -> bool {
+        self.side == roadgen_ir::DrivingSide::Right
     }
 
     pub fn lane_count(&self) -> (i32, i32) {
@@ -301,6 +312,7 @@ fn connecting_road<'a>(
     let speed = |l: &Lane| net.roads[l.road].attrs.speed_kmh;
     Connecting {
         id,
+        side: net.driving_side,
         junction: intersection.id.index(),
         line: ReferenceLine::single(record),
         width: (
@@ -315,11 +327,23 @@ fn connecting_road<'a>(
 }
 
 impl Connecting {
+    /// Its one lane: `-1` (a right lane) under right-hand traffic, `1` under left-hand, so that
+    /// it travels along the reference line either way.
+    pub fn lane_id(&self) -> i32 {
+        match self.side {
+            roadgen_ir::DrivingSide::Right => -1,
+            roadgen_ir::DrivingSide::Left => 1,
+        }
+    }
+
+    /// Half the lane's width towards the lane's side: its centre on the reference line.
     pub fn lane_offset(&self) -> Poly3 {
         let mut p = self.lane_width();
-        p.a /= 2.0;
-        p.c /= 2.0;
-        p.d /= 2.0;
+        let k = -f64::from(self.lane_id()) / 2.0;
+        p.a *= k;
+        p.b *= k;
+        p.c *= k;
+        p.d *= k;
         p
     }
 

@@ -51,19 +51,27 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
     let mut per_junction: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
         roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
     for (k, r) in roads.iter().enumerate() {
-        // Right lanes travel along s and enter the junction at the end; left lanes at the start.
+        // The lanes travelling along s enter the junction at the road's end, the others at its
+        // start; the signal stands at the kerb beside them (right lanes travel along s under
+        // right-hand traffic, left lanes under left-hand).
         let ends = [
-            (signalised(r.successor), true, r.right.len()),
-            (signalised(r.predecessor), false, r.left.len()),
+            (signalised(r.successor), true),
+            (signalised(r.predecessor), false),
         ];
-        for (junction, at_end, lanes) in ends {
+        for (junction, at_end) in ends {
             let Some(j) = junction else { continue };
+            let on_right = at_end == r.right_forward();
+            let lanes = if on_right {
+                r.right.len()
+            } else {
+                r.left.len()
+            };
             if lanes == 0 {
                 continue;
             }
             let s = r.end_s(at_end);
             let offset = borders::at(&r.lane_offset, s);
-            let (t, ids) = if at_end {
+            let (t, ids) = if on_right {
                 (
                     offset - borders::at(&r.right_width, s),
                     (-(lanes as i32), -1),

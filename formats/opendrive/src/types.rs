@@ -8,8 +8,10 @@ use roadgen_ir::{Intersection, Lane, Road};
 
 pub struct OdrRoad<'a> {
     pub road: &'a Road,
+    /// The rule of the road: which side's lanes travel along s.
+    pub side: roadgen_ir::DrivingSide,
     pub line: ReferenceLine,
-    /// t of the border between the right (forward) and the left (backward) lanes: the divider of
+    /// t of the border between the right and the left lanes: the divider of
     /// a two-way road, the far edge of a one-way one.
     pub lane_offset: Vec<Poly3>,
     /// Right lanes from the centre out (ids −1, −2, ...), then left lanes from the centre out.
@@ -37,6 +39,7 @@ pub struct Contact {
 
 pub struct Connecting {
     pub id: usize,
+    pub side: roadgen_ir::DrivingSide,
     pub junction: usize,
     pub line: ReferenceLine,
     pub width: (f64, f64),

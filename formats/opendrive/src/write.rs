@@ -121,7 +121,7 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
     let id = r.road.id.index().to_string();
     let len = num(r.line.length);
     let mut attrs = vec![("id", id.as_str()), ("length", &len), ("junction", "-1")];
-    attrs.push(("rule", "RHT"));
+    attrs.push(("rule", rule(r.side)));
     if let Some(n) = &a.name {
         attrs.push(("name", n));
     }
@@ -350,7 +350,7 @@ fn connecting<W: Write>(w: &mut Writer<W>, m: &OdrNet, c: &Connecting) -> io::Re
             ("id", &id),
             ("length", &len),
             ("junction", &junction),
-            ("rule", "RHT"),
+            ("rule", rule(c.side)),
         ],
     )?;
     open(w, "link", &[])?;
@@ -375,29 +375,46 @@ fn connecting<W: Write>(w: &mut Writer<W>, m: &OdrNet, c: &Connecting) -> io::Re
     open(w, "lanes", &[])?;
     poly(w, "laneOffset", "s", &c.lane_offset())?;
     open(w, "laneSection", &[("s", "0")])?;
-    centre_lane(w, "none")?;
-    open(w, "right", &[])?;
-    open(w, "lane", &[("id", "-1"), ("type", "driving")])?;
-    open(w, "link", &[])?;
-    empty(w, "predecessor", &[("id", &c.from.lane.to_string())])?;
-    empty(w, "successor", &[("id", &c.to.lane.to_string())])?;
-    close(w, "link")?;
-    poly(w, "width", "sOffset", &c.lane_width())?;
-    road_mark(w, "none", None)?;
-    empty(
-        w,
-        "speed",
-        &[
-            ("sOffset", "0"),
-            ("max", &num(c.speed_kmh)),
-            ("unit", "km/h"),
-        ],
-    )?;
-    close(w, "lane")?;
-    close(w, "right")?;
+    // The schema's order: left, center, right.
+    let one_lane = |w: &mut Writer<W>, side: &str, id: &str| -> io::Result<()> {
+        open(w, side, &[])?;
+        open(w, "lane", &[("id", id), ("type", "driving")])?;
+        open(w, "link", &[])?;
+        empty(w, "predecessor", &[("id", &c.from.lane.to_string())])?;
+        empty(w, "successor", &[("id", &c.to.lane.to_string())])?;
+        close(w, "link")?;
+        poly(w, "width", "sOffset", &c.lane_width())?;
+        road_mark(w, "none", None)?;
+        empty(
+            w,
+            "speed",
+            &[
+                ("sOffset", "0"),
+                ("max", &num(c.speed_kmh)),
+                ("unit", "km/h"),
+            ],
+        )?;
+        close(w, "lane")?;
+        close(w, side)
+    };
+    if c.lane_id() > 0 {
+        one_lane(w, "left", "1")?;
+        centre_lane(w, "none")?;
+    } else {
+        centre_lane(w, "none")?;
+        one_lane(w, "right", "-1")?;
+    }
     close(w, "laneSection")?;
     close(w, "lanes")?;
     close(w, "road")
+}
+
+/// OpenDRIVE's `rule` attribute of a road.
+fn rule(side: roadgen_ir::DrivingSide) -> &'static str {
+    match side {
+        roadgen_ir::DrivingSide::Right => "RHT",
+        roadgen_ir::DrivingSide::Left => "LHT",
+    }
 }
 
 fn junction<W: Write>(w: &mut Writer<W>, m: &OdrNet, id: usize, j: &OdrJunction) -> io::Result<()> {
@@ -427,7 +444,10 @@ fn junction<W: Write>(w: &mut Writer<W>, m: &OdrNet, id: usize, j: &OdrJunction)
         empty(
             w,
             "laneLink",
-            &[("from", &c.from.lane.to_string()), ("to", "-1")],
+            &[
+                ("from", &c.from.lane.to_string()),
+                ("to", &c.lane_id().to_string()),
+            ],
         )?;
         close(w, "connection")?;
     }

@@ -3,7 +3,8 @@
 //! order, with the right-of-way matrices SUMO's `request` rows are made of.
 
 use roadgen_ir::{
-    ConflictKind, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2, RoadId, Turn,
+    ConflictKind, DrivingSide, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2,
+    RoadId, Turn,
 };
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -63,7 +64,7 @@ pub struct Edge {
     pub forward: bool,
     pub from: usize,
     pub to: usize,
-    /// Index 0 (rightmost) first.
+    /// Index 0 (at the kerb) first.
     pub lanes: Vec<LaneId>,
 }
 
@@ -147,12 +148,14 @@ fn dead_end_shape(axis_end: Point2, outward: Point2, half_width: f64) -> Vec<Poi
     ]
 }
 
-fn turn_rank(t: Turn) -> u8 {
+/// SUMO's order of a lane's links: the kerb-side turn first (right, or left in a `lefthand`
+/// net), then straight on, the turn across, the U-turn.
+fn turn_rank(t: Turn, side: DrivingSide) -> u8 {
     match t {
-        Turn::Right => 0,
         Turn::Straight => 1,
-        Turn::Left => 2,
         Turn::UTurn => 3,
+        t if t == side.kerb_turn() => 0,
+        _ => 2,
     }
 }
 
@@ -235,7 +238,7 @@ fn build(net: &Network) -> SumoNet<'_> {
             if lanes.is_empty() {
                 continue;
             }
-            lanes.sort_by_key(|l| net.lanes[*l].index_from_right);
+            lanes.sort_by_key(|l| net.lanes[*l].index_from_kerb);
             let (s, e) = (start_junction[r.id], end_junction[r.id]);
             let (from, to) = if forward { (s, e) } else { (e, s) };
             for (i, l) in lanes.iter().enumerate() {
@@ -255,8 +258,9 @@ fn build(net: &Network) -> SumoNet<'_> {
             });
         }
     }
-    // Incoming lanes per junction: edges in the Intersection's clockwise Link order, lanes right
-    // to left; at dead ends, in edge order.
+    // Incoming lanes per junction: edges in the Intersection's clockwise Link order (counter-
+    // clockwise in a `lefthand` net, SUMO's mirror), lanes from the kerb; at dead ends, in edge
+    // order.
     let mut ilanes_from: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
         roadgen_ir::IdVec::filled(Vec::new(), net.lanes.len());
     for il in &net.ilanes {
@@ -268,18 +272,21 @@ fn build(net: &Network) -> SumoNet<'_> {
     }
     for j in &mut junctions {
         if let Some(i) = j.intersection {
-            let order: Vec<_> = net.intersections[i].links.iter().map(|(l, _)| *l).collect();
+            let mut order: Vec<_> = net.intersections[i].links.iter().map(|(l, _)| *l).collect();
+            if net.driving_side == DrivingSide::Left {
+                order.reverse();
+            }
             j.inc_lanes.sort_by_key(|l| {
                 let lane = &net.lanes[*l];
                 let at = order
                     .iter()
                     .position(|x| *x == lane.link)
                     .unwrap_or(usize::MAX);
-                (at, lane.index_from_right)
+                (at, lane.index_from_kerb)
             });
         }
     }
-    // Links: per incoming lane, right turns first.
+    // Links: per incoming lane, the kerb-side turns first.
     let mut link_place: roadgen_ir::IdVec<roadgen_ir::ILane, _> =
         roadgen_ir::IdVec::filled((usize::MAX, 0usize), net.ilanes.len());
     for (ji, j) in junctions.iter_mut().enumerate() {
@@ -288,7 +295,10 @@ fn build(net: &Network) -> SumoNet<'_> {
             let mut out = ilanes_from[*l].clone();
             out.sort_by_key(|il| {
                 let il = &net.ilanes[*il];
-                (turn_rank(il.turn), net.lanes[il.to].index_from_right)
+                (
+                    turn_rank(il.turn, net.driving_side),
+                    net.lanes[il.to].index_from_kerb,
+                )
             });
             for il in out {
                 link_place[il] = (ji, j.links.len());
@@ -367,7 +377,7 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
     let &arriving = j
         .inc_lanes
         .iter()
-        .max_by_key(|l| net.lanes[**l].index_from_right)?;
+        .max_by_key(|l| net.lanes[**l].index_from_kerb)?;
     let road = net.lanes[arriving].road;
     let back = edges
         .iter()

@@ -23,6 +23,9 @@ pub fn write_net(m: &SumoNet, out: &mut dyn Write) -> io::Result<()> {
     let mut root = BytesStart::new("net");
     root.push_attribute(("version", NET_VERSION));
     root.push_attribute(("junctionCornerDetail", "5"));
+    if net.driving_side == roadgen_ir::DrivingSide::Left {
+        root.push_attribute(("lefthand", "true"));
+    }
     root.push_attribute(("limitTurnSpeed", "5.50"));
     root.push_attribute(XSI);
     let xsd = schema("net_file.xsd");

@@ -56,6 +56,12 @@ pub fn write_plain(m: &SumoNet, file: PlainFile, out: &mut dyn Write) -> io::Res
     let xsd = schema(xsd);
     root.push_attribute(("xsi:noNamespaceSchemaLocation", xsd.as_str()));
     w.write_event(Event::Start(root))?;
+    if m.net.driving_side == roadgen_ir::DrivingSide::Left {
+        // Plain XML has no place for the rule of the road: netconvert must be told.
+        w.write_event(Event::Comment(quick_xml::events::BytesText::new(
+            " left-hand traffic: build with netconvert --lefthand ",
+        )))?;
+    }
     match file {
         PlainFile::Nodes => nodes(&mut w, m)?,
         PlainFile::Edges => edges(&mut w, m)?,
