@@ -128,6 +128,7 @@ pub fn build_terrain(
         nodes: Vec::new(),
         segments: Vec::new(),
         junctions: Vec::new(),
+        restrictions: Vec::new(),
     };
     let source = SourceSummary::of(first, "dem", &SourceData::default());
     Ok(run.finish(graph, ground.network, source))

@@ -138,10 +138,19 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
         for l in &net.lanes {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
-            // Intersection on another road), and likewise for entries.
+            // Intersection on another road) or is forbidden by a turn restriction, and likewise
+            // for entries.
+            let forbidden = |i: roadgen_ir::IntersectionId, from, to| {
+                net.intersections[i]
+                    .forbidden
+                    .binary_search(&(from, to))
+                    .is_ok()
+            };
             if let Some(i) = l.to
                 && exits[l.id] == 0
-                && leaving[i].iter().any(|r| *r != l.road)
+                && leaving[i]
+                    .iter()
+                    .any(|r| *r != l.road && !forbidden(i, l.road, *r))
             {
                 v.add(|| {
                     format!(
@@ -154,7 +163,9 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             }
             if let Some(i) = l.from
                 && entries[l.id] == 0
-                && arriving[i].iter().any(|r| *r != l.road)
+                && arriving[i]
+                    .iter()
+                    .any(|r| *r != l.road && !forbidden(i, *r, l.road))
             {
                 v.add(|| {
                     format!(

@@ -6,7 +6,8 @@
 //! right turns leave from the rightmost lane into the rightmost lane, left turns from the leftmost
 //! into the leftmost (both as seen from the kerb: mirrored under left-hand traffic, where the
 //! leftmost lane is the kerb's), straight movements pair lanes in order; OSM `turn:lanes` overrides this where
-//! tagged. No U-turns. Lanes that no rule served are connected afterwards so that every incoming lane
+//! tagged. No U-turns, and no movement a turn restriction forbids ([`super::restrictions`]).
+//! Lanes that no rule served are connected afterwards so that every incoming lane
 //! has an exit and every outgoing lane an entry where the law allows one.
 
 use super::{Built, Context};
@@ -55,7 +56,9 @@ fn class_code(t: Turn) -> u8 {
     }
 }
 
-pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+    let restrictions = super::restrictions::by_junction(&b.graph, &mut cx.diagnostics);
+    let mut applied = BTreeSet::new();
     let net = &mut b.network;
     let side = net.driving_side;
     let mut ilanes = Vec::new();
@@ -84,6 +87,37 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             g
         };
         let (ins, outs) = (group(&incoming[inter]), group(&outgoing[inter]));
+        // The movements the turn restrictions here forbid: no I_Lane for them, and none of the
+        // fallbacks below may make one.
+        let forbidden = match restrictions.get(&net.intersections[inter].junction) {
+            Some(here) => {
+                let leg = |(road, lanes): (&RoadId, &Vec<LaneId>), arriving: bool| {
+                    let r = &net.roads[*road];
+                    // Arriving forward (or leaving backward), a lane is at its road's end.
+                    let at_end = lane(lanes[0]).forward == arriving;
+                    super::restrictions::LegEnd {
+                        road: *road,
+                        way: r.way_id,
+                        node: if at_end { r.end_node } else { r.start_node },
+                    }
+                };
+                let in_legs: Vec<_> = ins.iter().map(|l| leg(l, true)).collect();
+                let out_legs: Vec<_> = outs.iter().map(|l| leg(l, false)).collect();
+                let (forbidden, ids) = super::restrictions::forbidden_at(
+                    &b.graph,
+                    here,
+                    &net.intersections[inter],
+                    &in_legs,
+                    &out_legs,
+                    &mut cx.diagnostics,
+                );
+                applied.extend(ids);
+                forbidden
+            }
+            None => BTreeSet::new(),
+        };
+        let allowed_move = |from: RoadId, to: RoadId| !forbidden.contains(&(from, to));
+        let forbidden_here: Vec<(RoadId, RoadId)> = forbidden.iter().copied().collect();
         // The movement from each incoming leg to each outgoing leg, decided once per leg pair so
         // that every I_Lane of it is labelled alike and lanes are paired for it consistently.
         let mut leg_turn: BTreeMap<(RoadId, RoadId), Turn> = BTreeMap::new();
@@ -93,7 +127,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             // The movement is filled in by `relabel`, from the targets' angles to each other.
             let mut targets: Vec<(f64, Turn, &Vec<LaneId>, RoadId)> = outs
                 .iter()
-                .filter(|(r, _)| *r != in_road)
+                .filter(|(r, _)| *r != in_road && allowed_move(*in_road, **r))
                 .map(|(r, v)| {
                     (
                         turn_angle(lane(in_lanes[0]), lane(v[0])),
@@ -172,7 +206,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 }
                 let best = ins
                     .iter()
-                    .filter(|(r, _)| *r != out_road)
+                    .filter(|(r, _)| *r != out_road && allowed_move(**r, *out_road))
                     .map(|(r, v)| (turn_angle(lane(v[0]), lane(*id)).abs(), r, v))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, r, v)) = best {
@@ -184,6 +218,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 }
             }
         }
+        net.intersections[inter].forbidden = forbidden_here;
         for ((f, t), turn) in pairs {
             let (lf, lt) = (lane(f), lane(t));
             let control = controls(lf, lt, turn);
@@ -203,6 +238,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             });
         }
     }
+    cx.stats.turn_restrictions_applied = applied.len() as u64;
     for il in &ilanes {
         net.intersections[il.intersection].ilanes.push(il.id);
     }

@@ -37,6 +37,7 @@ pub mod links;
 pub mod merge;
 pub mod outlines;
 mod pass;
+pub mod restrictions;
 pub mod roads;
 mod state;
 pub mod surfaces;

@@ -27,6 +27,9 @@ pub struct Built {
 /// Figures the stages measure on the way, for the report.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Stats {
+    /// Turn restrictions that forbid movements at an Intersection (`ilanes` stage); the others
+    /// are in the warnings, by reason.
+    pub turn_restrictions_applied: u64,
     /// The side of the road traffic keeps to, and why (`roads` stage).
     pub driving_side: Option<crate::driving_side::Decision>,
     /// Largest distance from a smoothed axis to its input polyline (metres).

@@ -56,6 +56,7 @@ pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildErro
             ),
         });
     }
+    graph.restrictions = super::restrictions::read(&b.source.relations, &mut diag);
     cx.diagnostics.merge(diag);
     grouping::regroup(&mut graph, None);
     Ok(graph)
@@ -417,6 +418,7 @@ fn split(
         nodes,
         segments,
         junctions: Vec::new(),
+        restrictions: Vec::new(),
     })
 }
 

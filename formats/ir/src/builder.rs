@@ -60,6 +60,7 @@ impl LineSetBuilder {
             crs: Some(crs),
             nodes: self.nodes,
             ways: self.ways,
+            relations: Vec::new(),
             ways_in_file,
             nodes_in_file: self.vertices,
             diagnostics: self.diagnostics,

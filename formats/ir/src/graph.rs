@@ -129,6 +129,8 @@ pub struct RoadGraph {
     pub nodes: Vec<Node>,
     pub segments: Vec<Segment>,
     pub junctions: Vec<Junction>,
+    /// The turn restrictions for cars the input maps (the `topology` stage reads them).
+    pub restrictions: Vec<crate::TurnRestriction>,
 }
 
 impl RoadGraph {

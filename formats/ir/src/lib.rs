@@ -21,6 +21,7 @@ mod ground;
 mod id;
 mod network;
 mod raster;
+mod restriction;
 mod scene;
 mod semantic;
 mod source;
@@ -38,9 +39,13 @@ pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, IdVec, ids};
 pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
+pub use restriction::{RestrictionKind, TurnRestriction, Via};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,
     Lane, LaneId, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
 };
-pub use source::{AttributeMapping, SourceCrs, SourceData, SourceNode, SourceWay, Tags};
+pub use source::{
+    AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
+    SourceWay, Tags,
+};

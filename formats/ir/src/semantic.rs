@@ -192,6 +192,9 @@ pub struct Intersection {
     /// Every leg is a roundabout ring or enters one.
     pub roundabout: bool,
     pub ilanes: Vec<ILaneId>,
+    /// Movements (incoming road, outgoing road) that turn restrictions forbid here: no I_Lane
+    /// makes them (`ilanes` stage), sorted.
+    pub forbidden: Vec<(RoadId, RoadId)>,
 }
 
 /// A lane inside a Link (the paper's L_Lane), in its direction of travel.

@@ -70,6 +70,8 @@ pub struct SourceData {
     pub nodes: Vec<SourceNode>,
     /// Sorted by id, unique.
     pub ways: Vec<SourceWay>,
+    /// Turn restriction relations (OSM readers only), sorted by id.
+    pub relations: Vec<SourceRelation>,
     /// Ways the reader saw in the file, roads or not.
     pub ways_in_file: u64,
     /// Nodes the reader saw in the file (for coordinate-based formats: vertices).
@@ -234,4 +236,30 @@ mod tests {
         assert_eq!(tags["fclass"], "service");
         assert!(!tags.contains_key("name"));
     }
+}
+
+/// What an OSM relation member is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MemberKind {
+    Node,
+    Way,
+    Relation,
+}
+
+/// One member of a relation: what, which, in which role.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Member {
+    pub kind: MemberKind,
+    pub id: i64,
+    pub role: String,
+}
+
+/// A relation as the file has it. Readers keep only turn restrictions (`type=restriction` and
+/// `type=restriction:<vehicle>`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SourceRelation {
+    pub id: i64,
+    pub members: Vec<Member>,
+    pub tags: Tags,
 }

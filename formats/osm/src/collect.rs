@@ -1,10 +1,16 @@
 //! What both OSM readers share: which ways are roads, and keeping only the nodes they use.
 
-use roadgen_ir::{Diagnostics, SourceData, SourceNode, SourceWay};
+use roadgen_ir::{Diagnostics, SourceData, SourceNode, SourceRelation, SourceWay};
 use std::collections::HashSet;
 
 pub(crate) fn is_road(tags: &roadgen_ir::Tags) -> bool {
     tags.contains_key("highway")
+}
+
+/// A turn restriction relation: `type=restriction` or `type=restriction:<vehicle>`.
+pub(crate) fn is_restriction(tags: &roadgen_ir::Tags) -> bool {
+    tags.get("type")
+        .is_some_and(|t| t == "restriction" || t.starts_with("restriction:"))
 }
 
 /// Sorts ways and nodes by id, drops duplicates, and keeps only nodes that a way references.
@@ -12,6 +18,7 @@ pub(crate) fn is_road(tags: &roadgen_ir::Tags) -> bool {
 pub(crate) fn finish(
     mut ways: Vec<SourceWay>,
     mut nodes: Vec<SourceNode>,
+    mut relations: Vec<SourceRelation>,
     ways_in_file: u64,
     nodes_in_file: u64,
     mut diagnostics: Diagnostics,
@@ -26,10 +33,13 @@ pub(crate) fn finish(
     nodes.retain(|n| used.contains(&n.id));
     nodes.sort_by_key(|n| n.id);
     nodes.dedup_by_key(|n| n.id);
+    relations.sort_by_key(|r| r.id);
+    relations.dedup_by_key(|r| r.id);
     SourceData {
         crs: Some(roadgen_ir::SourceCrs::Wgs84),
         nodes,
         ways,
+        relations,
         ways_in_file,
         nodes_in_file,
         diagnostics,

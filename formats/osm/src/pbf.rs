@@ -2,10 +2,13 @@
 //! road ways, once for the nodes those ways use (PBF stores nodes before ways, so one pass cannot know
 //! which nodes to keep).
 
-use crate::collect::{finish, is_road};
+use crate::collect::{finish, is_restriction, is_road};
 use osmpbf::{BlobDecode, BlobReader, Element, PrimitiveBlock};
 use rayon::prelude::*;
-use roadgen_ir::{Diagnostics, Location, ReadError, SourceData, SourceNode, SourceWay, Tags};
+use roadgen_ir::{
+    Diagnostics, Location, Member, MemberKind, ReadError, SourceData, SourceNode, SourceRelation,
+    SourceWay, Tags,
+};
 use std::collections::HashSet;
 use std::path::Path;
 
@@ -22,13 +25,15 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
     };
 
     // Pass 1: road ways, and how many elements the file holds.
-    let per_block: Vec<(Vec<SourceWay>, u64, u64)> = blobs
+    type Block = (Vec<SourceWay>, Vec<SourceRelation>, u64, u64);
+    let per_block: Vec<Block> = blobs
         .par_iter()
         .map(|blob| {
             let Some(block) = decode(blob)? else {
-                return Ok((Vec::new(), 0, 0));
+                return Ok((Vec::new(), Vec::new(), 0, 0));
             };
-            let (mut ways, mut n_ways, mut n_nodes) = (Vec::new(), 0u64, 0u64);
+            let (mut ways, mut relations, mut n_ways, mut n_nodes) =
+                (Vec::new(), Vec::new(), 0u64, 0u64);
             block.for_each_element(|el| match el {
                 Element::Way(w) => {
                     n_ways += 1;
@@ -45,14 +50,43 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
                     }
                 }
                 Element::Node(_) | Element::DenseNode(_) => n_nodes += 1,
-                Element::Relation(_) => {}
+                Element::Relation(r) => {
+                    let tags: Tags = r
+                        .tags()
+                        .map(|(k, v)| (k.to_owned(), v.to_owned()))
+                        .collect();
+                    if is_restriction(&tags) {
+                        let members = r
+                            .members()
+                            .map(|m| Member {
+                                kind: match m.member_type {
+                                    osmpbf::RelMemberType::Node => MemberKind::Node,
+                                    osmpbf::RelMemberType::Way => MemberKind::Way,
+                                    osmpbf::RelMemberType::Relation => MemberKind::Relation,
+                                },
+                                id: m.member_id,
+                                role: m.role().unwrap_or_default().to_owned(),
+                            })
+                            .collect();
+                        relations.push(SourceRelation {
+                            id: r.id(),
+                            members,
+                            tags,
+                        });
+                    }
+                }
             });
-            Ok((ways, n_ways, n_nodes))
+            Ok((ways, relations, n_ways, n_nodes))
         })
         .collect::<Result<_, ReadError>>()?;
-    let ways_in_file = per_block.iter().map(|b| b.1).sum();
-    let nodes_in_file = per_block.iter().map(|b| b.2).sum();
-    let ways: Vec<SourceWay> = per_block.into_iter().flat_map(|b| b.0).collect();
+    let ways_in_file = per_block.iter().map(|b| b.2).sum();
+    let nodes_in_file = per_block.iter().map(|b| b.3).sum();
+    let mut ways: Vec<SourceWay> = Vec::new();
+    let mut relations: Vec<SourceRelation> = Vec::new();
+    for (w, r, _, _) in per_block {
+        ways.extend(w);
+        relations.extend(r);
+    }
     let used: HashSet<i64> = ways.iter().flat_map(|w| w.nodes.iter().copied()).collect();
 
     // Pass 2: the nodes the ways use, with their tags.
@@ -115,7 +149,14 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
     if blobs.is_empty() {
         diag.warn("PBF file without data blobs", String::new);
     }
-    Ok(finish(ways, nodes, ways_in_file, nodes_in_file, diag))
+    Ok(finish(
+        ways,
+        nodes,
+        relations,
+        ways_in_file,
+        nodes_in_file,
+        diag,
+    ))
 }
 
 /// Reads every blob with its byte offset; a truncated or corrupt file fails here with the offset of

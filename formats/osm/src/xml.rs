@@ -1,9 +1,12 @@
 //! Streaming OSM XML reader on quick-xml. Gzip-compressed files are read through flate2.
 
-use crate::collect::{finish, is_road};
+use crate::collect::{finish, is_restriction, is_road};
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
-use roadgen_ir::{Diagnostics, Location, ReadError, SourceData, SourceNode, SourceWay, Tags};
+use roadgen_ir::{
+    Diagnostics, Location, Member, MemberKind, ReadError, SourceData, SourceNode, SourceRelation,
+    SourceWay, Tags,
+};
 use std::fs::File;
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
@@ -16,6 +19,7 @@ pub fn read_xml(path: &Path) -> Result<SourceData, ReadError> {
     Ok(finish(
         parser.ways,
         parser.nodes,
+        parser.relations,
         parser.ways_in_file,
         parser.nodes_in_file,
         parser.diag,
@@ -48,6 +52,7 @@ enum Current {
     None,
     Node(SourceNode),
     Way(SourceWay),
+    Relation(SourceRelation),
     Other,
 }
 
@@ -56,6 +61,7 @@ struct Parser<'p> {
     reader: Reader<Box<dyn BufRead>>,
     nodes: Vec<SourceNode>,
     ways: Vec<SourceWay>,
+    relations: Vec<SourceRelation>,
     ways_in_file: u64,
     nodes_in_file: u64,
     diag: Diagnostics,
@@ -71,6 +77,7 @@ impl<'p> Parser<'p> {
             reader,
             nodes: Vec::new(),
             ways: Vec::new(),
+            relations: Vec::new(),
             ways_in_file: 0,
             nodes_in_file: 0,
             diag: Diagnostics::default(),
@@ -182,13 +189,36 @@ impl<'p> Parser<'p> {
                     tags: Tags::new(),
                 });
             }
+            (1, "relation") => {
+                let id = self.required_i64(e, "id")?;
+                self.current = Current::Relation(SourceRelation {
+                    id,
+                    members: Vec::new(),
+                    tags: Tags::new(),
+                });
+            }
             (1, _) => self.current = Current::Other,
             (2, "tag") => {
                 let (k, v) = (self.required_str(e, "k")?, self.required_str(e, "v")?);
                 match &mut self.current {
                     Current::Node(n) => drop(n.tags.insert(k, v)),
                     Current::Way(w) => drop(w.tags.insert(k, v)),
+                    Current::Relation(r) => drop(r.tags.insert(k, v)),
                     _ => {}
+                }
+            }
+            (2, "member") => {
+                if matches!(self.current, Current::Relation(_)) {
+                    let kind = match self.required_str(e, "type")?.as_str() {
+                        "node" => MemberKind::Node,
+                        "way" => MemberKind::Way,
+                        _ => MemberKind::Relation,
+                    };
+                    let id = self.required_i64(e, "ref")?;
+                    let role = self.attr(e, "role")?.unwrap_or_default();
+                    if let Current::Relation(r) = &mut self.current {
+                        r.members.push(Member { kind, id, role });
+                    }
                 }
             }
             (2, "nd") => {
@@ -212,6 +242,7 @@ impl<'p> Parser<'p> {
         match std::mem::replace(&mut self.current, Current::None) {
             Current::Node(n) => self.nodes.push(n),
             Current::Way(w) if is_road(&w.tags) => self.ways.push(w),
+            Current::Relation(r) if is_restriction(&r.tags) => self.relations.push(r),
             _ => {}
         }
     }

@@ -122,6 +122,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
             height: None,
             roundabout,
             ilanes: Vec::new(),
+            forbidden: Vec::new(),
         });
     }
     cx.stats.clamped_corners = intersections

@@ -1,0 +1,231 @@
+//! Turn restrictions (OSM `type=restriction` relations): read from the source by the `topology`
+//! stage into the graph's [`TurnRestriction`]s, and resolved at each Intersection by the `ilanes`
+//! stage into the movements (incoming road → outgoing road) it must not connect. What cannot be
+//! applied is skipped, counted and named in the warnings, never a failure.
+
+use roadgen_ir::{
+    Diagnostics, Intersection, JunctionId, MemberKind, RestrictionKind, RoadGraph, RoadId,
+    SourceRelation, TurnRestriction, Via,
+};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+
+/// The warning for a restriction that cannot be applied, with its reason.
+pub fn skipped(reason: &str) -> String {
+    format!("turn restriction skipped ({reason})")
+}
+
+/// The restrictions for cars among `relations`; the others are counted in `diag`.
+pub fn read(relations: &[SourceRelation], diag: &mut Diagnostics) -> Vec<TurnRestriction> {
+    let mut out = Vec::new();
+    for r in relations {
+        match restriction(r) {
+            Ok(t) => out.push(t),
+            Err(reason) => diag.warn(&skipped(reason), || format!("relation {}", r.id)),
+        }
+    }
+    out
+}
+
+/// Keys that give the restriction for cars, the most specific first.
+const FOR_CARS: &[&str] = &[
+    "restriction:motorcar",
+    "restriction:motor_vehicle",
+    "restriction:vehicle",
+    "restriction",
+];
+
+/// Why a restriction that cars may ignore is not applied.
+const OTHERS: &str = "for other vehicles than cars";
+
+/// Vehicle classes whose exception lets cars through.
+const CARS: &[&str] = &["motorcar", "motor_vehicle", "vehicle"];
+
+/// The restriction for cars, or why there is none (other vehicles only: buses, lorries,
+/// bicycles; or a broken relation).
+fn restriction(r: &SourceRelation) -> Result<TurnRestriction, &'static str> {
+    // `type=restriction:hgv` restricts that vehicle alone, under the `restriction:hgv` key.
+    let typed = r
+        .tags
+        .get("type")
+        .and_then(|t| t.strip_prefix("restriction:"));
+    if typed.is_some_and(|v| !CARS.contains(&v)) {
+        return Err(OTHERS);
+    }
+    let value = FOR_CARS
+        .iter()
+        .find_map(|k| r.tags.get(*k))
+        .or_else(|| typed.and_then(|v| r.tags.get(&format!("restriction:{v}"))));
+    let Some(value) = value else {
+        return if r.tags.keys().any(|k| k.starts_with("restriction")) {
+            Err(OTHERS)
+        } else {
+            Err("no restriction tag")
+        };
+    };
+    if r.tags
+        .get("except")
+        .is_some_and(|e| e.split(';').any(|v| CARS.contains(&v.trim())))
+    {
+        return Err(OTHERS);
+    }
+    let kind = if value.starts_with("no_") {
+        RestrictionKind::No
+    } else if value.starts_with("only_") {
+        RestrictionKind::Only
+    } else {
+        return Err("unknown restriction value");
+    };
+    let of = |role: &str, kind: MemberKind| -> Vec<i64> {
+        r.members
+            .iter()
+            .filter(|m| m.role == role && m.kind == kind)
+            .map(|m| m.id)
+            .collect()
+    };
+    let (from, to) = (of("from", MemberKind::Way), of("to", MemberKind::Way));
+    let (via_nodes, via_ways) = (of("via", MemberKind::Node), of("via", MemberKind::Way));
+    let (&[from], &[to]) = (from.as_slice(), to.as_slice()) else {
+        return Err("not one from way and one to way");
+    };
+    let via = match (via_nodes.as_slice(), via_ways.is_empty()) {
+        (&[n], true) => Via::Node(n),
+        (&[], false) => Via::Ways(via_ways),
+        _ => return Err("no via, or a via node and ways"),
+    };
+    Ok(TurnRestriction {
+        id: r.id,
+        kind,
+        from,
+        via,
+        to,
+    })
+}
+
+/// An incoming or outgoing leg of an Intersection: its road, that road's way, and the node where
+/// it meets the Intersection.
+pub struct LegEnd {
+    pub road: RoadId,
+    pub way: i64,
+    pub node: i64,
+}
+
+/// The movements `restrictions` forbid at `inter` (incoming road, outgoing road), and the ids of
+/// the restrictions applied there; those that concern it but cannot be resolved go to `diag`.
+pub fn forbidden_at(
+    graph: &RoadGraph,
+    restrictions: &[&TurnRestriction],
+    inter: &Intersection,
+    ins: &[LegEnd],
+    outs: &[LegEnd],
+    diag: &mut Diagnostics,
+) -> (BTreeSet<(RoadId, RoadId)>, Vec<i64>) {
+    let mut forbidden = BTreeSet::new();
+    let mut applied = Vec::new();
+    for r in restrictions {
+        let via_node = match &r.via {
+            Via::Node(n) => Some(*n),
+            Via::Ways(_) => None,
+        };
+        // The leg of `way` (arriving or leaving): at the via node where the way has several.
+        let pick = |legs: &[LegEnd], way: i64, role: &str| -> Result<RoadId, String> {
+            let mut all: Vec<&LegEnd> = legs.iter().filter(|l| l.way == way).collect();
+            if all.is_empty() {
+                // A from (to) way short enough to lie inside the joined junction: the movement
+                // begins (ends) on the leg that meets it there.
+                let ends = inside_ends(graph, inter.junction, way);
+                all = legs
+                    .iter()
+                    .filter(|l| ends.contains(&l.node) && Some(l.node) != via_node)
+                    .collect();
+            }
+            let at: Vec<&LegEnd> = match via_node {
+                Some(n) if all.len() > 1 => all.iter().copied().filter(|l| l.node == n).collect(),
+                _ => all,
+            };
+            let moving = if role == "from" {
+                "arrive by"
+            } else {
+                "leave by"
+            };
+            match at.as_slice() {
+                [one] => Ok(one.road),
+                [] => Err(format!("no lane can {moving} its {role} way there")),
+                _ => Err(format!("its {role} way passes through the via")),
+            }
+        };
+        match (pick(ins, r.from, "from"), pick(outs, r.to, "to")) {
+            (Ok(from), Ok(to)) => {
+                match r.kind {
+                    RestrictionKind::No => {
+                        forbidden.insert((from, to));
+                    }
+                    RestrictionKind::Only => {
+                        forbidden
+                            .extend(outs.iter().filter(|o| o.road != to).map(|o| (from, o.road)));
+                    }
+                }
+                applied.push(r.id);
+            }
+            (Err(reason), _) | (_, Err(reason)) => {
+                let node = inter.nodes.first().copied().unwrap_or_default();
+                diag.warn(&skipped(&reason), || {
+                    format!("relation {} at the junction at node {node}", r.id)
+                });
+            }
+        }
+    }
+    (forbidden, applied)
+}
+
+/// The restrictions at each junction: by their via node, or by via ways that lie inside one
+/// junction (its internal segments: a dual carriageway's crossing joined into one). Those whose
+/// via is not in the network, or whose via ways reach from one junction to another, are skipped
+/// with the reason (a SUMO junction has no rule for a movement across two of them).
+pub fn by_junction<'g>(
+    graph: &'g RoadGraph,
+    diag: &mut Diagnostics,
+) -> BTreeMap<JunctionId, Vec<&'g TurnRestriction>> {
+    let junction_of: HashMap<i64, JunctionId> = graph
+        .nodes
+        .iter()
+        .map(|n| (n.source_id, n.junction))
+        .collect();
+    let mut out: BTreeMap<JunctionId, Vec<&TurnRestriction>> = BTreeMap::new();
+    for r in &graph.restrictions {
+        let at = match &r.via {
+            Via::Node(n) => junction_of
+                .get(n)
+                .copied()
+                .ok_or("via node not at a junction"),
+            Via::Ways(ways) => {
+                let inside: BTreeSet<Option<JunctionId>> = graph
+                    .segments
+                    .iter()
+                    .filter(|s| ways.contains(&s.way_id))
+                    .map(|s| s.internal_to)
+                    .collect();
+                match inside.into_iter().collect::<Vec<_>>().as_slice() {
+                    [Some(j)] => Ok(*j),
+                    [] => Err("via way not in the network"),
+                    _ => Err("via ways from one junction to another"),
+                }
+            }
+        };
+        match at {
+            Ok(j) => out.entry(j).or_default().push(r),
+            Err(reason) => diag.warn(&skipped(reason), || format!("relation {}", r.id)),
+        }
+    }
+    out
+}
+
+/// The input ids of the end nodes of way `way`'s segments inside junction `j`.
+fn inside_ends(graph: &RoadGraph, j: JunctionId, way: i64) -> BTreeSet<i64> {
+    graph
+        .segments
+        .iter()
+        .filter(|s| s.way_id == way && s.internal_to == Some(j))
+        .flat_map(|s| [s.from, s.to])
+        .map(|n| graph.node(n).source_id)
+        .collect()
+}

@@ -1,0 +1,276 @@
+//! Turn restrictions (issue 21): OSM `type=restriction` relations, read by both OSM readers,
+//! forbid their movements in every writer; those that cannot be applied are counted and named.
+
+mod common;
+
+use common::{osm_node, osm_way, run_checker, shared_tool};
+use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
+use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
+use std::collections::BTreeSet;
+use std::path::Path;
+
+fn relation(id: i64, tags: &[(&str, &str)], members: &[(&str, i64, &str)]) -> String {
+    let mut s = format!("<relation id=\"{id}\">");
+    for (kind, r, role) in members {
+        s += &format!("<member type=\"{kind}\" ref=\"{r}\" role=\"{role}\"/>");
+    }
+    for (k, v) in tags {
+        s += &format!("<tag k=\"{k}\" v=\"{v}\"/>");
+    }
+    s + "</relation>\n"
+}
+
+/// A crossing of two junctions 5 m apart, joined into one (`--junction-join`): node 1 with the
+/// west (way 12) and north (way 11) legs, node 5 with the east (way 10) and south (way 13) legs,
+/// way 20 between them. West of the west leg's end, way 14 goes on.
+fn fixture() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, 0.0, 0.0),
+        (5, 5.0, 0.0),
+        (2, 80.0, 0.0),
+        (3, 0.0, 80.0),
+        (4, -80.0, 0.0),
+        (6, 5.0, -80.0),
+        (7, -160.0, 0.0),
+    ] {
+        s += &osm_node(id, x, y);
+    }
+    let primary = [("highway", "primary")];
+    let residential = [("highway", "residential")];
+    s += &osm_way(10, &[5, 2], &primary);
+    s += &osm_way(11, &[1, 3], &residential);
+    s += &osm_way(12, &[1, 4], &primary);
+    s += &osm_way(13, &[5, 6], &residential);
+    s += &osm_way(14, &[4, 7], &primary);
+    s += &osm_way(20, &[1, 5], &primary);
+    let no = |v| [("type", "restriction"), ("restriction", v)];
+    // From the west, no left turn north.
+    s += &relation(
+        101,
+        &no("no_left_turn"),
+        &[("way", 12, "from"), ("node", 1, "via"), ("way", 11, "to")],
+    );
+    // From the south, straight on only (north, across the joined junction's inner way).
+    s += &relation(
+        102,
+        &no("only_straight_on"),
+        &[("way", 13, "from"), ("way", 20, "via"), ("way", 11, "to")],
+    );
+    // From the east, no right turn north, except for buses: it holds for cars.
+    s += &relation(
+        103,
+        &[
+            ("type", "restriction"),
+            ("restriction", "no_right_turn"),
+            ("except", "bus"),
+        ],
+        &[("way", 10, "from"), ("node", 5, "via"), ("way", 11, "to")],
+    );
+    // From the east, no left turn south, except for cars: not applied.
+    s += &relation(
+        104,
+        &[
+            ("type", "restriction"),
+            ("restriction", "no_left_turn"),
+            ("except", "motorcar"),
+        ],
+        &[("way", 10, "from"), ("node", 5, "via"), ("way", 13, "to")],
+    );
+    // A U-turn ban from the north back north through the west leg and way 14's junction: its via
+    // way runs from one junction to another, which SUMO cannot say; skipped and named.
+    s += &relation(
+        105,
+        &no("no_u_turn"),
+        &[("way", 11, "from"), ("way", 12, "via"), ("way", 14, "to")],
+    );
+    // Lorries only.
+    s += &relation(
+        106,
+        &[
+            ("type", "restriction:hgv"),
+            ("restriction:hgv", "no_straight_on"),
+        ],
+        &[("way", 12, "from"), ("node", 1, "via"), ("way", 20, "to")],
+    );
+    // Broken: no to way.
+    s += &relation(
+        107,
+        &no("no_left_turn"),
+        &[("way", 12, "from"), ("node", 1, "via")],
+    );
+    s + "</osm>\n"
+}
+
+fn build_at(dir: &Path, name: &str, text: &str) -> Outcome {
+    let input = dir.join(name);
+    std::fs::write(&input, text).unwrap();
+    build(&input, &BuildOptions::default(), &Silent).unwrap()
+}
+
+/// The movements (way in, way out) of every I_Lane.
+fn movements(o: &Outcome) -> BTreeSet<(i64, i64)> {
+    let n = o.network();
+    n.ilanes
+        .iter()
+        .map(|il| {
+            let way = |l: roadgen_ir::LaneId| n.roads[n.lanes[l].road].way_id;
+            (way(il.from), way(il.to))
+        })
+        .collect()
+}
+
+#[test]
+fn restrictions_forbid_their_movements_in_every_writer() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = build_at(dir.path(), "restricted.osm", &fixture());
+    assert_eq!(
+        o.network().intersections.len(),
+        2,
+        "one joined crossing, node 4"
+    );
+    let m = movements(&o);
+    // Without restrictions every leg reaches every other (U-turns aside).
+    let free = build_at(
+        dir.path(),
+        "free.osm",
+        &fixture()
+            .lines()
+            .filter(|l| !l.starts_with("<relation"))
+            .collect::<Vec<_>>()
+            .join("\n"),
+    );
+    let all = movements(&free);
+    for forbidden in [(12, 11), (13, 10), (13, 12), (10, 11)] {
+        assert!(
+            all.contains(&forbidden),
+            "{forbidden:?} exists unrestricted"
+        );
+        assert!(!m.contains(&forbidden), "{forbidden:?} is forbidden");
+    }
+    // What is still allowed: the only_straight_on's movement, the car exception, the rest.
+    for allowed in [
+        (13, 11),
+        (10, 13),
+        (10, 12),
+        (12, 10),
+        (12, 13),
+        (11, 12),
+        (12, 14),
+    ] {
+        assert!(m.contains(&allowed), "{allowed:?} is allowed");
+    }
+    assert_eq!(m.len(), all.len() - 4);
+    let s = o.summary();
+    assert_eq!(s.network.passes.turn_restrictions_applied, 3);
+    let skipped = |reason: &str| {
+        let key = roadgen::stages::restrictions::skipped(reason);
+        s.warnings.get(&key).map_or(0, |w| w.count)
+    };
+    assert_eq!(skipped("for other vehicles than cars"), 2);
+    assert_eq!(skipped("via ways from one junction to another"), 1);
+    assert_eq!(skipped("not one from way and one to way"), 1);
+
+    // The writers: SUMO connections, OpenDRIVE connecting roads, GeoJSON I_Lanes.
+    let formats: Vec<_> = OUTPUTS
+        .iter()
+        .filter(|f| ["sumo", "opendrive", "geojson"].contains(&f.name))
+        .collect();
+    write_outputs(dir.path(), "out", &formats, &o, &OutputOptions::default()).unwrap();
+    let net = std::fs::read_to_string(dir.path().join("out.net.xml")).unwrap();
+    let way_of_edge = |e: &str| -> i64 {
+        e.trim_start_matches('-')
+            .split('#')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let sumo: BTreeSet<(i64, i64)> = net
+        .lines()
+        .filter(|l| l.contains("<connection from=\"") && !l.contains("from=\":"))
+        .map(|l| {
+            let attr = |k: &str| {
+                l.split(&format!("{k}=\""))
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap()
+            };
+            (way_of_edge(attr("from")), way_of_edge(attr("to")))
+        })
+        .filter(|(a, b)| a != b)
+        .collect();
+    assert_eq!(sumo, m.iter().copied().filter(|(a, b)| a != b).collect());
+    let xodr = std::fs::read_to_string(dir.path().join("out.xodr")).unwrap();
+    let n = o.network();
+    let odr: BTreeSet<(i64, i64)> = xodr
+        .split("<road ")
+        .skip(1)
+        .filter(|r| !r[..r.find('>').unwrap()].contains("junction=\"-1\""))
+        .map(|r| {
+            let end = |tag: &str| -> i64 {
+                let at = &r[r
+                    .find(&format!("<{tag} elementType=\"road\" elementId=\""))
+                    .unwrap()..];
+                let id: usize = at
+                    .split("elementId=\"")
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap()
+                    .parse()
+                    .unwrap();
+                n.roads[id].way_id
+            };
+            (end("predecessor"), end("successor"))
+        })
+        .collect();
+    assert_eq!(odr, m);
+    let geojson: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("out.geojson")).unwrap())
+            .unwrap();
+    let ilanes = geojson["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|f| f["properties"]["layer"] == "ilanes")
+        .count();
+    assert_eq!(ilanes, n.ilanes.len());
+    if let Some(checker) = shared_tool("check-sumo-net") {
+        let r = run_checker(
+            &checker,
+            &[dir.path().join("out.net.xml").to_str().unwrap()],
+        );
+        assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    }
+}
+
+/// The PBF reader reads the same relations as the XML reader (osmium converts the fixture).
+#[test]
+fn the_pbf_reader_reads_restrictions_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let xml = dir.path().join("r.osm");
+    std::fs::write(&xml, fixture()).unwrap();
+    let pbf = dir.path().join("r.osm.pbf");
+    let Ok(status) = std::process::Command::new("osmium")
+        .arg("cat")
+        .arg(&xml)
+        .arg("-o")
+        .arg(&pbf)
+        .status()
+    else {
+        eprintln!("osmium not found: skipped");
+        return;
+    };
+    assert!(status.success());
+    let a = build(&xml, &BuildOptions::default(), &Silent).unwrap();
+    let b = build(&pbf, &BuildOptions::default(), &Silent).unwrap();
+    assert_eq!(movements(&a), movements(&b));
+    assert_eq!(
+        b.summary().network.passes.turn_restrictions_applied,
+        a.summary().network.passes.turn_restrictions_applied
+    );
+}
