@@ -5,10 +5,10 @@
 //! Lane choice, in the spirit of the paper's Algorithm 1 (lanes paired in order, counts clamped):
 //! right turns leave from the rightmost lane into the rightmost lane, left turns from the leftmost
 //! into the leftmost (both as seen from the kerb: mirrored under left-hand traffic, where the
-//! leftmost lane is the kerb's), straight movements pair lanes in order; OSM `turn:lanes` overrides this where
-//! tagged. No U-turns, and no movement a turn restriction forbids ([`super::restrictions`]).
-//! Lanes that no rule served are connected afterwards so that every incoming lane
-//! has an exit and every outgoing lane an entry where the law allows one.
+//! leftmost lane is the kerb's), straight movements pair lanes in order; OSM `turn:lanes`
+//! overrides this where tagged. No U-turns, and no movement a turn restriction forbids
+//! ([`super::restrictions`]). Lanes that no rule served are connected afterwards so that every
+//! incoming lane has an exit and every outgoing lane an entry where the law allows one.
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -117,7 +117,6 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             None => BTreeSet::new(),
         };
         let allowed_move = |from: RoadId, to: RoadId| !forbidden.contains(&(from, to));
-        let forbidden_here: Vec<(RoadId, RoadId)> = forbidden.iter().copied().collect();
         // The movement from each incoming leg to each outgoing leg, decided once per leg pair so
         // that every I_Lane of it is labelled alike and lanes are paired for it consistently.
         let mut leg_turn: BTreeMap<(RoadId, RoadId), Turn> = BTreeMap::new();
@@ -218,7 +217,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 }
             }
         }
-        net.intersections[inter].forbidden = forbidden_here;
+        // A BTreeSet iterates sorted, as the IR keeps them.
+        net.intersections[inter].forbidden = forbidden.into_iter().collect();
         for ((f, t), turn) in pairs {
             let (lf, lt) = (lane(f), lane(t));
             let control = controls(lf, lt, turn);
