@@ -11,9 +11,10 @@
 //! 5. the command line (`src/main.rs`, feature `cli`).
 //!
 //! Besides: the [`options`] and the [`typemap`] (road classes) with the [`tags`] that refine
-//! them, the local metric CRS ([`projection`]), the DEMs as one height field ([`dems`]), the
+//! them (and [`access`]: who may use each lane), the local metric CRS ([`projection`]), the DEMs as one height field ([`dems`]), the
 //! geometry the stages share ([`geometry`]), the [`summary`] (the report) and the [`demo`].
 
+pub mod access;
 pub mod check;
 pub mod demo;
 pub mod dems;

@@ -1,7 +1,7 @@
 //! Road attributes from OSM tags, with the typemap filling what the tags leave out.
 
 use crate::typemap::{ClassSpec, Typemap};
-use roadgen_ir::{Diagnostics, RoadAttrs, Tags};
+use roadgen_ir::{Diagnostics, DrivingSide, RoadAttrs, Tags};
 
 /// Which way a road may be driven, relative to its node order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,17 +37,31 @@ fn flag(tags: &Tags, key: &str) -> bool {
         .is_some_and(|v| !matches!(v.as_str(), "no" | "false" | "0"))
 }
 
+/// What [`road_attrs`] reads a way's tags with.
+pub struct Way<'a> {
+    pub id: i64,
+    pub tags: &'a Tags,
+    pub class: &'a str,
+    pub spec: &'a ClassSpec,
+    /// The way was reversed (`oneway=-1`), which also swaps its `:forward` and `:backward` tags.
+    pub reversed: bool,
+}
+
 /// Road attributes for a way whose node order is already the forward direction (`oneway=-1` ways
-/// reversed, which also swaps their `:forward` and `:backward` tags: `reversed` says so).
+/// reversed), under the network's rule of the road (which kerb a bus lane is at).
 pub fn road_attrs(
-    way_id: i64,
-    tags: &Tags,
-    class: &str,
-    spec: &ClassSpec,
+    way: &Way,
     typemap: &Typemap,
-    reversed: bool,
+    side: DrivingSide,
     diag: &mut Diagnostics,
 ) -> RoadAttrs {
+    let &Way {
+        id: way_id,
+        tags,
+        class,
+        spec,
+        reversed,
+    } = way;
     let oneway = direction(tags, spec) != Direction::Both;
     let (fwd_key, bwd_key) = if reversed {
         ("backward", "forward")
@@ -83,6 +97,25 @@ pub fn road_attrs(
             (None, None, None) => (spec.lanes, spec.lanes),
         }
     };
+    // Who may use each lane; bus lanes and lanes against a one-way road may add lanes.
+    let uses = crate::access::road_use(
+        &crate::access::Request {
+            way_id,
+            tags,
+            class_allow: spec.allow,
+            oneway,
+            fwd_key,
+            bwd_key,
+            lanes_forward,
+            lanes_backward,
+            lanes_tagged: total.is_some() || fwd.is_some() || bwd.is_some(),
+            side,
+        },
+        diag,
+    );
+    let (lanes_forward, lanes_backward) = (uses.forward.len() as u8, uses.backward.len() as u8);
+    // A one-way road with a lane against it for some modes is two-way for them.
+    let oneway = lanes_backward == 0;
     let lanes_total = f64::from(lanes_forward + lanes_backward);
     let width = match tags.get("width") {
         Some(w) => parse_width(w).unwrap_or_else(|| {
@@ -139,6 +172,8 @@ pub fn road_attrs(
         priority: spec.priority,
         turn_lanes_forward,
         turn_lanes_backward,
+        lane_use_forward: uses.forward,
+        lane_use_backward: uses.backward,
         roundabout: is_roundabout(tags),
         bridge: flag(tags, "bridge"),
         tunnel: flag(tags, "tunnel"),
@@ -219,7 +254,14 @@ mod tests {
         let spec = t.class(&class).unwrap();
         let reversed = direction(&tags, spec) == Direction::Backward;
         let mut d = Diagnostics::default();
-        (road_attrs(1, &tags, &class, spec, &t, reversed, &mut d), d)
+        let way = Way {
+            id: 1,
+            tags: &tags,
+            class: &class,
+            spec,
+            reversed,
+        };
+        (road_attrs(&way, &t, DrivingSide::Right, &mut d), d)
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! and the attribute mapping for shapefile/GeoJSON input. A built-in TOML file, optionally merged with
 //! the user's own.
 
-use roadgen_ir::AttributeMapping;
+use roadgen_ir::{AttributeMapping, Mode, Modes};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -26,6 +26,8 @@ pub struct ClassSpec {
     pub max_grade: Option<f64>,
     pub min_crest_radius: Option<f64>,
     pub min_sag_radius: Option<f64>,
+    /// Who may use the class's roads where no access tag says otherwise.
+    pub allow: Modes,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -43,6 +45,7 @@ struct PartialClass {
     max_grade: Option<f64>,
     min_crest_radius: Option<f64>,
     min_sag_radius: Option<f64>,
+    allow: Option<Vec<String>>,
 }
 
 impl PartialClass {
@@ -61,6 +64,7 @@ impl PartialClass {
             max_grade: self.max_grade.or(base.max_grade),
             min_crest_radius: self.min_crest_radius.or(base.min_crest_radius),
             min_sag_radius: self.min_sag_radius.or(base.min_sag_radius),
+            allow: self.allow.clone().or_else(|| base.allow.clone()),
         }
     }
 
@@ -82,6 +86,21 @@ impl PartialClass {
             max_grade: self.max_grade,
             min_crest_radius: self.min_crest_radius,
             min_sag_radius: self.min_sag_radius,
+            allow: match &self.allow {
+                None => Modes::ALL,
+                Some(names) => names
+                    .iter()
+                    .map(|n| {
+                        Mode::from_name(n).ok_or_else(|| {
+                            let known: Vec<_> = Mode::ALL.iter().map(|m| m.name()).collect();
+                            format!(
+                                "class '{class}': 'allow' names '{n}', not one of {}",
+                                known.join(", ")
+                            )
+                        })
+                    })
+                    .collect::<Result<Modes, String>>()?,
+            },
         };
         let optional = [
             ("max_grade", spec.max_grade),

@@ -113,6 +113,15 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         if angle(f_dir, i_start) > HEADING_TOLERANCE || angle(t_dir, i_end) > HEADING_TOLERANCE {
             v.add(|| format!("I_Lane {i}: heading differs from its lanes by more than 0.5°"));
         }
+        let both = f.allowed.intersection(t.allowed);
+        if il.allowed != both || both.is_empty() {
+            v.add(|| {
+                format!(
+                    "I_Lane {i}: admits {:?}, its lanes have {:?} in common",
+                    il.allowed, both
+                )
+            });
+        }
     }
     if after >= PassId::ILanes {
         let mut exits: roadgen_ir::IdVec<roadgen_ir::Lane, _> =
@@ -130,16 +139,16 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
         for l in &net.lanes {
             if let Some(i) = l.from {
-                leaving[i].push(l.road);
+                leaving[i].push((l.road, l.allowed));
             }
             if let Some(i) = l.to {
-                arriving[i].push(l.road);
+                arriving[i].push((l.road, l.allowed));
             }
         }
         for l in &net.lanes {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
-            // Intersection on another road) or is forbidden by a turn restriction, and likewise
-            // for entries.
+            // Intersection on another road), is forbidden by a turn restriction or admits none of
+            // the lane's road users, and likewise for entries.
             let forbidden = |i: roadgen_ir::IntersectionId, from, to| {
                 net.intersections[i]
                     .forbidden
@@ -148,9 +157,11 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             };
             if let Some(i) = l.to
                 && exits[l.id] == 0
-                && leaving[i]
-                    .iter()
-                    .any(|r| *r != l.road && !forbidden(i, l.road, *r))
+                && leaving[i].iter().any(|(r, m)| {
+                    *r != l.road
+                        && !forbidden(i, l.road, *r)
+                        && !m.intersection(l.allowed).is_empty()
+                })
             {
                 v.add(|| {
                     format!(
@@ -163,9 +174,11 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             }
             if let Some(i) = l.from
                 && entries[l.id] == 0
-                && arriving[i]
-                    .iter()
-                    .any(|r| *r != l.road && !forbidden(i, *r, l.road))
+                && arriving[i].iter().any(|(r, m)| {
+                    *r != l.road
+                        && !forbidden(i, *r, l.road)
+                        && !m.intersection(l.allowed).is_empty()
+                })
             {
                 v.add(|| {
                     format!(

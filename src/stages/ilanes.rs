@@ -6,14 +6,15 @@
 //! right turns leave from the rightmost lane into the rightmost lane, left turns from the leftmost
 //! into the leftmost (both as seen from the kerb: mirrored under left-hand traffic, where the
 //! leftmost lane is the kerb's), straight movements pair lanes in order; OSM `turn:lanes`
-//! overrides this where tagged. No U-turns, and no movement a turn restriction forbids
+//! overrides this where tagged. Lanes are paired among those that admit the same road users (a
+//! bus lane into the next bus lane), and an I_Lane admits what both its lanes admit. No U-turns, and no movement a turn restriction forbids
 //! ([`super::restrictions`]). Lanes that no rule served are connected afterwards so that every
 //! incoming lane has an exit and every outgoing lane an entry where the law allows one.
 
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{self, bezier, polyline};
-use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, Point2, RoadId, Turn};
+use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, Modes, Point2, RoadId, Turn};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The way on at a junction may bend by up to this (radians, 60°) and still be straight on.
@@ -141,71 +142,91 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             for t in &targets {
                 leg_turn.insert((*in_road, t.3), t.1);
             }
-            let n = in_lanes.len();
-            let tagged = in_lanes.iter().all(|id| lane(*id).turns.is_some());
-            for (_, turn, out_lanes, _) in &targets {
-                let p = out_lanes.len();
-                let code = class_code(*turn);
-                let mut from: Vec<usize> = if tagged {
-                    (0..n)
-                        .filter(|&k| {
-                            allowed(lane(in_lanes[k]).turns.as_deref().unwrap_or(""))
-                                .contains(&code)
-                        })
-                        .collect()
-                } else {
-                    Vec::new()
-                };
-                // Lanes are numbered from the kerb: the kerb-side turn (right under right-hand
-                // traffic) leaves from lane 0 into lane 0, the turn across the oncoming traffic
-                // (and a U-turn) from the innermost lane into the innermost.
-                let kerb_side = *turn == side.kerb_turn();
-                if from.is_empty() {
-                    from = match turn {
-                        Turn::Straight => (0..n).collect(),
-                        _ if kerb_side => vec![0],
-                        _ => vec![n - 1],
+            // Lanes that admit the same road users are paired among themselves, each group
+            // with the outgoing lanes that suit it best ([`suited`]): a bus lane continues into
+            // the bus lane beyond, the general lanes into the general lanes.
+            for group in groups(in_lanes, &lane) {
+                let n = group.len();
+                let modes = lane(group[0]).allowed;
+                let tagged = group.iter().all(|id| lane(*id).turns.is_some());
+                for (_, turn, out_lanes, _) in &targets {
+                    let out_lanes = suited(out_lanes, modes, &lane);
+                    if out_lanes.is_empty() {
+                        continue;
+                    }
+                    let p = out_lanes.len();
+                    let code = class_code(*turn);
+                    let mut from: Vec<usize> = if tagged {
+                        (0..n)
+                            .filter(|&k| {
+                                allowed(lane(group[k]).turns.as_deref().unwrap_or(""))
+                                    .contains(&code)
+                            })
+                            .collect()
+                    } else {
+                        Vec::new()
                     };
-                }
-                let m = from.len();
-                for (rank, &k) in from.iter().enumerate() {
-                    let target = match turn {
-                        Turn::Straight => (rank * p / m).min(p - 1),
-                        _ if kerb_side => rank.min(p - 1),
-                        _ => p.saturating_sub(m - rank).min(p - 1),
-                    };
-                    pairs.insert((in_lanes[k], out_lanes[target]), *turn);
-                }
-                // Straight on into more lanes than arrive: the lanes fan out, so that every lane
-                // of the way on can be reached from the lanes before it (a road widening from one
-                // lane to two must not leave traffic in a lane that only turns).
-                if *turn == Turn::Straight && p > m {
-                    for (q, out) in out_lanes.iter().enumerate() {
-                        pairs.insert((in_lanes[from[q * m / p]], *out), *turn);
+                    // Lanes are numbered from the kerb: the kerb-side turn (right under
+                    // right-hand traffic) leaves from lane 0 into lane 0, the turn across the
+                    // oncoming traffic (and a U-turn) from the innermost lane into the innermost.
+                    let kerb_side = *turn == side.kerb_turn();
+                    if from.is_empty() {
+                        from = match turn {
+                            Turn::Straight => (0..n).collect(),
+                            _ if kerb_side => vec![0],
+                            _ => vec![n - 1],
+                        };
+                    }
+                    let m = from.len();
+                    for (rank, &k) in from.iter().enumerate() {
+                        let target = match turn {
+                            Turn::Straight => (rank * p / m).min(p - 1),
+                            _ if kerb_side => rank.min(p - 1),
+                            _ => p.saturating_sub(m - rank).min(p - 1),
+                        };
+                        pairs.insert((group[k], out_lanes[target]), *turn);
+                    }
+                    // Straight on into more lanes than arrive: the lanes fan out, so that every
+                    // lane of the way on can be reached from the lanes before it (a road
+                    // widening from one lane to two must not leave traffic in a lane that only
+                    // turns).
+                    if *turn == Turn::Straight && p > m {
+                        for (q, out) in out_lanes.iter().enumerate() {
+                            pairs.insert((group[from[q * m / p]], *out), *turn);
+                        }
                     }
                 }
             }
-            // An incoming lane no rule served takes the straightest target.
-            if let Some((_, turn, best, _)) = targets
-                .iter()
-                .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
-            {
-                for (k, id) in in_lanes.iter().enumerate() {
-                    if !pairs.keys().any(|(f, _)| f == id) {
-                        pairs.insert((*id, best[(k * best.len() / n).min(best.len() - 1)]), *turn);
-                    }
+            // An incoming lane no rule served takes the straightest target it may enter.
+            for (k, id) in in_lanes.iter().enumerate() {
+                if pairs.keys().any(|(f, _)| f == id) {
+                    continue;
+                }
+                let modes = lane(*id).allowed;
+                let best = targets
+                    .iter()
+                    .map(|(a, turn, v, _)| (a, turn, suited(v, modes, &lane)))
+                    .filter(|(_, _, v)| !v.is_empty())
+                    .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()));
+                if let Some((_, turn, best)) = best {
+                    let n = in_lanes.len();
+                    pairs.insert((*id, best[(k * best.len() / n).min(best.len() - 1)]), *turn);
                 }
             }
         }
-        // An outgoing lane nobody reaches takes the straightest incoming leg's nearest lane.
+        // An outgoing lane nobody reaches takes the straightest incoming leg's nearest lane that
+        // shares a road user with it.
         for (out_road, out_lanes) in &outs {
             for (q, id) in out_lanes.iter().enumerate() {
                 if pairs.keys().any(|(_, t)| t == id) {
                     continue;
                 }
+                let modes = lane(*id).allowed;
                 let best = ins
                     .iter()
                     .filter(|(r, _)| *r != out_road && allowed_move(**r, *out_road))
+                    .map(|(r, v)| (r, suited(v, modes, &lane)))
+                    .filter(|(_, v)| !v.is_empty())
                     .map(|(r, v)| (turn_angle(lane(v[0]), lane(*id)).abs(), r, v))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, r, v)) = best {
@@ -221,6 +242,10 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         net.intersections[inter].forbidden = forbidden.into_iter().collect();
         for ((f, t), turn) in pairs {
             let (lf, lt) = (lane(f), lane(t));
+            let modes = lf.allowed.intersection(lt.allowed);
+            if modes.is_empty() {
+                continue;
+            }
             let control = controls(lf, lt, turn);
             let centre = bezier::sample(&control, 1.0);
             let length = polyline::length(&centre);
@@ -232,6 +257,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 from: f,
                 to: t,
                 turn,
+                allowed: modes,
                 control,
                 centre,
                 length,
@@ -252,6 +278,43 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         .collect();
     net.ilanes = ilanes;
     Ok(())
+}
+
+/// The lanes of a leg (ordered from the kerb) in groups that admit the same road users, in the
+/// order of their first lane.
+fn groups<'a>(lanes: &[LaneId], lane: &impl Fn(LaneId) -> &'a Lane) -> Vec<Vec<LaneId>> {
+    let mut groups: Vec<Vec<LaneId>> = Vec::new();
+    for &id in lanes {
+        match groups
+            .iter_mut()
+            .find(|g| lane(g[0]).allowed == lane(id).allowed)
+        {
+            Some(g) => g.push(id),
+            None => groups.push(vec![id]),
+        }
+    }
+    groups
+}
+
+/// The outgoing lanes (ordered from the kerb) a group of lanes admitting `modes` continues into:
+/// those admitting the same road users, else those admitting all of them and more (a bus lane
+/// into a street without one), else those admitting some of them (a street into a busway).
+fn suited<'a>(lanes: &[LaneId], modes: Modes, lane: &impl Fn(LaneId) -> &'a Lane) -> Vec<LaneId> {
+    let tiers: [&dyn Fn(Modes) -> bool; 3] =
+        [&|m| m == modes, &|m| m.intersection(modes) == modes, &|m| {
+            !m.intersection(modes).is_empty()
+        }];
+    for fits in tiers {
+        let v: Vec<LaneId> = lanes
+            .iter()
+            .copied()
+            .filter(|id| fits(lane(*id).allowed))
+            .collect();
+        if !v.is_empty() {
+            return v;
+        }
+    }
+    Vec::new()
 }
 
 /// Leg movements relative to each other (targets sorted from the sharpest right): the straightest

@@ -1,14 +1,15 @@
 //! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction. The carriageway is
 //! divided evenly: under right-hand traffic forward lanes fill it from the right edge and backward
 //! lanes from the left edge (left-hand traffic mirrors it), so on two-way roads the divider is the
-//! Seg_Axis when both directions have as many lanes. Lanes are numbered from the kerb. Lane
-//! centre lines are offsets of the Seg_Axis.
+//! Seg_Axis when both directions have as many lanes. Lanes are numbered from the kerb and carry who may
+//! use them (the road's lane uses, [`crate::access`]). Lane centre lines are offsets of the
+//! Seg_Axis.
 
 use super::ends::seg_end_point;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::offset;
-use roadgen_ir::{DrivingSide, Lane, LaneId, Side};
+use roadgen_ir::{DrivingSide, Lane, LaneId, LaneUse, Side};
 
 pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
@@ -35,7 +36,24 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         };
         let fwd_turns = turns(&a.turn_lanes_forward, f);
         let bwd_turns = turns(&a.turn_lanes_backward, bw);
-        for (forward, count, turn_list) in [(true, f, fwd_turns), (false, bw, bwd_turns)] {
+        // Lane uses are listed left to right too.
+        let uses = |list: &[LaneUse], count: u8| -> Vec<LaneUse> {
+            let mut list = if list.len() == count as usize {
+                list.to_vec()
+            } else {
+                vec![LaneUse::OPEN; count as usize]
+            };
+            if side == DrivingSide::Right {
+                list.reverse();
+            }
+            list
+        };
+        let fwd_uses = uses(&a.lane_use_forward, f);
+        let bwd_uses = uses(&a.lane_use_backward, bw);
+        for (forward, count, turn_list, use_list) in [
+            (true, f, fwd_turns, fwd_uses),
+            (false, bw, bwd_turns, bwd_uses),
+        ] {
             for k in 0..count {
                 // From the right edge forward and the left edge backward, mirrored on the left.
                 let off = side.sign()
@@ -89,6 +107,8 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     from,
                     to,
                     turns: turn_list[k as usize].clone(),
+                    allowed: use_list[k as usize].allowed,
+                    destination_only: use_list[k as usize].destination_only,
                     heights: None,
                 });
                 net.links[link].lanes.push(id);

@@ -113,13 +113,21 @@ pub fn run(cx: &mut Context, graph: RoadGraph) -> Result<Built, BuildError> {
         cx.diagnostics.warn(TIGHT_BEND, || format!("way {way}"));
     }
     let axes = Axes::new(axes);
-    let side = crate::driving_side::decide(cx.options.driving_side, &graph.georef.lonlat_bbox);
+    // Decided by the topology stage; a graph made otherwise (tests) is decided here.
+    let side = match &cx.stats.driving_side {
+        Some(d) => d.side,
+        None => {
+            let d = crate::driving_side::decide(cx.options.driving_side, &graph.georef.lonlat_bbox);
+            let side = d.side;
+            cx.stats.driving_side = Some(d);
+            side
+        }
+    };
     let network = Network {
         roads: roads_of(&graph, &axes),
-        driving_side: side.side,
+        driving_side: side,
         ..Network::empty(graph.georef.clone())
     };
-    cx.stats.driving_side = Some(side);
     Ok(Built {
         graph,
         axes,

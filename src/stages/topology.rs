@@ -37,7 +37,19 @@ pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildErro
         return Err(no_roads(b));
     }
     let positions = project(b, &ways)?;
-    let mut graph = split(b, &ways, &positions.local, positions.georef, &mut diag)?;
+    // The rule of the road, from where the data is: the tags are read under it (which kerb a
+    // bus lane is at).
+    let side = crate::driving_side::decide(cx.options.driving_side, &positions.georef.lonlat_bbox);
+    let driving = side.side;
+    cx.stats.driving_side = Some(side);
+    let mut graph = split(
+        b,
+        &ways,
+        &positions.local,
+        positions.georef,
+        driving,
+        &mut diag,
+    )?;
     if graph.segments.is_empty() {
         // Every road way was repaired away (missing nodes, one node, zero length): an empty
         // network would have no extent to place it by.
@@ -235,6 +247,7 @@ fn split(
     ways: &[Chosen],
     pos: &HashMap<i64, Point2>,
     georef: roadgen_ir::Georef,
+    side: roadgen_ir::DrivingSide,
     diag: &mut Diagnostics,
 ) -> Result<RoadGraph, BuildError> {
     // A way cut at missing nodes (only with --allow-missing-nodes) becomes several runs.
@@ -324,15 +337,14 @@ fn split(
         let attrs = attrs_cache
             .entry(w.way.id)
             .or_insert_with(|| {
-                tags::road_attrs(
-                    w.way.id,
-                    &w.way.tags,
-                    w.class,
+                let way = tags::Way {
+                    id: w.way.id,
+                    tags: &w.way.tags,
+                    class: w.class,
                     spec,
-                    &b.options.typemap,
-                    w.reversed,
-                    diag,
-                )
+                    reversed: w.reversed,
+                };
+                tags::road_attrs(&way, &b.options.typemap, side, diag)
             })
             .clone();
         let mut points: Vec<Point2> = Vec::with_capacity(piece.len());

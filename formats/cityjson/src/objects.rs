@@ -170,6 +170,28 @@ fn section(
         }),
     );
     o.parents = vec![way_id(r.way_id)];
+    // Who may use each lane, from the kerb of each direction, where a lane is not open to all
+    // (the TrafficAreas' usage says whom each Link admits).
+    let lanes: Vec<_> = [r.left_link, r.right_link]
+        .iter()
+        .flat_map(|l| &net.links[*l].lanes)
+        .map(|l| &net.lanes[*l])
+        .collect();
+    if lanes
+        .iter()
+        .any(|l| l.allowed != roadgen_ir::Modes::ALL || !l.destination_only.is_empty())
+    {
+        let list: Vec<_> = lanes
+            .iter()
+            .map(|l| {
+                json!({
+                    "forward": l.forward, "index": l.index_from_kerb, "allowed": l.allowed,
+                    "destination_only": l.destination_only,
+                })
+            })
+            .collect();
+        o.attributes.insert("lane_access".into(), list.into());
+    }
     let links = [(r.left_link, "left"), (r.right_link, "right")];
     // Its surface is cut out of the terrain (shares the TIN's vertices along its edges).
     let on_ground = links
@@ -184,7 +206,16 @@ fn section(
     let mut carriageways = parts.iter().filter(|p| p.kind == PartKind::Carriageway);
     let mut b = Builder::new(vertices);
     for (link, side) in links {
-        let surface = json!({ "type": "TrafficArea", "link": link.index(), "side": side });
+        // CityGML's usage of a TrafficArea: the road users its lanes admit.
+        let usage = net.links[link]
+            .lanes
+            .iter()
+            .fold(roadgen_ir::Modes::NONE, |m, l| {
+                m.union(net.lanes[*l].allowed)
+            });
+        let surface = json!({
+            "type": "TrafficArea", "link": link.index(), "side": side, "usage": usage,
+        });
         let ground = faces.get(&Surface::Link(link));
         let deck = carriageways.next();
         match (&net.ground_mesh, ground, deck) {

@@ -122,6 +122,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "layer": "lanes", "id": l.id.index(), "road": l.road.index(), "link": l.link.index(), "forward": l.forward,
                 "index": l.index_from_kerb, "width": (l.width * 100.0).round() / 100.0,
                 "from_intersection": l.from.map(|x| x.index()), "to_intersection": l.to.map(|x| x.index()), "turns": l.turns,
+                "allowed": l.allowed, "destination_only": l.destination_only,
             }),
         )?;
     }
@@ -132,6 +133,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             json!({
                 "layer": "ilanes", "id": il.id.index(), "intersection": il.intersection.index(), "from_lane": il.from.index(), "to_lane": il.to.index(),
                 "turn": format!("{:?}", il.turn).to_lowercase(), "length": (il.length * 100.0).round() / 100.0,
+                "allowed": il.allowed,
             }),
         )?;
     }

@@ -53,6 +53,10 @@ pub struct RoadAttrs {
     /// `turn:lanes:forward` / `turn:lanes:backward` (or `turn:lanes` on one-ways), lanes left to right.
     pub turn_lanes_forward: Option<String>,
     pub turn_lanes_backward: Option<String>,
+    /// What each lane admits (access tags, bus lanes), one entry per lane as `turn_lanes_*`
+    /// lists them: left to right looking along the lane's direction.
+    pub lane_use_forward: Vec<crate::LaneUse>,
+    pub lane_use_backward: Vec<crate::LaneUse>,
     pub roundabout: bool,
     pub bridge: bool,
     pub tunnel: bool,

@@ -11,6 +11,7 @@
 //! and a few rules that are not tied to one format (how source attributes map to tags, how problems are
 //! reported).
 
+mod access;
 mod builder;
 mod diag;
 mod error;
@@ -26,6 +27,7 @@ mod scene;
 mod semantic;
 mod source;
 
+pub use access::{LaneUse, Mode, Modes};
 pub use builder::LineSetBuilder;
 pub use diag::{Diagnostics, WarningKind};
 pub use error::{Location, ReadError};

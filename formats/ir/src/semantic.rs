@@ -218,6 +218,9 @@ pub struct Lane {
     pub to: Option<IntersectionId>,
     /// The lane's entry of `turn:lanes`, when tagged (`left`, `through;right`, ...).
     pub turns: Option<String>,
+    /// Who may use it, and who only to reach a destination on it.
+    pub allowed: crate::Modes,
+    pub destination_only: crate::Modes,
     /// Height of each point of `centre`, when a DEM was given (`elevation` stage).
     pub heights: Option<Vec<f64>>,
 }
@@ -240,6 +243,8 @@ pub struct ILane {
     pub from: LaneId,
     pub to: LaneId,
     pub turn: Turn,
+    /// Who may make the movement: what both its lanes admit (never empty).
+    pub allowed: crate::Modes,
     /// The Bezier control points.
     pub control: [Point2; 4],
     /// The curve sampled for drawing and measuring.

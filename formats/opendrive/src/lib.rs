@@ -9,6 +9,7 @@
 //! reference-line fit, for tests that measure the files (the OpenDRIVE reader of networks is a
 //! different thing, still to come).
 
+mod access;
 mod borders;
 mod geometry;
 mod junction;

@@ -323,6 +323,7 @@ fn connecting_road<'a>(
         from,
         to,
         speed_kmh: speed(lf).min(speed(lt)),
+        allowed: il.allowed,
     }
 }
 

@@ -47,6 +47,8 @@ pub struct Connecting {
     pub from: Contact,
     pub to: Contact,
     pub speed_kmh: f64,
+    /// Who may use it: its I_Lane's road users.
+    pub allowed: roadgen_ir::Modes,
 }
 
 /// A piece of a junction's 1.8 boundary, counter-clockwise.

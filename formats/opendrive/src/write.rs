@@ -7,7 +7,7 @@ use crate::signals::Signal;
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
-use roadgen_ir::Network;
+use roadgen_ir::{Modes, Network};
 use std::io::{self, Write};
 
 pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -255,7 +255,13 @@ fn road_lane<W: Write>(
     outermost: bool,
     speed: f64,
 ) -> io::Result<()> {
-    open(w, "lane", &[("id", &id.to_string()), ("type", "driving")])?;
+    let lane = if id > 0 {
+        r.left[id as usize - 1]
+    } else {
+        r.right[(-id) as usize - 1]
+    };
+    let kind = crate::access::lane_type(lane.allowed);
+    open(w, "lane", &[("id", &id.to_string()), ("type", kind)])?;
     for p in r.lane_width(id) {
         poly(w, "width", "sOffset", &p)?;
     }
@@ -271,7 +277,25 @@ fn road_lane<W: Write>(
         "speed",
         &[("sOffset", "0"), ("max", &num(speed)), ("unit", "km/h")],
     )?;
+    access(w, lane.allowed, lane.destination_only)?;
     close(w, "lane")
+}
+
+/// The lane's `<access>` rule where it has one (after `speed`, as the schema orders): one
+/// element per road user, in the `restriction` attribute. OpenDRIVE 1.8 also allows
+/// `<restriction>` children, but netconvert's reader requires the attribute.
+fn access<W: Write>(w: &mut Writer<W>, modes: Modes, destination: Modes) -> io::Result<()> {
+    let Some((rule, who)) = crate::access::rule(modes, destination) else {
+        return Ok(());
+    };
+    for t in who {
+        empty(
+            w,
+            "access",
+            &[("sOffset", "0"), ("rule", rule), ("restriction", t)],
+        )?;
+    }
+    Ok(())
 }
 
 fn centre_lane<W: Write>(w: &mut Writer<W>, mark: &str) -> io::Result<()> {
@@ -378,7 +402,8 @@ fn connecting<W: Write>(w: &mut Writer<W>, m: &OdrNet, c: &Connecting) -> io::Re
     // The schema's order: left, center, right.
     let one_lane = |w: &mut Writer<W>, side: &str, id: &str| -> io::Result<()> {
         open(w, side, &[])?;
-        open(w, "lane", &[("id", id), ("type", "driving")])?;
+        let kind = crate::access::lane_type(c.allowed);
+        open(w, "lane", &[("id", id), ("type", kind)])?;
         open(w, "link", &[])?;
         empty(w, "predecessor", &[("id", &c.from.lane.to_string())])?;
         empty(w, "successor", &[("id", &c.to.lane.to_string())])?;
@@ -394,6 +419,7 @@ fn connecting<W: Write>(w: &mut Writer<W>, m: &OdrNet, c: &Connecting) -> io::Re
                 ("unit", "km/h"),
             ],
         )?;
+        access(w, c.allowed, Modes::NONE)?;
         close(w, "lane")?;
         close(w, side)
     };

@@ -3,8 +3,8 @@
 //! order, with the right-of-way matrices SUMO's `request` rows are made of.
 
 use roadgen_ir::{
-    ConflictKind, DrivingSide, IntersectionId, LaneId, MAX_REGULATED_ILANES, Network, Point2,
-    RoadId, Turn,
+    ConflictKind, DrivingSide, IntersectionId, LaneId, MAX_REGULATED_ILANES, Modes, Network,
+    Point2, RoadId, Turn,
 };
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,6 +50,8 @@ pub struct Link {
     pub from: LaneId,
     pub to: LaneId,
     pub turn: Turn,
+    /// Who may make it.
+    pub allowed: Modes,
     /// The internal lane's centre line and length.
     pub centre: Vec<Point2>,
     pub length: f64,
@@ -308,6 +310,7 @@ fn build(net: &Network) -> SumoNet<'_> {
                     from: il.from,
                     to: il.to,
                     turn: il.turn,
+                    allowed: il.allowed,
                     centre: il.centre.clone(),
                     length: il.length,
                     heights: z.map(|z| vec![z; il.centre.len()]),
@@ -383,6 +386,12 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
         .iter()
         .find(|e| e.road == road && !e.lanes.contains(&arriving))?;
     let leaving = *back.lanes.last()?;
+    let allowed = net.lanes[arriving]
+        .allowed
+        .intersection(net.lanes[leaving].allowed);
+    if allowed.is_empty() {
+        return None;
+    }
     let (a, b) = (&net.lanes[arriving].centre, &net.lanes[leaving].centre);
     let (start, end) = (*a.last()?, b[0]);
     let outward = (start - a[a.len() - 2]).unit();
@@ -407,6 +416,7 @@ fn turnaround(net: &Network, edges: &[Edge], j: &Junction) -> Option<Link> {
         from: arriving,
         to: leaving,
         turn: Turn::UTurn,
+        allowed,
         heights: z.map(|z| vec![z; centre.len()]),
         centre,
         length,

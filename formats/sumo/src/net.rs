@@ -2,12 +2,12 @@
 //! internal edges, edges, traffic light programs, junctions, connections).
 
 use crate::model::{JunctionKind, Link, SumoNet, dir};
-use crate::permissions::disallow;
+use crate::permissions::{classes, permission};
 use crate::tls;
 use crate::xml::{XSI, empty, f2, point, schema, shape3, start};
 use quick_xml::Writer;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
-use roadgen_ir::{Network, Point2, polyline_length};
+use roadgen_ir::{Modes, Network, Point2, polyline_length};
 use std::collections::BTreeMap;
 use std::io::{self, Write};
 
@@ -76,20 +76,29 @@ fn type_id(class: &str) -> String {
 }
 
 fn types<W: Write>(w: &mut Writer<W>, net: &Network) -> io::Result<()> {
-    let mut classes = BTreeMap::new();
+    // A type admits whom any lane of its roads admits (each lane says its own).
+    let mut types = BTreeMap::new();
     for r in &net.roads {
-        classes
+        let t = types
             .entry(r.attrs.class.as_str())
-            .or_insert(r.attrs.priority);
+            .or_insert((r.attrs.priority, Modes::NONE));
+        for l in net.links[r.left_link]
+            .lanes
+            .iter()
+            .chain(&net.links[r.right_link].lanes)
+        {
+            t.1 = t.1.union(net.lanes[*l].allowed);
+        }
     }
-    for (class, priority) in classes {
+    for (class, (priority, modes)) in types {
+        let (key, value) = permission(modes);
         empty(
             w,
             "type",
             &[
                 ("id", &type_id(class)),
                 ("priority", &priority.to_string()),
-                ("disallow", &disallow(class)),
+                (key, &value),
             ],
         )?;
     }
@@ -128,7 +137,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
             let (from, to) = (&m.net.lanes[link.from], &m.net.lanes[link.to]);
-            let class = &m.net.roads[from.road].attrs.class;
+            let (key, value) = permission(link.allowed);
             let limit = mps(m.net.roads[from.road].attrs.speed_kmh)
                 .min(mps(m.net.roads[to.road].attrs.speed_kmh));
             let id = m.internal_edge_id(ji, k);
@@ -141,7 +150,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                         &[
                             ("id", &format!("{id}_0")),
                             ("index", "0"),
-                            ("disallow", &disallow(class)),
+                            (key, &value),
                             ("speed", &f2(turn_speed(link, limit))),
                             ("length", &f2(link.length.max(0.1))),
                             ("width", &f2(from.width)),
@@ -171,25 +180,38 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             attrs.push(("name", name.as_str()));
         }
         let speed = f2(mps(r.attrs.speed_kmh));
-        let no = disallow(&r.attrs.class);
         w.create_element("edge")
             .with_attributes(attrs)
             .write_inner_content(|w| {
                 for (i, l) in e.lanes.iter().enumerate() {
                     let lane = &m.net.lanes[*l];
-                    empty(
-                        w,
-                        "lane",
-                        &[
-                            ("id", &format!("{}_{i}", e.id)),
-                            ("index", &i.to_string()),
-                            ("disallow", &no),
-                            ("speed", &speed),
-                            ("length", &f2(polyline_length(&lane.centre).max(0.1))),
-                            ("width", &f2(lane.width)),
-                            ("shape", &shape3(&lane.centre, lane.heights.as_deref())),
-                        ],
-                    )?;
+                    let (key, value) = permission(lane.allowed);
+                    let id = format!("{}_{i}", e.id);
+                    let index = i.to_string();
+                    let length = f2(polyline_length(&lane.centre).max(0.1));
+                    let width = f2(lane.width);
+                    let shape = shape3(&lane.centre, lane.heights.as_deref());
+                    let attrs = [
+                        ("id", id.as_str()),
+                        ("index", &index),
+                        (key, &value),
+                        ("speed", &speed),
+                        ("length", &length),
+                        ("width", &width),
+                        ("shape", &shape),
+                    ];
+                    if lane.destination_only.is_empty() {
+                        empty(w, "lane", &attrs)?;
+                    } else {
+                        // SUMO has no rule for it: a parameter says who may use the lane only
+                        // to reach somewhere on it (access=destination, private, ...).
+                        let who = classes(lane.destination_only);
+                        w.create_element("lane")
+                            .with_attributes(attrs)
+                            .write_inner_content(|w| {
+                                empty(w, "param", &[("key", "destination_only"), ("value", &who)])
+                            })?;
+                    }
                 }
                 Ok(())
             })?;

@@ -4,7 +4,7 @@
 //! network from them that keeps our geometry where netconvert allows custom geometry.
 
 use crate::model::{JunctionKind, Link, SumoNet};
-use crate::permissions::disallow;
+use crate::permissions::permission;
 use crate::xml::{XSI, empty, f2, schema, shape, start};
 use quick_xml::Writer;
 use quick_xml::events::{BytesEnd, BytesStart, Event};
@@ -108,7 +108,6 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             ("speed", f2(r.attrs.speed_kmh / 3.6)),
             ("shape", shape(&axis)),
             ("spreadType", "center".to_owned()),
-            ("disallow", disallow(&r.attrs.class)),
         ];
         if let Some(name) = &r.attrs.name {
             attrs.push(("name", name.clone()));
@@ -119,11 +118,13 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             .write_inner_content(|w| {
                 for (i, l) in e.lanes.iter().enumerate() {
                     let lane = &m.net.lanes[*l];
+                    let (key, value) = permission(lane.allowed);
                     empty(
                         w,
                         "lane",
                         &[
                             ("index", &i.to_string()),
+                            (key, &value),
                             ("width", &f2(lane.width)),
                             ("shape", &shape(&lane.centre)),
                         ],
