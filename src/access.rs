@@ -228,9 +228,11 @@ fn lanes(
         .with(Mode::Emergency, true)
         .with(Mode::Taxi, psv);
     let bus = bus.min(count);
-    // An untagged count is the class's general lanes: bus lanes come on top. A tagged one
-    // includes them, but a road that cars may use keeps a lane for them (as netconvert).
-    if bus > 0 && (!r.lanes_tagged || (count <= bus && road.allowed.contains(Mode::Car))) {
+    // On a road cars may use, an untagged count is the class's general lanes: bus lanes come on
+    // top; a tagged one includes them, but keeps a lane for cars (as netconvert). On a road
+    // cars may not use, the bus lanes are among its lanes.
+    let cars = road.allowed.contains(Mode::Car);
+    if bus > 0 && cars && (!r.lanes_tagged || count <= bus) {
         count = count.saturating_add(bus).min(16);
     }
     let mut list = vec![road; count as usize];
@@ -411,6 +413,16 @@ mod tests {
         // oneway:bicycle=no: a lane for bicycles against the one-way.
         let u = uses(&[("oneway:bicycle", "no")], true, 1, 0, false);
         assert_eq!(names(&u.backward), ["bicycle"]);
+        // A road for buses only (motor_vehicle=no, psv=yes) with lanes:bus: no lane added.
+        let u = uses(
+            &[("motor_vehicle", "no"), ("psv", "yes"), ("lanes:bus", "2")],
+            false,
+            1,
+            1,
+            false,
+        );
+        assert_eq!(names(&u.forward), ["bus"]);
+        assert_eq!(names(&u.backward), ["bus"]);
         // lanes:psv=1 on two lanes tagged: one general lane is left.
         let u = uses(&[("lanes:psv", "1")], true, 2, 0, true);
         assert_eq!(
