@@ -7,6 +7,12 @@
 //! there the turns alone decide: a left turn yields to the oncoming through traffic whatever the
 //! classes of the two roads. Under left-hand traffic all of it is mirrored (left turns before
 //! right turns, traffic from the left first, right turns yield to the oncoming traffic).
+//!
+//! Stop and give-way signs come before all of that: an approach past a sign gives way to every
+//! approach that passes none, whatever the classes, and the main road is one without signs. A
+//! sign on the junction node itself governs the approaches other than the main road's (the OSM
+//! wiki's reading), and is recorded on their Roads here; `stop=all`, or a stop sign on every
+//! approach, makes the Intersection an all-way stop.
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -26,6 +32,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         network: net,
         ..
     } = b;
+    signs_at_junction_nodes(graph, net);
     let mut conflicts = Vec::new();
     for inter in &net.intersections {
         if inter.ilanes.len() > MAX_REGULATED_ILANES {
@@ -39,6 +46,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             continue;
         }
         let main = main_road(net, inter);
+        let all_way = inter.all_way_stop;
         let ils: Vec<&ILane> = inter.ilanes.iter().map(|id| &net.ilanes[*id]).collect();
         for (x, a) in ils.iter().enumerate() {
             for c in &ils[x + 1..] {
@@ -52,7 +60,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     continue;
                 };
                 let yields = (kind != ConflictKind::Diverging).then(|| {
-                    if gives_way(net, &main, inter.traffic_signals, a, c) {
+                    // At an all-way stop the classes do not count: the turns and sides do.
+                    if gives_way(net, &main, inter.traffic_signals || all_way, a, c) {
                         a.id
                     } else {
                         c.id
@@ -81,6 +90,9 @@ fn crosses(a: &ILane, b: &ILane) -> bool {
     intersect::polylines_cross(&a.centre, &b.centre, &ends, 0.05)
 }
 
+/// What a sign takes off an approach's class rank: more than any class difference.
+const SIGNED: i32 = 10_000;
+
 /// A leg of an Intersection: a road and whether its end (rather than its start) is there.
 type LegKey = (RoadId, bool);
 
@@ -90,12 +102,8 @@ fn approach(net: &Network, il: &ILane) -> LegKey {
     (lane.road, lane.forward)
 }
 
-/// The main road through an Intersection, as a driver reads it (and netconvert computes it): the
-/// two legs of the highest class that continue each other most nearly straight (with only one leg
-/// of the highest class, it and the straightest leg of the next). Traffic from the main road goes
-/// before traffic from side roads of the same class.
-fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
-    let mut legs: Vec<(LegKey, i32, Point2)> = Vec::new();
+/// The legs of an Intersection: each road end there, with the road.
+fn legs_of(net: &Network, inter: &Intersection) -> Vec<LegKey> {
     let mut roads: Vec<RoadId> = inter
         .links
         .iter()
@@ -103,20 +111,83 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
         .collect();
     roads.sort_unstable();
     roads.dedup();
+    let mut out = Vec::new();
     for r in roads.iter().map(|id| &net.roads[*id]) {
         for at_end in [false, true] {
-            let here = if at_end { r.end } else { r.start };
-            if here != Some(inter.id) {
-                continue;
+            if (if at_end { r.end } else { r.start }) == Some(inter.id) {
+                out.push((r.id, at_end));
             }
-            let a = &r.seg_axis;
-            let out = if at_end {
-                a[a.len() - 2] - a[a.len() - 1]
-            } else {
-                a[1] - a[0]
-            };
-            legs.push(((r.id, at_end), r.attrs.priority, out.unit()));
         }
+    }
+    out
+}
+
+/// The sign traffic arriving on a leg meets.
+fn sign_of(net: &Network, leg: LegKey) -> Option<roadgen_ir::ApproachSign> {
+    let r = &net.roads[leg.0];
+    if leg.1 {
+        r.sign_at_end
+    } else {
+        r.sign_at_start
+    }
+}
+
+/// Signs on junction nodes govern the approaches other than the main road's; an Intersection
+/// where `stop=all` is mapped, or every approach (three or more) has a stop sign, is an all-way
+/// stop.
+fn signs_at_junction_nodes(graph: &roadgen_ir::RoadGraph, net: &mut Network) {
+    for i in 0..net.intersections.len() {
+        let inter = &net.intersections[i];
+        let node_sign = graph.junctions[inter.junction]
+            .nodes
+            .iter()
+            .find_map(|n| graph.node(*n).sign);
+        let legs = legs_of(net, inter);
+        if let Some(sign) = node_sign {
+            let main = if sign.all_way {
+                Vec::new()
+            } else {
+                main_road(net, inter)
+            };
+            for leg in legs.iter().filter(|l| !main.contains(l)) {
+                if sign_of(net, *leg).is_none() {
+                    let r = &mut net.roads[leg.0];
+                    *(if leg.1 {
+                        &mut r.sign_at_end
+                    } else {
+                        &mut r.sign_at_start
+                    }) = Some(sign);
+                }
+            }
+        }
+        let signs: Vec<_> = legs.iter().map(|l| sign_of(net, *l)).collect();
+        let all_way = signs.iter().flatten().any(|s| s.all_way)
+            || (legs.len() >= 3
+                && signs
+                    .iter()
+                    .all(|s| s.is_some_and(|s| s.kind == roadgen_ir::PrioritySign::Stop)));
+        net.intersections[i].all_way_stop = all_way && !net.intersections[i].traffic_signals;
+    }
+}
+
+/// The main road through an Intersection, as a driver reads it (and netconvert computes it): the
+/// two legs of the highest class that continue each other most nearly straight (with only one leg
+/// of the highest class, it and the straightest leg of the next). Traffic from the main road goes
+/// before traffic from side roads of the same class.
+fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
+    let mut legs: Vec<(LegKey, i32, Point2)> = Vec::new();
+    for (road, at_end) in legs_of(net, inter) {
+        let r = &net.roads[road];
+        let a = &r.seg_axis;
+        let out = if at_end {
+            a[a.len() - 2] - a[a.len() - 1]
+        } else {
+            a[1] - a[0]
+        };
+        // A leg past a sign is no part of the main road, whatever its class.
+        let signed = sign_of(net, (road, at_end)).is_some();
+        let priority = r.attrs.priority - if signed { SIGNED } else { 0 };
+        legs.push(((r.id, at_end), priority, out.unit()));
     }
     legs.sort_by_key(|l| std::cmp::Reverse(l.1));
     let Some(&(first, top, _)) = legs.first() else {
@@ -148,7 +219,8 @@ fn main_road(net: &Network, inter: &Intersection) -> Vec<LegKey> {
 fn rank(net: &Network, main: &[LegKey], il: &ILane) -> i32 {
     let leg = approach(net, il);
     let road = &net.roads[leg.0];
-    4 * road.attrs.priority
+    let signed = sign_of(net, leg).is_some();
+    4 * (road.attrs.priority - if signed { SIGNED } else { 0 })
         + if road.attrs.roundabout { 1000 } else { 0 }
         + if main.contains(&leg) { 1 } else { 0 }
 }

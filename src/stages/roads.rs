@@ -135,6 +135,33 @@ pub fn run(cx: &mut Context, graph: RoadGraph) -> Result<Built, BuildError> {
     })
 }
 
+/// A stop or give-way sign stands this close to the junction it governs (metres): OSM maps it
+/// at the stop line, a few metres before the junction node, or on the junction node itself.
+const SIGN_REACH: f64 = 40.0;
+
+/// The sign on a segment that traffic arriving at its end (`at_end`) or start meets: within
+/// `SIGN_REACH` of that end, facing that way (`direction=*`), or untagged and nearer to that end.
+fn sign_at(s: &roadgen_ir::Segment, at_end: bool) -> Option<roadgen_ir::ApproachSign> {
+    if s.signs.is_empty() {
+        return None;
+    }
+    let st = polyline::stations(&s.points);
+    let total = st[st.len() - 1];
+    s.signs
+        .iter()
+        .filter_map(|g| {
+            let along = st[g.index as usize];
+            let from_end = if at_end { total - along } else { along };
+            let faces = match g.towards_end {
+                Some(t) => t == at_end,
+                None => from_end <= total - from_end,
+            };
+            (faces && from_end <= SIGN_REACH).then_some((from_end, g.sign))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, sign)| sign)
+}
+
 /// A Road for every segment that is not inside a joined junction, from the smoothed axes: the
 /// stage's own step, and the roads step of the pipeline's merging fixed point.
 pub fn roads_of(graph: &RoadGraph, axes: &Axes) -> Vec<Road> {
@@ -157,6 +184,8 @@ pub fn roads_of(graph: &RoadGraph, axes: &Axes) -> Vec<Road> {
             end: None,
             left_link: LinkId::new(2 * id.index()),
             right_link: LinkId::new(2 * id.index() + 1),
+            sign_at_start: sign_at(s, false),
+            sign_at_end: sign_at(s, true),
             profile: None,
         });
     }

@@ -322,6 +322,7 @@ fn split(
             source_id: sid,
             pos: pos[&sid],
             traffic_signals: is_signal(&source.tags),
+            sign: priority_sign(&source.tags, sid),
             junction: roadgen_ir::JunctionId::new(0),
         });
     }
@@ -349,6 +350,7 @@ fn split(
             .clone();
         let mut points: Vec<Point2> = Vec::with_capacity(piece.len());
         let mut signals = Vec::new();
+        let mut signs = Vec::new();
         let last = piece.len() - 1;
         let mut merged_at = None;
         for (i, &sid) in piece.iter().enumerate() {
@@ -365,6 +367,23 @@ fn split(
             }
             if i > 0 && i < last && b.source.node(sid).is_some_and(|n| is_signal(&n.tags)) {
                 signals.push(points.len() as u32);
+            }
+            if i > 0
+                && i < last
+                && let Some(n) = b.source.node(sid)
+                && let Some(sign) = priority_sign(&n.tags, sid)
+            {
+                // direction=* is relative to the way as mapped; a reversed way runs the other way.
+                let towards_end = match n.tags.get("direction").map(String::as_str) {
+                    Some("forward") => Some(!w.reversed),
+                    Some("backward") => Some(w.reversed),
+                    _ => None,
+                };
+                signs.push(roadgen_ir::SegmentSign {
+                    index: points.len() as u32,
+                    towards_end,
+                    sign,
+                });
             }
             points.push(p);
         }
@@ -396,6 +415,7 @@ fn split(
             to: node_ids[&piece[last]],
             points,
             signals,
+            signs,
             attrs,
             internal_to: None,
         });
@@ -431,6 +451,21 @@ fn split(
         segments,
         junctions: Vec::new(),
         restrictions: Vec::new(),
+    })
+}
+
+/// A `highway=stop` or `highway=give_way` node's sign (`stop=all`: an all-way stop).
+fn priority_sign(tags: &roadgen_ir::Tags, node: i64) -> Option<roadgen_ir::ApproachSign> {
+    use roadgen_ir::PrioritySign;
+    let kind = match tags.get("highway").map(String::as_str) {
+        Some("stop") => PrioritySign::Stop,
+        Some("give_way") => PrioritySign::GiveWay,
+        _ => return None,
+    };
+    Some(roadgen_ir::ApproachSign {
+        kind,
+        node,
+        all_way: kind == PrioritySign::Stop && tags.get("stop").is_some_and(|v| v == "all"),
     })
 }
 

@@ -197,7 +197,8 @@ fn check_signals(net: &Network, road: &roadgen_ir::Road, x: &ReadRoad, f: &mut F
             placed += 1;
         }
     }
-    f.stray_signals += x.signals.len() - placed;
+    // Static signals are stop and give-way signs, measured by `check_signs`.
+    f.stray_signals += x.signals.iter().filter(|g| g.dynamic).count() - placed;
 }
 
 /// The xodr lane whose centre is at `offset` (our lane's offset from the axis).

@@ -82,6 +82,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "layer": "intersections", "id": i.id.index(), "junction": i.junction.index(), "links": links,
                 "clamped_corners": i.clamped_corners, "convex_fallback": i.convex_fallback,
                 "traffic_signals": i.traffic_signals, "roundabout": i.roundabout, "ilanes": i.ilanes.len(),
+                "all_way_stop": i.all_way_stop,
             }),
         )?;
     }
@@ -111,6 +112,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "left_link": r.left_link.index(), "right_link": r.right_link.index(),
                 "start_intersection": r.start.map(|x| x.index()), "end_intersection": r.end.map(|x| x.index()),
                 "driving_side": net.driving_side,
+                "sign_at_start": r.sign_at_start, "sign_at_end": r.sign_at_end,
             }),
         )?;
     }

@@ -23,6 +23,9 @@ pub struct Node {
     pub pos: Point2,
     /// `highway=traffic_signals` on this node.
     pub traffic_signals: bool,
+    /// `highway=stop` / `give_way` on this node: where it is a junction, it governs the
+    /// approaches other than the main road's (see [`crate::sign`]).
+    pub sign: Option<crate::ApproachSign>,
     pub junction: JunctionId,
 }
 
@@ -89,6 +92,8 @@ pub struct Segment {
     pub points: Vec<Point2>,
     /// Indices into `points` of interior `highway=traffic_signals` nodes.
     pub signals: Vec<u32>,
+    /// Stop and give-way signs on interior nodes.
+    pub signs: Vec<crate::SegmentSign>,
     pub attrs: RoadAttrs,
     /// Set when both ends lie in one joined junction: the segment is part of that junction's area.
     pub internal_to: Option<JunctionId>,

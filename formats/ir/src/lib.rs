@@ -25,6 +25,7 @@ mod raster;
 mod restriction;
 mod scene;
 mod semantic;
+mod sign;
 mod source;
 
 pub use access::{LaneUse, Mode, Modes};
@@ -47,6 +48,7 @@ pub use semantic::{
     Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,
     Lane, LaneId, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
 };
+pub use sign::{ApproachSign, PrioritySign, SegmentSign};
 pub use source::{
     AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
     SourceWay, Tags,

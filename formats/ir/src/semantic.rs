@@ -109,6 +109,10 @@ pub struct Road {
     pub end: Option<IntersectionId>,
     pub left_link: LinkId,
     pub right_link: LinkId,
+    /// The stop or give-way sign traffic on this road meets where it arrives at its start
+    /// (`sign_at_start`, the backward lanes) or its end Intersection (`sign_at_end`).
+    pub sign_at_start: Option<crate::ApproachSign>,
+    pub sign_at_end: Option<crate::ApproachSign>,
     /// The longitudinal profile of the Seg_Axis, when a DEM was given (`elevation` stage).
     pub profile: Option<Profile>,
 }
@@ -191,6 +195,8 @@ pub struct Intersection {
     pub height: Option<f64>,
     /// Every leg is a roundabout ring or enters one.
     pub roundabout: bool,
+    /// Every approach stops (`stop=all`, or a stop sign on each): first come, first go.
+    pub all_way_stop: bool,
     pub ilanes: Vec<ILaneId>,
     /// Movements (incoming road, outgoing road) that turn restrictions forbid here: no I_Lane
     /// makes them (`ilanes` stage), sorted.

@@ -5,6 +5,11 @@
 //!
 //! OSM does not say which lights show what when, so every light of a junction is in its one
 //! controller; phases are left to the simulator (netconvert builds its own programme).
+//!
+//! Stop and give-way signs are static signals in the same place, where an approach without
+//! lights has one ([`roadgen_ir::Road::sign_at_end`]): the German catalogue's 206 (stop) and 205
+//! (give way), the codes OpenDRIVE readers (CARLA, esmini, netconvert) know whatever the
+//! country; `country="DE"` names that catalogue.
 
 use crate::borders;
 use crate::types::OdrRoad;
@@ -17,6 +22,18 @@ pub const TRAFFIC_LIGHT_TYPE: &str = "1000001";
 pub const Z_OFFSET: f64 = 2.5;
 pub const HEIGHT: f64 = 0.9;
 pub const WIDTH: f64 = 0.3;
+/// Catalogue codes of the stop and give-way signs, their lower edge and size (metres).
+pub const STOP_TYPE: &str = "206";
+pub const GIVE_WAY_TYPE: &str = "205";
+pub const SIGN_Z_OFFSET: f64 = 1.5;
+pub const SIGN_SIZE: f64 = 0.9;
+
+/// What a signal is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SignalKind {
+    TrafficLight,
+    Sign(roadgen_ir::PrioritySign),
+}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Signal {
@@ -31,6 +48,7 @@ pub struct Signal {
     pub forward: bool,
     /// The lanes it is valid for, from the centre out (`fromLane` ≤ `toLane` as ids go).
     pub lanes: (i32, i32),
+    pub kind: SignalKind,
 }
 
 pub struct Controller {
@@ -54,12 +72,20 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
         // The lanes travelling along s enter the junction at the road's end, the others at its
         // start; the signal stands at the kerb beside them (right lanes travel along s under
         // right-hand traffic, left lanes under left-hand).
-        let ends = [
-            (signalised(r.successor), true),
-            (signalised(r.predecessor), false),
-        ];
+        let ends = [(r.successor, true), (r.predecessor, false)];
         for (junction, at_end) in ends {
             let Some(j) = junction else { continue };
+            let kind = if signalised(Some(j)).is_some() {
+                SignalKind::TrafficLight
+            } else if let Some(sign) = if at_end {
+                r.road.sign_at_end
+            } else {
+                r.road.sign_at_start
+            } {
+                SignalKind::Sign(sign.kind)
+            } else {
+                continue;
+            };
             let on_right = at_end == r.right_forward();
             let lanes = if on_right {
                 r.right.len()
@@ -79,7 +105,9 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
             } else {
                 (offset + borders::at(&r.left_width, s), (1, lanes as i32))
             };
-            per_junction[j].push(out.len());
+            if kind == SignalKind::TrafficLight {
+                per_junction[roadgen_ir::IntersectionId::new(j)].push(out.len());
+            }
             out.push(Signal {
                 id: out.len(),
                 road: k,
@@ -87,6 +115,7 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
                 t,
                 forward: at_end,
                 lanes: ids,
+                kind,
             });
         }
     }

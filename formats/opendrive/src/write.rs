@@ -177,23 +177,43 @@ fn signals<W: Write>(w: &mut Writer<W>, lights: &[&Signal]) -> io::Result<()> {
     }
     open(w, "signals", &[])?;
     for l in lights {
-        open(
-            w,
-            "signal",
-            &[
-                ("id", &l.id.to_string()),
-                ("name", "traffic light"),
-                ("s", &num(l.s)),
-                ("t", &num(l.t)),
-                ("zOffset", &num(crate::signals::Z_OFFSET)),
-                ("orientation", if l.forward { "+" } else { "-" }),
-                ("dynamic", "yes"),
-                ("type", crate::signals::TRAFFIC_LIGHT_TYPE),
-                ("subtype", "-1"),
-                ("height", &num(crate::signals::HEIGHT)),
-                ("width", &num(crate::signals::WIDTH)),
-            ],
-        )?;
+        use crate::signals::{self as sig, SignalKind};
+        let id = l.id.to_string();
+        let (s, t) = (num(l.s), num(l.t));
+        let orientation = if l.forward { "+" } else { "-" };
+        let mut attrs = vec![("id", id.as_str())];
+        let (z, size) = match l.kind {
+            SignalKind::TrafficLight => (num(sig::Z_OFFSET), (num(sig::HEIGHT), num(sig::WIDTH))),
+            SignalKind::Sign(_) => (
+                num(sig::SIGN_Z_OFFSET),
+                (num(sig::SIGN_SIZE), num(sig::SIGN_SIZE)),
+            ),
+        };
+        let (name, dynamic, kind) = match l.kind {
+            SignalKind::TrafficLight => ("traffic light", "yes", sig::TRAFFIC_LIGHT_TYPE),
+            SignalKind::Sign(roadgen_ir::PrioritySign::Stop) => ("stop", "no", sig::STOP_TYPE),
+            SignalKind::Sign(roadgen_ir::PrioritySign::GiveWay) => {
+                ("give way", "no", sig::GIVE_WAY_TYPE)
+            }
+        };
+        attrs.extend([
+            ("name", name),
+            ("s", &s),
+            ("t", &t),
+            ("zOffset", &z),
+            ("orientation", orientation),
+            ("dynamic", dynamic),
+        ]);
+        if matches!(l.kind, SignalKind::Sign(_)) {
+            attrs.push(("country", "DE"));
+        }
+        attrs.extend([
+            ("type", kind),
+            ("subtype", "-1"),
+            ("height", &size.0),
+            ("width", &size.1),
+        ]);
+        open(w, "signal", &attrs)?;
         let (from, to) = l.lanes;
         empty(
             w,

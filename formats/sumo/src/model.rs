@@ -10,6 +10,10 @@ use roadgen_ir::{
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JunctionKind {
     Priority,
+    /// A priority junction where some approach has a stop sign: its links stop, then go.
+    PriorityStop,
+    /// Every approach stops; first come, first go.
+    AllWayStop,
     TrafficLight,
     DeadEnd,
     /// Too many links for SUMO's junction logic: no right of way, no request rows.
@@ -20,6 +24,8 @@ impl JunctionKind {
     pub fn sumo_name(self) -> &'static str {
         match self {
             JunctionKind::Priority => "priority",
+            JunctionKind::PriorityStop => "priority_stop",
+            JunctionKind::AllWayStop => "allway_stop",
             JunctionKind::TrafficLight => "traffic_light",
             JunctionKind::DeadEnd => "dead_end",
             JunctionKind::Unregulated => "unregulated",
@@ -168,6 +174,28 @@ impl<'a> SumoNet<'a> {
     }
 }
 
+/// The stop or give-way sign traffic in a lane meets where it leaves its road.
+pub fn sign_ahead(net: &Network, lane: LaneId) -> Option<roadgen_ir::ApproachSign> {
+    let l = &net.lanes[lane];
+    let r = &net.roads[l.road];
+    if l.forward {
+        r.sign_at_end
+    } else {
+        r.sign_at_start
+    }
+}
+
+/// Whether traffic arriving at the Intersection on some road meets a stop sign.
+fn has_stop_sign(net: &Network, x: &roadgen_ir::Intersection) -> bool {
+    net.roads.iter().any(|r| {
+        let stop = |s: Option<roadgen_ir::ApproachSign>| {
+            s.is_some_and(|s| s.kind == roadgen_ir::PrioritySign::Stop)
+        };
+        (r.end == Some(x.id) && stop(r.sign_at_end))
+            || (r.start == Some(x.id) && stop(r.sign_at_start))
+    })
+}
+
 fn build(net: &Network) -> SumoNet<'_> {
     let mut junctions: Vec<Junction> = net
         .intersections
@@ -176,6 +204,10 @@ fn build(net: &Network) -> SumoNet<'_> {
             id: node_name(&x.nodes),
             kind: if x.traffic_signals {
                 JunctionKind::TrafficLight
+            } else if x.all_way_stop {
+                JunctionKind::AllWayStop
+            } else if has_stop_sign(net, x) {
+                JunctionKind::PriorityStop
             } else {
                 JunctionKind::Priority
             },

@@ -329,10 +329,18 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                     ("toLane", to_lane.as_str()),
                     ("via", via.as_str()),
                 ];
+                let stop_sign = || {
+                    crate::model::sign_ahead(m.net, link.from)
+                        .is_some_and(|s| s.kind == roadgen_ir::PrioritySign::Stop)
+                };
                 let state = if j.kind == JunctionKind::TrafficLight {
                     attrs.push(("tl", j.id.as_str()));
                     attrs.push(("linkIndex", index.as_str()));
                     "O"
+                } else if j.kind == JunctionKind::AllWayStop {
+                    "w"
+                } else if j.kind == JunctionKind::PriorityStop && stop_sign() {
+                    "s"
                 } else if j.response[k].iter().any(|b| *b) {
                     "m"
                 } else {

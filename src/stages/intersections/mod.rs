@@ -121,6 +121,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
             traffic_signals: j.traffic_signals,
             height: None,
             roundabout,
+            all_way_stop: false,
             ilanes: Vec::new(),
             forbidden: Vec::new(),
         });
