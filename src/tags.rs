@@ -45,6 +45,8 @@ pub struct Way<'a> {
     pub spec: &'a ClassSpec,
     /// The way was reversed (`oneway=-1`), which also swaps its `:forward` and `:backward` tags.
     pub reversed: bool,
+    /// The country the data is in (ISO 3166-1 alpha-2), for zone codes without one.
+    pub country: Option<&'a str>,
 }
 
 /// Road attributes for a way whose node order is already the forward direction (`oneway=-1` ways
@@ -61,6 +63,7 @@ pub fn road_attrs(
         class,
         spec,
         reversed,
+        ..
     } = way;
     let oneway = direction(tags, spec) != Direction::Both;
     let (fwd_key, bwd_key) = if reversed {
@@ -97,6 +100,7 @@ pub fn road_attrs(
             (None, None, None) => (spec.lanes, spec.lanes),
         }
     };
+    let speeds = speeds(way, typemap, fwd_key, bwd_key, oneway, diag);
     // Who may use each lane; bus lanes and lanes against a one-way road may add lanes.
     let uses = crate::access::road_use(
         &crate::access::Request {
@@ -114,6 +118,8 @@ pub fn road_attrs(
         diag,
     );
     let (lanes_forward, lanes_backward) = (uses.forward.len() as u8, uses.backward.len() as u8);
+    let lane_speed_forward = speeds.lanes(true, lanes_forward, way_id, diag);
+    let lane_speed_backward = speeds.lanes(false, lanes_backward, way_id, diag);
     // A one-way road with a lane against it for some modes is two-way for them.
     let oneway = lanes_backward == 0;
     let lanes_total = f64::from(lanes_forward + lanes_backward);
@@ -126,15 +132,7 @@ pub fn road_attrs(
         }),
         None => lanes_total * spec.lane_width,
     };
-    let speed_kmh = match tags.get("maxspeed") {
-        Some(v) => parse_maxspeed(v, typemap).unwrap_or_else(|| {
-            diag.warn("unreadable maxspeed (typemap speed used)", || {
-                format!("way {way_id}: maxspeed={v}")
-            });
-            spec.speed
-        }),
-        None => spec.speed,
-    };
+    let speed_kmh = speeds.road;
     let layer = match tags.get("layer") {
         Some(v) => match v.trim().parse::<i8>() {
             Ok(l) if (-5..=5).contains(&l) => l,
@@ -174,10 +172,155 @@ pub fn road_attrs(
         turn_lanes_backward,
         lane_use_forward: uses.forward,
         lane_use_backward: uses.backward,
+        lane_speed_forward,
+        lane_speed_backward,
+        speed_unlimited: speeds.unlimited,
         roundabout: is_roundabout(tags),
         bridge: flag(tags, "bridge"),
         tunnel: flag(tags, "tunnel"),
         layer,
+    }
+}
+
+/// The speed limits a way's tags give (km/h).
+struct Speeds {
+    /// The road's own limit (`maxspeed`, else a zone code, else the class's).
+    road: f64,
+    /// Per direction (`maxspeed:forward` / `:backward`), and per lane (`maxspeed:lanes`).
+    forward: f64,
+    backward: f64,
+    lanes_forward: Option<Vec<f64>>,
+    lanes_backward: Option<Vec<f64>>,
+    /// `maxspeed:advisory`: what a bend is signed for, below the limit.
+    advisory: Option<f64>,
+    /// `maxspeed=none`: no limit (the typemap's `none` speed drives it).
+    unlimited: bool,
+}
+
+impl Speeds {
+    /// One speed per lane, left to right: the lane's own, else its direction's, capped by the
+    /// advisory speed.
+    fn lanes(&self, forward: bool, count: u8, way_id: i64, diag: &mut Diagnostics) -> Vec<f64> {
+        let (list, dir) = if forward {
+            (&self.lanes_forward, self.forward)
+        } else {
+            (&self.lanes_backward, self.backward)
+        };
+        let cap = |v: f64| self.advisory.map_or(v, |a| v.min(a));
+        match list {
+            Some(l) if l.len() == count as usize => l.iter().map(|v| cap(*v)).collect(),
+            Some(l) => {
+                diag.warn(
+                    "maxspeed:lanes with another number of lanes than the road (ignored)",
+                    || format!("way {way_id}: {} speeds on {count} lanes", l.len()),
+                );
+                vec![cap(dir); count as usize]
+            }
+            None => vec![cap(dir); count as usize],
+        }
+    }
+}
+
+/// The speed tags of a way: `maxspeed` (numbers, units, zone codes), the zone codes of
+/// `source:maxspeed`, `maxspeed:type` and `zone:maxspeed` where `maxspeed` is missing (codes
+/// without a country are the data's country's), `maxspeed:forward|backward`, `maxspeed:lanes`
+/// and `maxspeed:advisory`.
+fn speeds(
+    way: &Way,
+    typemap: &Typemap,
+    fwd_key: &str,
+    bwd_key: &str,
+    oneway: bool,
+    diag: &mut Diagnostics,
+) -> Speeds {
+    let tags = way.tags;
+    let mut read = |key: &str| -> Option<f64> {
+        let v = tags.get(key)?;
+        let code = |v: &str| qualified(v, way.country);
+        match parse_maxspeed(&code(v), typemap) {
+            Some(s) => Some(s),
+            None => {
+                diag.warn("unreadable maxspeed (typemap speed used)", || {
+                    format!("way {}: {key}={v}", way.id)
+                });
+                None
+            }
+        }
+    };
+    let zone = ["source:maxspeed", "maxspeed:type", "zone:maxspeed"]
+        .iter()
+        .find_map(|k| {
+            let v = tags.get(*k)?;
+            parse_maxspeed(&qualified(v, way.country), typemap)
+        });
+    let road = read("maxspeed").or(zone).unwrap_or(way.spec.speed);
+    let forward = read(&format!("maxspeed:{fwd_key}")).unwrap_or(road);
+    let backward = read(&format!("maxspeed:{bwd_key}")).unwrap_or(road);
+    let mut lane_list = |key: String| -> Option<Vec<f64>> {
+        let v = tags.get(&key)?;
+        let list: Option<Vec<f64>> = v
+            .split('|')
+            .map(|e| match e.trim() {
+                // An empty entry or `none` in a lane list leaves that lane at its road's limit.
+                "" => Some(f64::NAN),
+                e => parse_maxspeed(&qualified(e, way.country), typemap),
+            })
+            .collect();
+        if list.is_none() {
+            diag.warn("unreadable maxspeed (typemap speed used)", || {
+                format!("way {}: {key}={v}", way.id)
+            });
+        }
+        list
+    };
+    let fill = |l: Option<Vec<f64>>, dir: f64| {
+        l.map(|l| {
+            l.into_iter()
+                .map(|v| if v.is_nan() { dir } else { v })
+                .collect()
+        })
+    };
+    let (lanes_forward, lanes_backward) = if oneway {
+        (
+            fill(
+                lane_list("maxspeed:lanes".into())
+                    .or_else(|| lane_list(format!("maxspeed:lanes:{fwd_key}"))),
+                forward,
+            ),
+            None,
+        )
+    } else {
+        (
+            fill(lane_list(format!("maxspeed:lanes:{fwd_key}")), forward),
+            fill(lane_list(format!("maxspeed:lanes:{bwd_key}")), backward),
+        )
+    };
+    let advisory = tags
+        .get("maxspeed:advisory")
+        .and_then(|v| parse_maxspeed(v, typemap));
+    Speeds {
+        road,
+        forward,
+        backward,
+        lanes_forward,
+        lanes_backward,
+        advisory,
+        unlimited: tags.get("maxspeed").is_some_and(|v| v.trim() == "none"),
+    }
+}
+
+/// A zone code as the typemap keys it: `urban` is the data's country's (`PT:urban`), and
+/// `UK:` is `GB:` (both are in use).
+fn qualified(v: &str, country: Option<&str>) -> String {
+    let v = v.trim();
+    if let Some(rest) = v.strip_prefix("UK:") {
+        return format!("GB:{rest}");
+    }
+    let is_code = v.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+        && !matches!(v, "none" | "walk" | "signals" | "variable");
+    match country {
+        Some(c) if is_code && !v.contains(':') => format!("{c}:{v}"),
+        _ => v.to_owned(),
     }
 }
 
@@ -214,12 +357,22 @@ pub fn parse_maxspeed(v: &str, typemap: &Typemap) -> Option<f64> {
     if let Some(&kmh) = typemap.maxspeed.get(v) {
         return Some(kmh);
     }
-    if let Some(zone) = v
+    if let Some((country, zone)) = v
         .rsplit_once(":zone")
-        .map(|(_, n)| n)
-        .or_else(|| v.strip_prefix("zone"))
+        .or_else(|| v.strip_prefix("zone").map(|n| ("", n)))
     {
-        return zone.trim().parse::<f64>().ok().filter(|s| *s > 0.0);
+        // Zones count in the country's unit: GB:zone20 is 20 mph.
+        let factor = if matches!(country, "GB" | "US") {
+            1.609_344
+        } else {
+            1.0
+        };
+        return zone
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|s| *s > 0.0)
+            .map(|s| s * factor);
     }
     let (number, factor) = if let Some(n) = v.strip_suffix("mph") {
         (n, 1.609_344)
@@ -260,6 +413,7 @@ mod tests {
             class: &class,
             spec,
             reversed,
+            country: None,
         };
         (road_attrs(&way, &t, DrivingSide::Right, &mut d), d)
     }
@@ -271,11 +425,43 @@ mod tests {
         assert!((parse_maxspeed("30 mph", &t).unwrap() - 48.28).abs() < 0.01);
         assert_eq!(parse_maxspeed("FR:urban", &t), Some(50.0));
         assert_eq!(parse_maxspeed("DE:zone30", &t), Some(30.0));
+        assert!((parse_maxspeed("GB:zone20", &t).unwrap() - 32.19).abs() < 0.01);
         assert_eq!(parse_maxspeed("none", &t), Some(130.0));
         assert_eq!(parse_maxspeed("50;30", &t), Some(50.0));
         assert_eq!(parse_maxspeed("70 km/h", &t), Some(70.0));
         assert_eq!(parse_maxspeed("signals", &t), None);
         assert_eq!(parse_maxspeed("XX:urban", &t), None);
+    }
+
+    #[test]
+    fn speed_per_direction_lane_and_zone() {
+        let (a, _) = attrs(&[
+            ("highway", "primary"),
+            ("maxspeed:forward", "70"),
+            ("maxspeed:backward", "90"),
+        ]);
+        assert_eq!(
+            (a.lane_speed_forward[0], a.lane_speed_backward[0]),
+            (70.0, 90.0)
+        );
+        let (a, _) = attrs(&[
+            ("highway", "motorway"),
+            ("lanes", "3"),
+            ("maxspeed:lanes", "120|100|"),
+            ("maxspeed", "90"),
+        ]);
+        assert_eq!(a.lane_speed_forward, [120.0, 100.0, 90.0]);
+        let (a, _) = attrs(&[("highway", "motorway"), ("maxspeed", "none")]);
+        assert!(a.speed_unlimited && a.speed_kmh == 130.0);
+        let (a, _) = attrs(&[("highway", "residential"), ("maxspeed:advisory", "20")]);
+        assert_eq!(a.lane_speed_forward, [20.0]);
+        assert_eq!(a.speed_kmh, 50.0);
+        // A zone code instead of a number, in another key, UK for GB.
+        let (a, _) = attrs(&[
+            ("highway", "unclassified"),
+            ("source:maxspeed", "UK:nsl_single"),
+        ]);
+        assert!((a.speed_kmh - 96.56).abs() < 0.01);
     }
 
     #[test]

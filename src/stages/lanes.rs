@@ -50,9 +50,23 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         };
         let fwd_uses = uses(&a.lane_use_forward, f);
         let bwd_uses = uses(&a.lane_use_backward, bw);
-        for (forward, count, turn_list, use_list) in [
-            (true, f, fwd_turns, fwd_uses),
-            (false, bw, bwd_turns, bwd_uses),
+        // And so are the lanes' speeds.
+        let speeds = |list: &[f64], count: u8| -> Vec<f64> {
+            let mut list = if list.len() == count as usize {
+                list.to_vec()
+            } else {
+                vec![a.speed_kmh; count as usize]
+            };
+            if side == DrivingSide::Right {
+                list.reverse();
+            }
+            list
+        };
+        let fwd_speeds = speeds(&a.lane_speed_forward, f);
+        let bwd_speeds = speeds(&a.lane_speed_backward, bw);
+        for (forward, count, turn_list, use_list, speed_list) in [
+            (true, f, fwd_turns, fwd_uses, fwd_speeds),
+            (false, bw, bwd_turns, bwd_uses, bwd_speeds),
         ] {
             for k in 0..count {
                 // From the right edge forward and the left edge backward, mirrored on the left.
@@ -109,6 +123,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     turns: turn_list[k as usize].clone(),
                     allowed: use_list[k as usize].allowed,
                     destination_only: use_list[k as usize].destination_only,
+                    speed_kmh: speed_list[k as usize],
                     heights: None,
                 });
                 net.links[link].lanes.push(id);

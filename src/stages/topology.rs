@@ -41,13 +41,14 @@ pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildErro
     // bus lane is at).
     let side = crate::driving_side::decide(cx.options.driving_side, &positions.georef.lonlat_bbox);
     let driving = side.side;
+    let country = side.country.clone();
     cx.stats.driving_side = Some(side);
     let mut graph = split(
         b,
         &ways,
         &positions.local,
         positions.georef,
-        driving,
+        (driving, country),
         &mut diag,
     )?;
     if graph.segments.is_empty() {
@@ -247,7 +248,7 @@ fn split(
     ways: &[Chosen],
     pos: &HashMap<i64, Point2>,
     georef: roadgen_ir::Georef,
-    side: roadgen_ir::DrivingSide,
+    (side, country): (roadgen_ir::DrivingSide, Option<String>),
     diag: &mut Diagnostics,
 ) -> Result<RoadGraph, BuildError> {
     // A way cut at missing nodes (only with --allow-missing-nodes) becomes several runs.
@@ -344,6 +345,7 @@ fn split(
                     class: w.class,
                     spec,
                     reversed: w.reversed,
+                    country: country.as_deref(),
                 };
                 tags::road_attrs(&way, &b.options.typemap, side, diag)
             })

@@ -124,7 +124,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "layer": "lanes", "id": l.id.index(), "road": l.road.index(), "link": l.link.index(), "forward": l.forward,
                 "index": l.index_from_kerb, "width": (l.width * 100.0).round() / 100.0,
                 "from_intersection": l.from.map(|x| x.index()), "to_intersection": l.to.map(|x| x.index()), "turns": l.turns,
-                "allowed": l.allowed, "destination_only": l.destination_only,
+                "allowed": l.allowed, "destination_only": l.destination_only, "speed_kmh": l.speed_kmh,
             }),
         )?;
     }

@@ -60,6 +60,14 @@ pub struct RoadAttrs {
     /// lists them: left to right looking along the lane's direction.
     pub lane_use_forward: Vec<crate::LaneUse>,
     pub lane_use_backward: Vec<crate::LaneUse>,
+    /// Each lane's speed limit (km/h), listed as `lane_use_*`: `maxspeed:lanes`, else its
+    /// direction's (`maxspeed:forward|backward`), else `speed_kmh`, capped by an advisory speed.
+    pub lane_speed_forward: Vec<f64>,
+    pub lane_speed_backward: Vec<f64>,
+    /// `maxspeed=none`: no limit. `speed_kmh` is the typemap's speed for it (130 km/h, the
+    /// German advisory speed), which the writers write: SUMO needs a number, and OpenDRIVE's
+    /// `no limit` is for road types only, which netconvert does not read.
+    pub speed_unlimited: bool,
     pub roundabout: bool,
     pub bridge: bool,
     pub tunnel: bool,

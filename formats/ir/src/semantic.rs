@@ -227,6 +227,8 @@ pub struct Lane {
     /// Who may use it, and who only to reach a destination on it.
     pub allowed: crate::Modes,
     pub destination_only: crate::Modes,
+    /// Its speed limit (km/h; see [`crate::RoadAttrs::lane_speed_forward`]).
+    pub speed_kmh: f64,
     /// Height of each point of `centre`, when a DEM was given (`elevation` stage).
     pub heights: Option<Vec<f64>>,
 }

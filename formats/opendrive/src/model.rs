@@ -309,7 +309,7 @@ fn connecting_road<'a>(
     ];
     let record: ParamPoly3 = geometry::bezier(0.0, &control);
     let intersection = &net.intersections[il.intersection];
-    let speed = |l: &Lane| net.roads[l.road].attrs.speed_kmh;
+    let speed = |l: &Lane| l.speed_kmh;
     Connecting {
         id,
         side: net.driving_side,

@@ -151,7 +151,7 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
     if !r.left.is_empty() {
         open(w, "left", &[])?;
         for k in (0..r.left.len()).rev() {
-            road_lane(w, r, k as i32 + 1, k + 1 == r.left.len(), a.speed_kmh)?;
+            road_lane(w, r, k as i32 + 1, k + 1 == r.left.len())?;
         }
         close(w, "left")?;
     }
@@ -160,7 +160,7 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
     if !r.right.is_empty() {
         open(w, "right", &[])?;
         for k in 0..r.right.len() {
-            road_lane(w, r, -(k as i32 + 1), k + 1 == r.right.len(), a.speed_kmh)?;
+            road_lane(w, r, -(k as i32 + 1), k + 1 == r.right.len())?;
         }
         close(w, "right")?;
     }
@@ -268,13 +268,7 @@ fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
     close(w, "objects")
 }
 
-fn road_lane<W: Write>(
-    w: &mut Writer<W>,
-    r: &OdrRoad,
-    id: i32,
-    outermost: bool,
-    speed: f64,
-) -> io::Result<()> {
+fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool) -> io::Result<()> {
     let lane = if id > 0 {
         r.left[id as usize - 1]
     } else {
@@ -295,7 +289,11 @@ fn road_lane<W: Write>(
     empty(
         w,
         "speed",
-        &[("sOffset", "0"), ("max", &num(speed)), ("unit", "km/h")],
+        &[
+            ("sOffset", "0"),
+            ("max", &num(lane.speed_kmh)),
+            ("unit", "km/h"),
+        ],
     )?;
     access(w, lane.allowed, lane.destination_only)?;
     close(w, "lane")

@@ -138,8 +138,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
         for (k, link) in j.links.iter().enumerate() {
             let (from, to) = (&m.net.lanes[link.from], &m.net.lanes[link.to]);
             let (key, value) = permission(link.allowed);
-            let limit = mps(m.net.roads[from.road].attrs.speed_kmh)
-                .min(mps(m.net.roads[to.road].attrs.speed_kmh));
+            let limit = mps(from.speed_kmh).min(mps(to.speed_kmh));
             let id = m.internal_edge_id(ji, k);
             w.create_element("edge")
                 .with_attributes([("id", id.as_str()), ("function", "internal")])
@@ -179,13 +178,13 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
         if let Some(name) = &r.attrs.name {
             attrs.push(("name", name.as_str()));
         }
-        let speed = f2(mps(r.attrs.speed_kmh));
         w.create_element("edge")
             .with_attributes(attrs)
             .write_inner_content(|w| {
                 for (i, l) in e.lanes.iter().enumerate() {
                     let lane = &m.net.lanes[*l];
                     let (key, value) = permission(lane.allowed);
+                    let speed = f2(mps(lane.speed_kmh));
                     let id = format!("{}_{i}", e.id);
                     let index = i.to_string();
                     let length = f2(polyline_length(&lane.centre).max(0.1));

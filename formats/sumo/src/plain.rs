@@ -125,6 +125,7 @@ fn edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                         &[
                             ("index", &i.to_string()),
                             (key, &value),
+                            ("speed", &f2(lane.speed_kmh / 3.6)),
                             ("width", &f2(lane.width)),
                             ("shape", &shape(&lane.centre)),
                         ],
