@@ -78,7 +78,8 @@ fn fixture() -> String {
         &[("way", 10, "from"), ("node", 5, "via"), ("way", 13, "to")],
     );
     // A U-turn ban from the north back north through the west leg and way 14's junction: its via
-    // way runs from one junction to another, which SUMO cannot say; skipped and named.
+    // way runs from one junction to another, and the north leg is not the only way into it
+    // there: a SUMO junction cannot tell the traffic from the north apart; skipped and named.
     s += &relation(
         105,
         &no("no_u_turn"),
@@ -168,7 +169,10 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         s.warnings.get(&key).map_or(0, |w| w.count)
     };
     assert_eq!(skipped("for other vehicles than cars"), 2);
-    assert_eq!(skipped("via ways from one junction to another"), 1);
+    assert_eq!(
+        skipped("via way also entered from other ways: SUMO cannot tell its traffic apart"),
+        1
+    );
     assert_eq!(skipped("not one from way and one to way"), 1);
 
     // The writers: SUMO connections, OpenDRIVE connecting roads, GeoJSON I_Lanes.
@@ -239,6 +243,58 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         .filter(|f| f["properties"]["layer"] == "ilanes")
         .count();
     assert_eq!(ilanes, n.ilanes.len());
+    if let Some(checker) = shared_tool("check-sumo-net") {
+        let r = run_checker(
+            &checker,
+            &[dir.path().join("out.net.xml").to_str().unwrap()],
+        );
+        assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    }
+}
+
+/// A U-turn ban across a dual carriageway's median: from the northbound carriageway (way 30)
+/// through the median link (way 38) onto the southbound one (way 34). The link is entered from
+/// the northbound carriageway alone, so the ban is the movement from the link onto the
+/// southbound carriageway, in every writer.
+#[test]
+fn a_via_way_u_turn_ban_across_two_junctions_holds() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (31, 0.0, -150.0),
+        (32, 0.0, 0.0),
+        (33, 0.0, 150.0),
+        (36, 40.0, 150.0),
+        (35, 40.0, 0.0),
+        (37, 40.0, -150.0),
+    ] {
+        s += &osm_node(id, x, y);
+    }
+    let carriageway = [("highway", "primary"), ("oneway", "yes")];
+    s += &osm_way(30, &[31, 32, 33], &carriageway);
+    s += &osm_way(34, &[36, 35, 37], &carriageway);
+    s += &osm_way(
+        38,
+        &[32, 35],
+        &[("highway", "primary_link"), ("oneway", "yes")],
+    );
+    let free = s.clone() + "</osm>\n";
+    s += &relation(
+        201,
+        &[("type", "restriction"), ("restriction", "no_u_turn")],
+        &[("way", 30, "from"), ("way", 38, "via"), ("way", 34, "to")],
+    );
+    s += "</osm>\n";
+    let o = build_at(dir.path(), "median.osm", &s);
+    assert_eq!(o.summary().network.passes.turn_restrictions_applied, 1);
+    let m = movements(&o);
+    assert!(movements(&build_at(dir.path(), "free.osm", &free)).contains(&(38, 34)));
+    assert!(!m.contains(&(38, 34)), "{m:?}");
+    assert!(m.contains(&(30, 38)) && m.contains(&(30, 30)) && m.contains(&(34, 34)));
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
+    write_outputs(dir.path(), "out", &formats, &o, &OutputOptions::default()).unwrap();
+    let net = std::fs::read_to_string(dir.path().join("out.net.xml")).unwrap();
+    assert!(!net.lines().any(|l| l.contains("<connection from=\"38#0\"")));
     if let Some(checker) = shared_tool("check-sumo-net") {
         let r = run_checker(
             &checker,

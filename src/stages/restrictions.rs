@@ -113,7 +113,7 @@ pub struct LegEnd {
 /// the restrictions applied there; those that concern it but cannot be resolved go to `diag`.
 pub fn forbidden_at(
     graph: &RoadGraph,
-    restrictions: &[&TurnRestriction],
+    restrictions: &[TurnRestriction],
     inter: &Intersection,
     ins: &[LegEnd],
     outs: &[LegEnd],
@@ -178,24 +178,27 @@ pub fn forbidden_at(
 }
 
 /// The restrictions at each junction: by their via node, or by via ways that lie inside one
-/// junction (its internal segments: a dual carriageway's crossing joined into one). Those whose
-/// via is not in the network, or whose via ways reach from one junction to another, are skipped
-/// with the reason (a SUMO junction has no rule for a movement across two of them).
-pub fn by_junction<'g>(
-    graph: &'g RoadGraph,
+/// junction (its internal segments: a dual carriageway's crossing joined into one). A via way
+/// from one junction to another (a U-turn across a dual carriageway's median) has no rule in
+/// SUMO, whose junctions know only the lane a vehicle arrives by: it is applied where that is
+/// exact, as the movement on from the via way at the far junction when the via way is entered
+/// from its from way alone ([`across_two`]). The others, and those whose via is not in the
+/// network, are skipped with the reason.
+pub fn by_junction(
+    graph: &RoadGraph,
     diag: &mut Diagnostics,
-) -> BTreeMap<JunctionId, Vec<&'g TurnRestriction>> {
+) -> BTreeMap<JunctionId, Vec<TurnRestriction>> {
     let junction_of: HashMap<i64, JunctionId> = graph
         .nodes
         .iter()
         .map(|n| (n.source_id, n.junction))
         .collect();
-    let mut out: BTreeMap<JunctionId, Vec<&TurnRestriction>> = BTreeMap::new();
+    let mut out: BTreeMap<JunctionId, Vec<TurnRestriction>> = BTreeMap::new();
     for r in &graph.restrictions {
         let at = match &r.via {
             Via::Node(n) => junction_of
                 .get(n)
-                .copied()
+                .map(|j| vec![(*j, r.clone())])
                 .ok_or("via node not at a junction"),
             Via::Ways(ways) => {
                 let inside: BTreeSet<Option<JunctionId>> = graph
@@ -205,18 +208,98 @@ pub fn by_junction<'g>(
                     .map(|s| s.internal_to)
                     .collect();
                 match inside.into_iter().collect::<Vec<_>>().as_slice() {
-                    [Some(j)] => Ok(*j),
+                    [Some(j)] => Ok(vec![(*j, r.clone())]),
                     [] => Err("via way not in the network"),
-                    _ => Err("via ways from one junction to another"),
+                    _ => across_two(graph, r),
                 }
             }
         };
         match at {
-            Ok(j) => out.entry(j).or_default().push(r),
+            Ok(list) => {
+                for (j, t) in list {
+                    out.entry(j).or_default().push(t);
+                }
+            }
             Err(reason) => diag.warn(&skipped(reason), || format!("relation {}", r.id)),
         }
     }
     out
+}
+
+/// A restriction whose one via way runs from junction A, where its from way meets it, to
+/// junction B, where its to way leaves it, as restrictions by via node: at B, from the via way
+/// onto the to way (`no_*`: forbidden; `only_*`: the only way on), exact when no other way than
+/// the from way enters the via way at A (a one-way carriageway's U-turn link); for `only_*` also
+/// at A, from the from way onto the via way only. Otherwise the reason it is skipped.
+fn across_two(
+    graph: &RoadGraph,
+    r: &TurnRestriction,
+) -> Result<Vec<(JunctionId, TurnRestriction)>, &'static str> {
+    let Via::Ways(ways) = &r.via else {
+        return Err("no via, or a via node and ways");
+    };
+    let segs: Vec<_> = graph
+        .segments
+        .iter()
+        .filter(|s| ways.contains(&s.way_id) && s.internal_to.is_none())
+        .collect();
+    let ([via], [way]) = (segs.as_slice(), ways.as_slice()) else {
+        return Err("via ways from one junction to another");
+    };
+    let junction = |n: roadgen_ir::NodeId| graph.node(n).junction;
+    let meets = |way: i64, j: JunctionId| {
+        graph.junctions[j].legs.iter().any(|l| {
+            let s = &graph.segments[l.segment];
+            s.way_id == way && s.id != via.id
+        })
+    };
+    let (ja, jb) = (junction(via.from), junction(via.to));
+    // The via way's direction of travel for the restriction: from A (the from way's end).
+    let (a, a_node, b, b_node, along) = if meets(r.from, ja) && meets(r.to, jb) {
+        (ja, via.from, jb, via.to, true)
+    } else if meets(r.from, jb) && meets(r.to, ja) {
+        (jb, via.to, ja, via.from, false)
+    } else {
+        return Err("via way's ends not where its from and to ways meet it");
+    };
+    if via.attrs.oneway && !along {
+        return Err("via way one-way against the restriction");
+    }
+    let source = |n: roadgen_ir::NodeId| graph.node(n).source_id;
+    let mut out = Vec::new();
+    if r.kind == RestrictionKind::Only {
+        out.push((
+            a,
+            TurnRestriction {
+                via: Via::Node(source(a_node)),
+                to: *way,
+                ..r.clone()
+            },
+        ));
+    }
+    // The ways whose traffic can enter the via way at A: every other leg arriving there.
+    let entering: BTreeSet<i64> = graph.junctions[a]
+        .legs
+        .iter()
+        .filter(|l| l.segment != via.id)
+        .filter(|l| {
+            let s = &graph.segments[l.segment];
+            !s.attrs.oneway || l.end == roadgen_ir::End::End
+        })
+        .map(|l| graph.segments[l.segment].way_id)
+        .collect();
+    if entering != BTreeSet::from([r.from]) {
+        return Err("via way also entered from other ways: SUMO cannot tell its traffic apart");
+    }
+    out.push((
+        b,
+        TurnRestriction {
+            from: *way,
+            via: Via::Node(source(b_node)),
+            ..r.clone()
+        },
+    ));
+    Ok(out)
 }
 
 /// The input ids of the end nodes of way `way`'s segments inside junction `j`.
