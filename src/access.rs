@@ -185,7 +185,7 @@ fn bus_lanes(r: &Request) -> (u8, u8) {
     if opposite("busway") {
         add(false);
     }
-    let count = |k: &str| t.get(k).and_then(|v| crate::tags::parse_lanes(v));
+    let count = |k: &str| t.get(k).and_then(|v| crate::tag_values::parse_lanes(v));
     for key in ["lanes:bus", "lanes:psv"] {
         let (kf, kb) = (
             format!("{key}:{}", r.fwd_key),

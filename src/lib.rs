@@ -28,6 +28,7 @@ pub mod projection;
 pub mod read;
 pub mod stages;
 pub mod summary;
+pub mod tag_values;
 pub mod tags;
 pub mod typemap;
 pub mod write;
