@@ -130,6 +130,34 @@ fn lanes_admit_whom_the_tags_say_in_every_writer() {
         .collect();
     assert_eq!(car_moves, [12].into());
 
+    // The .glb's markings: the line beside the bus lane is solid, not broken as it is between
+    // two general lanes (the same road without its bus lane has the broken one).
+    let marking_area = |o: &Outcome| -> f64 {
+        let n = o.network();
+        let road = n.roads.iter().find(|r| r.way_id == 10).unwrap().id.index();
+        let scene = n.scene.as_ref().expect("the surfaces stage's scene");
+        scene.roads[road]
+            .iter()
+            .filter(|p| p.kind == roadgen_ir::PartKind::Marking)
+            .flat_map(|p| p.mesh.triangles.iter().map(move |t| (p, t)))
+            .map(|(p, t)| {
+                let [a, b, c] = t.map(|i| p.mesh.positions[i as usize]);
+                let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
+                ((u[0] * v[1] - u[1] * v[0]) / 2.0).abs()
+            })
+            .sum()
+    };
+    let plain = build_at(
+        dir.path(),
+        &fixture().replace("<tag k=\"bus:lanes\" v=\"|designated\"/>", ""),
+    );
+    assert_eq!(
+        lanes_of(&plain, 10),
+        [(true, Modes::ALL), (true, Modes::ALL)]
+    );
+    let (with_bus, without) = (marking_area(&o), marking_area(&plain));
+    assert!(with_bus > without * 1.2, "{with_bus} against {without} m²");
+
     let formats: Vec<_> = OUTPUTS
         .iter()
         .filter(|f| ["sumo", "opendrive", "geojson", "cityjson"].contains(&f.name))

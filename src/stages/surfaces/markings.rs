@@ -1,5 +1,6 @@
 //! Road markings as thin strips a little above the surface: edge lines and the centre line
-//! solid, lines between lanes of one direction broken. Along the Links only (not through
+//! solid, lines between lanes of one direction broken, but solid beside a lane for other road
+//! users (a bus lane). Along the Links only (not through
 //! Intersections), at the profile's heights.
 
 use super::mesh::at;
@@ -64,8 +65,12 @@ pub fn markings(net: &Network, road: &Road) -> TriMesh {
             (Some(a), Some(b)) => a.forward != b.forward,
             _ => false,
         };
+        let reserved = match (below, above) {
+            (Some(a), Some(b)) => a.forward == b.forward && a.allowed != b.allowed,
+            _ => false,
+        };
         if !divider || CENTRE_LINED.contains(&class) {
-            lines.push((e, divider));
+            lines.push((e, divider || reserved));
         }
     }
     let axis = sample_axis(&road.seg_axis, &height);
