@@ -7,7 +7,8 @@ DIR/routes.xml; vehicles do not reroute there). Edge ids name their OSM way (`12
 as roadgen and netconvert write them) and junction ids their nodes (`123`, `cluster_1_2`).
 A route breaks a restriction when it passes from its from way onto its to way at a junction
 holding its via node (no_*), onto another way there (only_*), or from way, via way, to way in a
-row (via ways). Prints the counts and the first violations; exits 1 if any.
+row (via ways). Restrictions whose from or to way has no edge (inside a joined junction, or
+not in the net) are not judged. Prints the counts and the first violations; exits 1 if any.
 """
 import subprocess
 import sys
@@ -61,8 +62,12 @@ def main():
     net_file, routes_file, osm = sys.argv[1:4]
     net = sumolib.net.readNet(net_file)
     rs = restrictions(osm)
+    # A from or to way with no edge lies inside a joined junction (its movement is the leg that
+    # meets it), or is not in the net: such a restriction cannot be judged by way ids.
+    ways_in_net = {way_of(e.getID()) for e in net.getEdges()}
+    checkable = [r for r in rs if r[2] in ways_in_net and r[5] in ways_in_net]
     by_from = defaultdict(list)
-    for r in rs:
+    for r in checkable:
         by_from[r[2]].append(r)
     routes = [v.route[0].edges.split() for v in sumolib.xml.parse(routes_file, "vehicle")]
     broken = []
@@ -81,7 +86,7 @@ def main():
                 elif via_ways and not only and k + 2 < len(edges):
                     if ways[k + 1] in via_ways and ways[k + 2] == to:
                         broken.append((rid, edges[k], edges[k + 1], edges[k + 2]))
-    print(f"restrictions: {len(rs)}")
+    print(f"restrictions: {len(rs)}, checkable: {len(checkable)}")
     print(f"routes: {len(routes)}, moves: {moves}")
     print(f"violations: {len(broken)}")
     for b in broken[:10]:
