@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{osm_node, osm_way, run_checker, shared_tool};
+use common::{osm_node, osm_way};
 use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use roadgen_ir::{Mode, Modes};
@@ -229,21 +229,8 @@ fn lanes_admit_whom_the_tags_say_in_every_writer() {
     let city = std::fs::read_to_string(dir.path().join("out.city.json")).unwrap();
     assert!(city.contains("\"lane_access\""));
 
-    if let Some(checker) = shared_tool("check-sumo-net") {
-        let r = run_checker(
-            &checker,
-            &[dir.path().join("out.net.xml").to_str().unwrap()],
-        );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
-    if let Some(checker) = shared_tool("check-xodr") {
-        let r = run_checker(
-            &checker,
-            &[
-                dir.path().join("out.xodr").to_str().unwrap(),
-                "--strict-libopendrive",
-            ],
-        );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
+    common::assert_checkers_pass(
+        Some(&dir.path().join("out.net.xml")),
+        Some(&dir.path().join("out.xodr")),
+    );
 }

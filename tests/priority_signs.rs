@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{osm_node, osm_way, run_checker, shared_tool};
+use common::{osm_node, osm_way};
 use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use roadgen_ir::PrioritySign;
@@ -75,20 +75,7 @@ fn states(net: &str, from_edge: &str) -> Vec<String> {
 }
 
 fn checkers(dir: &Path) {
-    if let Some(checker) = shared_tool("check-sumo-net") {
-        let r = run_checker(&checker, &[dir.join("out.net.xml").to_str().unwrap()]);
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
-    if let Some(checker) = shared_tool("check-xodr") {
-        let r = run_checker(
-            &checker,
-            &[
-                dir.join("out.xodr").to_str().unwrap(),
-                "--strict-libopendrive",
-            ],
-        );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
+    common::assert_checkers_pass(Some(&dir.join("out.net.xml")), Some(&dir.join("out.xodr")));
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{osm_node, osm_way, run_checker, shared_tool};
+use common::{osm_node, osm_way};
 use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
 
@@ -93,21 +93,8 @@ fn lanes_carry_their_own_limits_in_every_writer() {
             "{v}"
         );
     }
-    if let Some(checker) = shared_tool("check-sumo-net") {
-        let r = run_checker(
-            &checker,
-            &[dir.path().join("out.net.xml").to_str().unwrap()],
-        );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
-    if let Some(checker) = shared_tool("check-xodr") {
-        let r = run_checker(
-            &checker,
-            &[
-                dir.path().join("out.xodr").to_str().unwrap(),
-                "--strict-libopendrive",
-            ],
-        );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
-    }
+    common::assert_checkers_pass(
+        Some(&dir.path().join("out.net.xml")),
+        Some(&dir.path().join("out.xodr")),
+    );
 }

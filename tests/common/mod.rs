@@ -140,6 +140,25 @@ pub fn run_checker(script: &Path, args: &[&str]) -> std::collections::BTreeMap<S
     map
 }
 
+/// `check-sumo-net` on a `.net.xml` and `check-xodr --strict-libopendrive` on a `.xodr`, where
+/// the checkers are (`../shared/tools`): both must pass.
+#[allow(dead_code)]
+pub fn assert_checkers_pass(net: Option<&Path>, xodr: Option<&Path>) {
+    let runs = [
+        ("check-sumo-net", net, &[][..]),
+        ("check-xodr", xodr, &["--strict-libopendrive"][..]),
+    ];
+    for (name, file, options) in runs {
+        let (Some(file), Some(checker)) = (file, shared_tool(name)) else {
+            continue;
+        };
+        let mut args = vec![file.to_str().unwrap()];
+        args.extend(options);
+        let r = run_checker(&checker, &args);
+        assert_eq!(r["result"], "PASS", "{name}: {}", r["output"]);
+    }
+}
+
 /// Where the SUMO validator installed SUMO's binaries (after `check-sumo-net` ran once).
 pub fn sumo_binary(name: &str) -> PathBuf {
     let cache = std::env::var_os("XDG_CACHE_HOME")
