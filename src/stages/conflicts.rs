@@ -124,12 +124,7 @@ fn legs_of(net: &Network, inter: &Intersection) -> Vec<LegKey> {
 
 /// The sign traffic arriving on a leg meets.
 fn sign_of(net: &Network, leg: LegKey) -> Option<roadgen_ir::ApproachSign> {
-    let r = &net.roads[leg.0];
-    if leg.1 {
-        r.sign_at_end
-    } else {
-        r.sign_at_start
-    }
+    net.roads[leg.0].sign_at(leg.1)
 }
 
 /// Signs on junction nodes govern the approaches other than the main road's; an Intersection

@@ -20,50 +20,20 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let (f, bw) = (a.lanes_forward, a.lanes_backward);
         let lw = a.width / f64::from(f + bw);
         let half = a.width / 2.0;
-        let turns = |tag: &Option<String>, count: u8| -> Vec<Option<String>> {
-            // turn:lanes lists lanes left to right; ours are numbered from the kerb.
-            match tag {
-                Some(t) if t.split('|').count() == count as usize => {
-                    let mut list: Vec<_> =
-                        t.split('|').map(|s| Some(s.trim().to_owned())).collect();
-                    if side == DrivingSide::Right {
-                        list.reverse();
-                    }
-                    list
-                }
-                _ => vec![None; count as usize],
-            }
+        // turn:lanes, the lane uses and the lanes' speeds list lanes left to right; ours are
+        // numbered from the kerb.
+        let turns = |tag: &Option<String>, count: u8| {
+            let list: Vec<Option<String>> = tag.as_deref().map_or_else(Vec::new, |t| {
+                t.split('|').map(|s| Some(s.trim().to_owned())).collect()
+            });
+            from_kerb(&list, count, None, side)
         };
         let fwd_turns = turns(&a.turn_lanes_forward, f);
         let bwd_turns = turns(&a.turn_lanes_backward, bw);
-        // Lane uses are listed left to right too.
-        let uses = |list: &[LaneUse], count: u8| -> Vec<LaneUse> {
-            let mut list = if list.len() == count as usize {
-                list.to_vec()
-            } else {
-                vec![LaneUse::OPEN; count as usize]
-            };
-            if side == DrivingSide::Right {
-                list.reverse();
-            }
-            list
-        };
-        let fwd_uses = uses(&a.lane_use_forward, f);
-        let bwd_uses = uses(&a.lane_use_backward, bw);
-        // And so are the lanes' speeds.
-        let speeds = |list: &[f64], count: u8| -> Vec<f64> {
-            let mut list = if list.len() == count as usize {
-                list.to_vec()
-            } else {
-                vec![a.speed_kmh; count as usize]
-            };
-            if side == DrivingSide::Right {
-                list.reverse();
-            }
-            list
-        };
-        let fwd_speeds = speeds(&a.lane_speed_forward, f);
-        let bwd_speeds = speeds(&a.lane_speed_backward, bw);
+        let fwd_uses = from_kerb(&a.lane_use_forward, f, LaneUse::OPEN, side);
+        let bwd_uses = from_kerb(&a.lane_use_backward, bw, LaneUse::OPEN, side);
+        let fwd_speeds = from_kerb(&a.lane_speed_forward, f, a.speed_kmh, side);
+        let bwd_speeds = from_kerb(&a.lane_speed_backward, bw, a.speed_kmh, side);
         for (forward, count, turn_list, use_list, speed_list) in [
             (true, f, fwd_turns, fwd_uses, fwd_speeds),
             (false, bw, bwd_turns, bwd_uses, bwd_speeds),
@@ -132,4 +102,18 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     }
     net.lanes = lanes;
     Ok(())
+}
+
+/// A list of `count` per-lane values given left to right, in the kerb's order (reversed under
+/// right-hand traffic); `default` for every lane when the list does not have one per lane.
+fn from_kerb<T: Clone>(list: &[T], count: u8, default: T, side: DrivingSide) -> Vec<T> {
+    let mut out = if list.len() == count as usize {
+        list.to_vec()
+    } else {
+        vec![default; count as usize]
+    };
+    if side == DrivingSide::Right {
+        out.reverse();
+    }
+    out
 }

@@ -128,6 +128,15 @@ impl Road {
         Some(profile.height_at((self.cut_start + u).clamp(self.cut_start, self.cut_end)))
     }
 
+    /// The sign traffic meets arriving at the road's end (`at_end`) or its start.
+    pub fn sign_at(&self, at_end: bool) -> Option<crate::ApproachSign> {
+        if at_end {
+            self.sign_at_end
+        } else {
+            self.sign_at_start
+        }
+    }
+
     /// On a bridge or in a tunnel: not on the ground.
     pub fn is_structure(&self) -> bool {
         self.attrs.bridge || self.attrs.tunnel

@@ -77,11 +77,7 @@ pub fn signals(net: &Network, roads: &[OdrRoad]) -> (Vec<Signal>, Vec<Controller
             let Some(j) = junction else { continue };
             let kind = if signalised(Some(j)).is_some() {
                 SignalKind::TrafficLight
-            } else if let Some(sign) = if at_end {
-                r.road.sign_at_end
-            } else {
-                r.road.sign_at_start
-            } {
+            } else if let Some(sign) = r.road.sign_at(at_end) {
                 SignalKind::Sign(sign.kind)
             } else {
                 continue;

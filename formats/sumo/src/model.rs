@@ -177,22 +177,18 @@ impl<'a> SumoNet<'a> {
 /// The stop or give-way sign traffic in a lane meets where it leaves its road.
 pub fn sign_ahead(net: &Network, lane: LaneId) -> Option<roadgen_ir::ApproachSign> {
     let l = &net.lanes[lane];
-    let r = &net.roads[l.road];
-    if l.forward {
-        r.sign_at_end
-    } else {
-        r.sign_at_start
-    }
+    net.roads[l.road].sign_at(l.forward)
 }
 
-/// Whether traffic arriving at the Intersection on some road meets a stop sign.
+/// Whether traffic arriving at the Intersection on one of its roads meets a stop sign.
 fn has_stop_sign(net: &Network, x: &roadgen_ir::Intersection) -> bool {
-    net.roads.iter().any(|r| {
-        let stop = |s: Option<roadgen_ir::ApproachSign>| {
-            s.is_some_and(|s| s.kind == roadgen_ir::PrioritySign::Stop)
+    x.links.iter().any(|(l, _)| {
+        let r = &net.roads[net.links[*l].road];
+        let stop = |at_end: bool| {
+            r.sign_at(at_end)
+                .is_some_and(|s| s.kind == roadgen_ir::PrioritySign::Stop)
         };
-        (r.end == Some(x.id) && stop(r.sign_at_end))
-            || (r.start == Some(x.id) && stop(r.sign_at_start))
+        (r.end == Some(x.id) && stop(true)) || (r.start == Some(x.id) && stop(false))
     })
 }
 
