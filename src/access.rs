@@ -33,6 +33,15 @@ fn keys(mode: Mode) -> &'static [&'static str] {
     }
 }
 
+/// The modes an access key speaks for (`psv`: buses and taxis; `motor_vehicle`: every motor
+/// vehicle), by the hierarchy above; nothing for keys roadgen does not know.
+pub fn modes_of_key(key: &str) -> Modes {
+    Mode::ALL
+        .into_iter()
+        .filter(|m| keys(*m).contains(&key))
+        .fold(Modes::NONE, |set, m| set.with(m, true))
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Verdict {
     Yes,

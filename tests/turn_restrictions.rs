@@ -6,6 +6,7 @@ mod common;
 use common::{osm_node, osm_way, run_checker, shared_tool};
 use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
+use roadgen_ir::{Mode, Modes};
 use std::collections::BTreeSet;
 use std::path::Path;
 
@@ -57,7 +58,7 @@ fn fixture() -> String {
         &no("only_straight_on"),
         &[("way", 13, "from"), ("way", 20, "via"), ("way", 11, "to")],
     );
-    // From the east, no right turn north, except for buses: it holds for cars.
+    // From the east, no right turn north, except for buses: it holds for cars, buses may.
     s += &relation(
         103,
         &[
@@ -67,7 +68,8 @@ fn fixture() -> String {
         ],
         &[("way", 10, "from"), ("node", 5, "via"), ("way", 11, "to")],
     );
-    // From the east, no left turn south, except for cars: not applied.
+    // From the east, no left turn south, except for cars (and taxis, which are cars): it holds
+    // for buses and lorries.
     s += &relation(
         104,
         &[
@@ -85,7 +87,8 @@ fn fixture() -> String {
         &no("no_u_turn"),
         &[("way", 11, "from"), ("way", 12, "via"), ("way", 14, "to")],
     );
-    // Lorries only.
+    // Lorries only, straight on into the joined junction's inner way: no lane leaves by it (the
+    // movement would end on the east or the south leg), so it cannot be applied.
     s += &relation(
         106,
         &[
@@ -111,9 +114,15 @@ fn build_at(dir: &Path, name: &str, text: &str) -> Outcome {
 
 /// The movements (way in, way out) of every I_Lane.
 fn movements(o: &Outcome) -> BTreeSet<(i64, i64)> {
+    movements_for(o, Modes::ALL)
+}
+
+/// The movements (way in, way out) of the I_Lanes that admit some of `modes`.
+fn movements_for(o: &Outcome, modes: Modes) -> BTreeSet<(i64, i64)> {
     let n = o.network();
     n.ilanes
         .iter()
+        .filter(|il| !il.allowed.intersection(modes).is_empty())
         .map(|il| {
             let way = |l: roadgen_ir::LaneId| n.roads[n.lanes[l].road].way_id;
             (way(il.from), way(il.to))
@@ -130,7 +139,8 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         2,
         "one joined crossing, node 4"
     );
-    let m = movements(&o);
+    let cars = movements_for(&o, Modes::of(Mode::Car));
+    let buses = movements_for(&o, Modes::of(Mode::Bus));
     // Without restrictions every leg reaches every other (U-turns aside).
     let free = build_at(
         dir.path(),
@@ -142,14 +152,15 @@ fn restrictions_forbid_their_movements_in_every_writer() {
             .join("\n"),
     );
     let all = movements(&free);
+    assert_eq!(movements_for(&free, Modes::of(Mode::Bus)), all);
     for forbidden in [(12, 11), (13, 10), (13, 12), (10, 11)] {
         assert!(
             all.contains(&forbidden),
             "{forbidden:?} exists unrestricted"
         );
-        assert!(!m.contains(&forbidden), "{forbidden:?} is forbidden");
+        assert!(!cars.contains(&forbidden), "{forbidden:?} is forbidden");
     }
-    // What is still allowed: the only_straight_on's movement, the car exception, the rest.
+    // What cars may still do: the only_straight_on's movement, the car exception, the rest.
     for allowed in [
         (13, 11),
         (10, 13),
@@ -159,16 +170,39 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         (11, 12),
         (12, 14),
     ] {
-        assert!(m.contains(&allowed), "{allowed:?} is allowed");
+        assert!(cars.contains(&allowed), "{allowed:?} is allowed");
     }
-    assert_eq!(m.len(), all.len() - 4);
+    assert_eq!(cars.len(), all.len() - 4);
+    // Buses: the bus exception's turn is theirs, the car exception's is not.
+    assert!(buses.contains(&(10, 11)), "{buses:?}");
+    assert!(!buses.contains(&(10, 13)), "{buses:?}");
+    let mut bus_expected = cars.clone();
+    bus_expected.insert((10, 11));
+    bus_expected.remove(&(10, 13));
+    assert_eq!(buses, bus_expected);
+    // The bus turn's I_Lanes admit no car; the car exception's admit no bus or lorry.
+    let n = o.network();
+    let way = |l: roadgen_ir::LaneId| n.roads[n.lanes[l].road].way_id;
+    for il in &n.ilanes {
+        match (way(il.from), way(il.to)) {
+            (10, 11) => assert!(!il.allowed.contains(Mode::Car) && il.allowed.contains(Mode::Bus)),
+            (10, 13) => assert!(
+                il.allowed.contains(Mode::Car)
+                    && il.allowed.contains(Mode::Taxi)
+                    && !il.allowed.contains(Mode::Bus)
+                    && !il.allowed.contains(Mode::Hgv)
+            ),
+            _ => {}
+        }
+    }
+    let m = movements(&o);
     let s = o.summary();
-    assert_eq!(s.network.passes.turn_restrictions_applied, 3);
+    assert_eq!(s.network.passes.turn_restrictions_applied, 4);
     let skipped = |reason: &str| {
         let key = roadgen::stages::restrictions::skipped(reason);
         s.warnings.get(&key).map_or(0, |w| w.count)
     };
-    assert_eq!(skipped("for other vehicles than cars"), 2);
+    assert_eq!(skipped("no lane can leave by its to way there"), 1);
     assert_eq!(
         skipped("via way also entered from other ways: SUMO cannot tell its traffic apart"),
         1
@@ -178,7 +212,7 @@ fn restrictions_forbid_their_movements_in_every_writer() {
     // The writers: SUMO connections, OpenDRIVE connecting roads, GeoJSON I_Lanes.
     let formats: Vec<_> = OUTPUTS
         .iter()
-        .filter(|f| ["sumo", "opendrive", "geojson"].contains(&f.name))
+        .filter(|f| ["sumo", "sumo-plain", "opendrive", "geojson"].contains(&f.name))
         .collect();
     write_outputs(dir.path(), "out", &formats, &o, &OutputOptions::default()).unwrap();
     let net = std::fs::read_to_string(dir.path().join("out.net.xml")).unwrap();
@@ -207,6 +241,35 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         .filter(|(a, b)| a != b)
         .collect();
     assert_eq!(sumo, m.iter().copied().filter(|(a, b)| a != b).collect());
+    // The bus exception's turn is a bus lane through the junction, in the net and in the plain
+    // connections netconvert rebuilds it from (SUMO's router keeps cars off it: they turn round
+    // at the next dead end instead, measured with duarouter).
+    let via = |from: &str, to: &str| -> String {
+        let l = net
+            .lines()
+            .find(|l| l.contains(&format!("<connection from=\"{from}\" to=\"{to}\"")))
+            .unwrap_or_else(|| panic!("no connection {from} -> {to}"));
+        l.split("via=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .to_owned()
+    };
+    let internal = |id: &str| {
+        net.lines()
+            .find(|l| l.contains(&format!("<lane id=\"{id}\"")))
+            .unwrap()
+            .to_owned()
+    };
+    assert!(internal(&via("-10#0", "11#0")).contains("allow=\"bus coach\""));
+    let car_only_left = internal(&via("-10#0", "13#0"));
+    assert!(car_only_left.contains("disallow=") && car_only_left.contains(" bus coach "));
+    let con = std::fs::read_to_string(dir.path().join("out.con.xml")).unwrap();
+    assert!(con.lines().any(
+        |l| l.contains("from=\"-10#0\" to=\"11#0\"") && l.contains("permissions=\"bus coach\"")
+    ));
     let xodr = std::fs::read_to_string(dir.path().join("out.xodr")).unwrap();
     let n = o.network();
     let odr: BTreeSet<(i64, i64)> = xodr

@@ -114,11 +114,12 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             v.add(|| format!("I_Lane {i}: heading differs from its lanes by more than 0.5°"));
         }
         let both = f.allowed.intersection(t.allowed);
-        if il.allowed != both || both.is_empty() {
+        let denied = net.intersections[il.intersection].forbidden_to(f.road, t.road);
+        if il.allowed != both.without(denied) || il.allowed.is_empty() {
             v.add(|| {
                 format!(
-                    "I_Lane {i}: admits {:?}, its lanes have {:?} in common",
-                    il.allowed, both
+                    "I_Lane {i}: admits {:?}, its lanes have {:?} in common, restrictions forbid {:?}",
+                    il.allowed, both, denied
                 )
             });
         }
@@ -147,20 +148,19 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
         }
         for l in &net.lanes {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
-            // Intersection on another road), is forbidden by a turn restriction or admits none of
-            // the lane's road users, and likewise for entries.
+            // Intersection on another road), or admits none of the lane's road users that turn
+            // restrictions let make the movement, and likewise for entries.
             let forbidden = |i: roadgen_ir::IntersectionId, from, to| {
-                net.intersections[i]
-                    .forbidden
-                    .binary_search(&(from, to))
-                    .is_ok()
+                net.intersections[i].forbidden_to(from, to)
             };
             if let Some(i) = l.to
                 && exits[l.id] == 0
                 && leaving[i].iter().any(|(r, m)| {
                     *r != l.road
-                        && !forbidden(i, l.road, *r)
-                        && !m.intersection(l.allowed).is_empty()
+                        && !m
+                            .intersection(l.allowed)
+                            .without(forbidden(i, l.road, *r))
+                            .is_empty()
                 })
             {
                 v.add(|| {
@@ -176,8 +176,10 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
                 && entries[l.id] == 0
                 && arriving[i].iter().any(|(r, m)| {
                     *r != l.road
-                        && !forbidden(i, *r, l.road)
-                        && !m.intersection(l.allowed).is_empty()
+                        && !m
+                            .intersection(l.allowed)
+                            .without(forbidden(i, *r, l.road))
+                            .is_empty()
                 })
             {
                 v.add(|| {

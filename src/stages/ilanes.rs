@@ -115,9 +115,22 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 applied.extend(ids);
                 forbidden
             }
-            None => BTreeSet::new(),
+            None => Vec::new(),
         };
-        let allowed_move = |from: RoadId, to: RoadId| !forbidden.contains(&(from, to));
+        // Whom the restrictions forbid a movement.
+        let denied = |from: RoadId, to: RoadId| {
+            forbidden
+                .binary_search_by(|m| (m.from, m.to).cmp(&(from, to)))
+                .map_or(Modes::NONE, |k| forbidden[k].modes)
+        };
+        // A leg may be entered from another if some lane arriving by it admits someone the
+        // restrictions let through.
+        let allowed_move = |from: RoadId, to: RoadId| {
+            let deny = denied(from, to);
+            ins[&from]
+                .iter()
+                .any(|l| !lane(*l).allowed.without(deny).is_empty())
+        };
         // The movement from each incoming leg to each outgoing leg, decided once per leg pair so
         // that every I_Lane of it is labelled alike and lanes are paired for it consistently.
         let mut leg_turn: BTreeMap<(RoadId, RoadId), Turn> = BTreeMap::new();
@@ -147,9 +160,12 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             // the bus lane beyond, the general lanes into the general lanes.
             for group in groups(in_lanes, &lane) {
                 let n = group.len();
-                let modes = lane(group[0]).allowed;
                 let tagged = group.iter().all(|id| lane(*id).turns.is_some());
-                for (_, turn, out_lanes, _) in &targets {
+                for (_, turn, out_lanes, out_road) in &targets {
+                    let modes = lane(group[0]).allowed.without(denied(*in_road, *out_road));
+                    if modes.is_empty() {
+                        continue;
+                    }
                     let out_lanes = suited(out_lanes, modes, &lane);
                     if out_lanes.is_empty() {
                         continue;
@@ -205,7 +221,13 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 let modes = lane(*id).allowed;
                 let best = targets
                     .iter()
-                    .map(|(a, turn, v, _)| (a, turn, suited(v, modes, &lane)))
+                    .map(|(a, turn, v, r)| {
+                        (
+                            a,
+                            turn,
+                            suited(v, modes.without(denied(*in_road, *r)), &lane),
+                        )
+                    })
                     .filter(|(_, _, v)| !v.is_empty())
                     .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()));
                 if let Some((_, turn, best)) = best {
@@ -225,7 +247,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 let best = ins
                     .iter()
                     .filter(|(r, _)| *r != out_road && allowed_move(**r, *out_road))
-                    .map(|(r, v)| (r, suited(v, modes, &lane)))
+                    .map(|(r, v)| (r, suited(v, modes.without(denied(*r, *out_road)), &lane)))
                     .filter(|(_, v)| !v.is_empty())
                     .map(|(r, v)| (turn_angle(lane(v[0]), lane(*id)).abs(), r, v))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
@@ -238,11 +260,12 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 }
             }
         }
-        // A BTreeSet iterates sorted, as the IR keeps them.
-        net.intersections[inter].forbidden = forbidden.into_iter().collect();
         for ((f, t), turn) in pairs {
             let (lf, lt) = (lane(f), lane(t));
-            let modes = lf.allowed.intersection(lt.allowed);
+            let modes = lf
+                .allowed
+                .intersection(lt.allowed)
+                .without(denied(lf.road, lt.road));
             if modes.is_empty() {
                 continue;
             }
@@ -263,6 +286,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 length,
             });
         }
+        net.intersections[inter].forbidden = forbidden;
     }
     cx.stats.turn_restrictions_applied = applied.len() as u64;
     for il in &ilanes {

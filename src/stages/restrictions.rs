@@ -3,9 +3,10 @@
 //! stage into the movements (incoming road → outgoing road) it must not connect. What cannot be
 //! applied is skipped, counted and named in the warnings, never a failure.
 
+use crate::access;
 use roadgen_ir::{
-    Diagnostics, Intersection, JunctionId, MemberKind, RestrictionKind, RoadGraph, RoadId,
-    SourceRelation, TurnRestriction, Via,
+    Diagnostics, ForbiddenMove, Intersection, JunctionId, MemberKind, Modes, RestrictionKind,
+    RoadGraph, RoadId, SourceRelation, TurnRestriction, Via,
 };
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
@@ -14,67 +15,95 @@ pub fn skipped(reason: &str) -> String {
     format!("turn restriction skipped ({reason})")
 }
 
-/// The restrictions for cars among `relations`; the others are counted in `diag`.
+/// The turn restrictions among `relations`, one per restriction tag; the others are counted in
+/// `diag`.
 pub fn read(relations: &[SourceRelation], diag: &mut Diagnostics) -> Vec<TurnRestriction> {
     let mut out = Vec::new();
     for r in relations {
-        match restriction(r) {
-            Ok(t) => out.push(t),
+        match restrictions(r) {
+            Ok(list) => out.extend(list),
             Err(reason) => diag.warn(&skipped(reason), || format!("relation {}", r.id)),
         }
     }
     out
 }
 
-/// Keys that give the restriction for cars, the most specific first.
-const FOR_CARS: &[&str] = &[
-    "restriction:motorcar",
-    "restriction:motor_vehicle",
-    "restriction:vehicle",
-    "restriction",
-];
-
-/// Why a restriction that cars may ignore is not applied.
-const OTHERS: &str = "for other vehicles than cars";
-
-/// Vehicle classes whose exception lets cars through.
-const CARS: &[&str] = &["motorcar", "motor_vehicle", "vehicle"];
-
-/// The restriction for cars, or why there is none (other vehicles only: buses, lorries,
-/// bicycles; or a broken relation).
-fn restriction(r: &SourceRelation) -> Result<TurnRestriction, &'static str> {
-    // `type=restriction:hgv` restricts that vehicle alone, under the `restriction:hgv` key.
+/// The restrictions of relation `r`, one per tag that restricts road users roadgen models, or why
+/// there is none (a broken relation, or only road users roadgen does not model). `restriction`
+/// binds every vehicle (OSM's default) and walkers, `restriction:<class>` that class (`hgv`, `bus`,
+/// `psv`, `bicycle`, ...), and `type=restriction:<class>` makes a plain `restriction` tag that
+/// class's. A more specific tag takes its road users from a more general one, and `except=*`
+/// takes its road users from all of them.
+fn restrictions(r: &SourceRelation) -> Result<Vec<TurnRestriction>, &'static str> {
     let typed = r
         .tags
         .get("type")
         .and_then(|t| t.strip_prefix("restriction:"));
-    if typed.is_some_and(|v| !CARS.contains(&v)) {
-        return Err(OTHERS);
-    }
-    let value = FOR_CARS
+    let tagged: Vec<(Modes, &String)> = r
+        .tags
         .iter()
-        .find_map(|k| r.tags.get(*k))
-        .or_else(|| typed.and_then(|v| r.tags.get(&format!("restriction:{v}"))));
-    let Some(value) = value else {
+        // Restrictions by time of day (`restriction:conditional`) are not modelled.
+        .filter(|(k, _)| !k.ends_with(":conditional"))
+        .filter_map(|(k, v)| {
+            let modes = match (k.strip_prefix("restriction"), typed) {
+                // Every vehicle; and walkers too: they cross junctions on walking areas and
+                // crossings, not on a vehicle movement's I_Lanes, so the movement is closed to
+                // them as well.
+                (Some(""), None) => Modes::ALL,
+                (Some(""), Some(class)) => access::modes_of_key(class),
+                (Some(rest), _) => access::modes_of_key(rest.strip_prefix(':')?),
+                (None, _) => return None,
+            };
+            Some((modes, v))
+        })
+        .collect();
+    if tagged.is_empty() {
         return if r.tags.keys().any(|k| k.starts_with("restriction")) {
-            Err(OTHERS)
+            Err("by time of day only (restriction:conditional, not modelled)")
         } else {
             Err("no restriction tag")
         };
-    };
-    if r.tags
-        .get("except")
-        .is_some_and(|e| e.split(';').any(|v| CARS.contains(&v.trim())))
-    {
-        return Err(OTHERS);
     }
-    let kind = if value.starts_with("no_") {
-        RestrictionKind::No
-    } else if value.starts_with("only_") {
-        RestrictionKind::Only
-    } else {
-        return Err("unknown restriction value");
-    };
+    let except = r.tags.get("except").map_or(Modes::NONE, |e| {
+        e.split(';')
+            .map(|v| access::modes_of_key(v.trim()))
+            .fold(Modes::NONE, Modes::union)
+    });
+    let (from, via, to) = members(r)?;
+    let mut out = Vec::new();
+    for &(modes, value) in &tagged {
+        let narrower = tagged
+            .iter()
+            .filter(|(m, _)| *m != modes && m.intersection(modes) == *m)
+            .fold(Modes::NONE, |acc, (m, _)| acc.union(*m));
+        let modes = modes.without(narrower).without(except);
+        if modes.is_empty() {
+            continue;
+        }
+        let kind = if value.starts_with("no_") {
+            RestrictionKind::No
+        } else if value.starts_with("only_") {
+            RestrictionKind::Only
+        } else {
+            return Err("unknown restriction value");
+        };
+        out.push(TurnRestriction {
+            id: r.id,
+            kind,
+            modes,
+            from,
+            via: via.clone(),
+            to,
+        });
+    }
+    if out.is_empty() {
+        return Err("only for road users roadgen does not model, or all excepted");
+    }
+    Ok(out)
+}
+
+/// The relation's from way, via and to way.
+fn members(r: &SourceRelation) -> Result<(i64, Via, i64), &'static str> {
     let of = |role: &str, kind: MemberKind| -> Vec<i64> {
         r.members
             .iter()
@@ -92,13 +121,7 @@ fn restriction(r: &SourceRelation) -> Result<TurnRestriction, &'static str> {
         (&[], false) => Via::Ways(via_ways),
         _ => return Err("no via, or a via node and ways"),
     };
-    Ok(TurnRestriction {
-        id: r.id,
-        kind,
-        from,
-        via,
-        to,
-    })
+    Ok((from, via, to))
 }
 
 /// An incoming or outgoing leg of an Intersection: its road, that road's way, and the node where
@@ -109,8 +132,9 @@ pub struct LegEnd {
     pub node: i64,
 }
 
-/// The movements `restrictions` forbid at `inter` (incoming road, outgoing road), and the ids of
-/// the restrictions applied there; those that concern it but cannot be resolved go to `diag`.
+/// The movements `restrictions` forbid at `inter` (incoming road, outgoing road, to whom), one
+/// per movement and sorted, and the ids of the restrictions applied there; those that concern it
+/// but cannot be resolved go to `diag`.
 pub fn forbidden_at(
     graph: &RoadGraph,
     restrictions: &[TurnRestriction],
@@ -118,8 +142,8 @@ pub fn forbidden_at(
     ins: &[LegEnd],
     outs: &[LegEnd],
     diag: &mut Diagnostics,
-) -> (BTreeSet<(RoadId, RoadId)>, Vec<i64>) {
-    let mut forbidden = BTreeSet::new();
+) -> (Vec<ForbiddenMove>, Vec<i64>) {
+    let mut forbidden: BTreeMap<(RoadId, RoadId), Modes> = BTreeMap::new();
     let mut applied = Vec::new();
     for r in restrictions {
         let via_node = match &r.via {
@@ -155,14 +179,16 @@ pub fn forbidden_at(
         };
         match (pick(ins, r.from, "from"), pick(outs, r.to, "to")) {
             (Ok(from), Ok(to)) => {
+                let mut forbid = |to: RoadId| {
+                    let m = forbidden.entry((from, to)).or_insert(Modes::NONE);
+                    *m = m.union(r.modes);
+                };
                 match r.kind {
-                    RestrictionKind::No => {
-                        forbidden.insert((from, to));
-                    }
-                    RestrictionKind::Only => {
-                        forbidden
-                            .extend(outs.iter().filter(|o| o.road != to).map(|o| (from, o.road)));
-                    }
+                    RestrictionKind::No => forbid(to),
+                    RestrictionKind::Only => outs
+                        .iter()
+                        .filter(|o| o.road != to)
+                        .for_each(|o| forbid(o.road)),
                 }
                 applied.push(r.id);
             }
@@ -174,6 +200,10 @@ pub fn forbidden_at(
             }
         }
     }
+    let forbidden = forbidden
+        .into_iter()
+        .map(|((from, to), modes)| ForbiddenMove { from, to, modes })
+        .collect();
     (forbidden, applied)
 }
 

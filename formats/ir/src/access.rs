@@ -95,6 +95,11 @@ impl Modes {
         Modes(self.0 & other.0)
     }
 
+    /// The modes of `self` not in `other`.
+    pub fn without(self, other: Modes) -> Modes {
+        Modes(self.0 & !other.0)
+    }
+
     pub fn is_empty(self) -> bool {
         self.0 == 0
     }

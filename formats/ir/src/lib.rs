@@ -42,7 +42,7 @@ pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, IdVec, ids};
 pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
-pub use restriction::{RestrictionKind, TurnRestriction, Via};
+pub use restriction::{ForbiddenMove, RestrictionKind, TurnRestriction, Via};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,

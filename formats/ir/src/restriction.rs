@@ -2,6 +2,7 @@
 //! node ids, on the [`crate::RoadGraph`]), from OSM's `type=restriction` relations as the
 //! readers find them ([`crate::SourceRelation`]).
 
+use crate::{Modes, RoadId};
 use serde::Serialize;
 
 /// Whether a restriction forbids its movement (`no_*`) or forbids every other movement from its
@@ -21,14 +22,26 @@ pub enum Via {
     Ways(Vec<i64>),
 }
 
-/// A turn restriction for cars, in the input's ids: from way `from`, through `via`, onto way
-/// `to`. The `ilanes` stage makes no I_Lane for a movement it forbids, so no writer has one.
+/// A turn restriction, in the input's ids: from way `from`, through `via`, onto way `to`, for
+/// the road users `modes` (everyone but those `except=*` names, or the class of a
+/// `restriction:<class>` tag). The `ilanes` stage gives the users it binds no I_Lane for a
+/// movement it forbids, so no writer has one for them.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct TurnRestriction {
     /// The relation's id.
     pub id: i64,
     pub kind: RestrictionKind,
+    pub modes: Modes,
     pub from: i64,
     pub via: Via,
     pub to: i64,
+}
+
+/// A movement through an Intersection (incoming road → outgoing road) that turn restrictions
+/// forbid to the road users `modes`: the I_Lanes of the movement admit none of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+pub struct ForbiddenMove {
+    pub from: RoadId,
+    pub to: RoadId,
+    pub modes: Modes,
 }

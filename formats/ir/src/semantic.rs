@@ -207,9 +207,18 @@ pub struct Intersection {
     /// Every approach stops (`stop=all`, or a stop sign on each): first come, first go.
     pub all_way_stop: bool,
     pub ilanes: Vec<ILaneId>,
-    /// Movements (incoming road, outgoing road) that turn restrictions forbid here: no I_Lane
-    /// makes them (`ilanes` stage), sorted.
-    pub forbidden: Vec<(RoadId, RoadId)>,
+    /// Movements that turn restrictions forbid here, to whom: no I_Lane of the movement admits
+    /// them (`ilanes` stage). Sorted by movement, one entry per movement.
+    pub forbidden: Vec<crate::ForbiddenMove>,
+}
+
+impl Intersection {
+    /// The road users turn restrictions forbid the movement from road `from` to road `to` here.
+    pub fn forbidden_to(&self, from: RoadId, to: RoadId) -> crate::Modes {
+        self.forbidden
+            .binary_search_by(|m| (m.from, m.to).cmp(&(from, to)))
+            .map_or(crate::Modes::NONE, |k| self.forbidden[k].modes)
+    }
 }
 
 /// A lane inside a Link (the paper's L_Lane), in its direction of travel.

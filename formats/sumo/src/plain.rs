@@ -152,6 +152,14 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
         for link in &j.links {
             let mut attrs = ends(m, link).to_vec();
             attrs.push(("shape", shape(&link.centre)));
+            // netconvert gives a connection what both its lanes admit; one that a turn
+            // restriction closes to some of them (`except=bus`) says whom it keeps.
+            let lanes = m.net.lanes[link.from]
+                .allowed
+                .intersection(m.net.lanes[link.to].allowed);
+            if link.allowed != lanes {
+                attrs.push(("permissions", crate::permissions::classes(link.allowed)));
+            }
             let attrs: Vec<(&str, &str)> = attrs.iter().map(|(k, v)| (*k, v.as_str())).collect();
             empty(w, "connection", &attrs)?;
         }
