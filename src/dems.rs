@@ -63,9 +63,18 @@ impl Dems {
         })
     }
 
+    /// No DEM at all: the ground is the flat height everywhere.
+    pub fn is_flat(&self) -> bool {
+        self.grids.is_empty()
+    }
+
     /// The finest DEM's cell size in metres (the geometric mean of its two sides), at least 1 m:
-    /// the spacing the terrain mesh samples at near the roads.
+    /// the spacing the terrain mesh samples at near the roads. Flat ground is sampled as a 1"
+    /// DEM would be: nothing to follow, but the same density of triangles away from the roads.
     pub fn spacing(&self) -> f64 {
+        if self.is_flat() {
+            return FLAT_SPACING;
+        }
         let lat = (self.georef.lonlat_bbox.min_y + self.georef.lonlat_bbox.max_y) / 2.0;
         let metres = |g: &Grid| {
             let degrees =
@@ -119,6 +128,9 @@ impl Dems {
         None
     }
 }
+
+/// Sample spacing of flat ground (metres).
+const FLAT_SPACING: f64 = 30.0;
 
 /// Side of the cells of [`LonLatGrid`] (metres).
 const LONLAT_CELL: f64 = 250.0;

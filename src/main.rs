@@ -170,7 +170,9 @@ struct GraphArgs {
     /// with an EPSG code or a user-defined CRS by its parameters are read without it).
     #[arg(long, value_name = "EPSG", value_parser = parse_known_epsg)]
     dem_crs: Option<u32>,
-    /// Height (m) for road points no DEM covers, instead of failing.
+    /// Height (m) for road points no DEM covers, instead of failing. Without --dem, the ground is
+    /// flat at this height everywhere: the roads get profiles (bridges lifted over what they
+    /// cross) and the glTF a terrain with the roads cut in.
     #[arg(long, value_name = "METRES")]
     flat_outside: Option<f64>,
     /// Larger side, in pixels, of the picture draped over the terrain in the glTF.

@@ -18,9 +18,10 @@ pub struct BuildOptions {
     /// Douglas–Peucker tolerance for Link boundaries (metres).
     pub simplify_tolerance: f64,
     /// DEM files (GeoTIFF, SRTM .hgt / .hgt.zip); the first that covers a point gives its height.
-    /// Empty: the network stays flat (no heights).
+    /// Empty (and no `flat_outside`): the network stays flat (no heights).
     pub dems: Vec<std::path::PathBuf>,
-    /// Height for road points no DEM covers; `None`: such points are an error.
+    /// Height for road points no DEM covers; `None`: such points are an error. Without DEMs, the
+    /// ground is flat at this height (a network in 3D, with a terrain mesh).
     pub flat_outside: Option<f64>,
     /// Build the 3D meshes: the terrain (`ground_mesh` stage, with a DEM) and the decks,
     /// portals and markings (`surfaces` stage). Only the mesh outputs (glTF, CityJSON) need them; the command

@@ -119,3 +119,38 @@ fn bridge_fixture_glb_is_pinned() {
         insta::assert_snapshot!("gltf_bridge", text);
     });
 }
+
+/// Without a DEM, `--flat-outside H` makes the ground flat at H: the glTF gets a terrain with the
+/// roads cut in (watertight, no degenerate triangle), the roads lie at H, and the bridge is lifted
+/// over the road it crosses, with room beneath.
+#[test]
+fn flat_ground_without_a_dem_has_a_terrain_and_a_raised_bridge() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("bridge.osm");
+    std::fs::write(&input, common::fixtures::bridge()).unwrap();
+    let options = roadgen::BuildOptions {
+        flat_outside: Some(80.0),
+        ..roadgen::BuildOptions::default()
+    };
+    let o = roadgen::build(&input, &options, &roadgen::pipeline::Silent).unwrap();
+    let net = o.network();
+    assert!(net.ground_mesh.is_some(), "a terrain without a DEM");
+    assert!(net.intersections.iter().all(|i| i.height == Some(80.0)));
+    let elevation = o.summary().network.passes.elevation.as_ref().unwrap();
+    assert_eq!(elevation.flat_ground, Some(80.0));
+    assert_eq!(elevation.crossings_under_clearance, 0);
+    let deck = net.roads.iter().find(|r| r.way_id == 11).unwrap();
+    let middle = deck
+        .profile
+        .as_ref()
+        .unwrap()
+        .height_at(0.5 * (deck.cut_start + deck.cut_end));
+    assert!(
+        middle >= 80.0 + 4.5,
+        "bridge deck at {middle} m over ground at 80 m"
+    );
+    let file = write(&o, dir.path());
+    assert_valid(&file);
+    assert_watertight(&file);
+    glb::assert_clean_ground(&file);
+}

@@ -159,7 +159,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
     },
     OutputFormat {
         name: "gltf",
-        description: "glTF 2.0 binary: textured terrain with the roads cut in, markings, bridge decks, tunnel portals (terrain needs --dem)",
+        description: "glTF 2.0 binary: textured terrain with the roads cut in, markings, bridge decks, tunnel portals (terrain needs --dem, or --flat-outside for flat ground)",
         in_all: true,
         needs_meshes: true,
         cost: 1.06,
@@ -171,7 +171,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
     },
     OutputFormat {
         name: "cityjson",
-        description: "CityJSON 2.0: Roads (per OSM way, with their sections and Intersections), TIN terrain, bridges, tunnel portals (terrain needs --dem)",
+        description: "CityJSON 2.0: Roads (per OSM way, with their sections and Intersections), TIN terrain, bridges, tunnel portals (terrain needs --dem, or --flat-outside for flat ground)",
         in_all: true,
         needs_meshes: true,
         cost: 1.39,

@@ -1,4 +1,6 @@
-//! Stage `elevation`: the paper's section 3.3. Only when DEMs are given (`--dem`).
+//! Stage `elevation`: the paper's section 3.3. Only when DEMs are given (`--dem`), or a flat
+//! ground height (`--flat-outside` without a DEM: every station sees that height, so the profiles
+//! are flat but for the bumps that give bridges their clearance).
 //!
 //! 1. Each Intersection is flat, at the mean ground height of its outline's vertices (the paper's
 //!    rule). An Intersection whose legs all are bridges or tunnels has no ground under it: it takes
@@ -53,9 +55,9 @@ const BUMP_HALF_WIDTH: f64 = 80.0;
 const BUMP_MIN_HALF_WIDTH: f64 = 15.0;
 
 /// The stage: the heights of the network, and the DEMs it read, for the ground mesh (`None`
-/// without a DEM: the network stays flat).
+/// without a DEM or a flat height: the network stays flat, without heights).
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> {
-    if cx.options.dems.is_empty() {
+    if cx.options.dems.is_empty() && cx.options.flat_outside.is_none() {
         return Ok(None);
     }
     let net = &mut b.network;
@@ -115,7 +117,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<Option<Dems>, BuildError> 
     for (r, p) in net.roads.iter_mut().zip(profiles) {
         r.profile = Some(p);
     }
-    if dems.outside.is_some() {
+    if dems.outside.is_some() && !dems.is_flat() {
         // Counted by road (its axis' vertices), not by sample: a summary, not a census.
         for r in &net.roads {
             if let Some(p) = r.axis.iter().find(|p| dems.dem_height(**p).is_none()) {

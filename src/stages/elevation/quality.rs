@@ -30,6 +30,10 @@ pub struct ProfileQuality {
 
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct ElevationStats {
+    /// The ground's height where no DEM was given (`--flat-outside` alone): the whole ground is
+    /// flat at it. `None`: the ground is the DEMs'.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flat_ground: Option<f64>,
     pub ours: ProfileQuality,
     pub draped: ProfileQuality,
     /// Roads whose grade limit the terrain (or the Intersections at its ends) would not allow.
@@ -190,6 +194,7 @@ pub fn measure(net: &Network, dems: &Dems, limits: &[Limits], forced: u64) -> El
         sum / n.max(1) as f64
     };
     ElevationStats {
+        flat_ground: dems.is_flat().then_some(dems.outside).flatten(),
         ours: profile_quality(net, limits, &ours),
         draped: profile_quality(net, limits, &draped),
         roads_following_steep_terrain: forced,
