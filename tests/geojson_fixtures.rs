@@ -68,3 +68,47 @@ fn skewed_x() {
 fn roundabout_entries() {
     check("roundabout");
 }
+
+/// A slip road joining a 70 mph trunk carriageway at a shallow angle (as the A1's at Rutland's
+/// node 4034531594): it runs within the carriageway's width for over 100 m before the node. The
+/// Intersection reaches out to where the two part, so no Link overlaps another, by our measure and
+/// by GEOS's.
+#[test]
+fn a_fast_slip_road_merging_at_a_shallow_angle_overlaps_nothing() {
+    use common::fixtures::{osm_node, osm_way};
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, 0.0, -400.0),
+        (2, 0.0, 0.0),
+        (3, 0.0, 200.0),
+        (5, 40.0, -300.0),
+        (6, 8.0, -180.0),
+    ] {
+        s += &osm_node(id, x, y);
+    }
+    let trunk = [
+        ("highway", "trunk"),
+        ("oneway", "yes"),
+        ("lanes", "2"),
+        ("maxspeed", "70 mph"),
+    ];
+    s += &osm_way(10, &[1, 2], &trunk);
+    s += &osm_way(11, &[2, 3], &trunk);
+    s += &osm_way(
+        12,
+        &[5, 6, 2],
+        &[("highway", "trunk_link"), ("oneway", "yes")],
+    );
+    s += "</osm>\n";
+    let dir = tempfile::tempdir().unwrap();
+    let o = common::fixtures::build(dir.path(), "merge", &s);
+    let q = &o.summary().network.quality;
+    assert_eq!(q.overlapping_links, 0, "{:?}", q.examples);
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "geojson").collect();
+    let written =
+        write_outputs(dir.path(), "merge", &formats, &o, &OutputOptions::default()).unwrap();
+    if let Some(checker) = common::shared_tool("check-geojson") {
+        let r = common::run_checker(&checker, &[written[0].to_str().unwrap()]);
+        assert_eq!(r["result"], "PASS", "{}", r["output"]);
+    }
+}

@@ -2,7 +2,7 @@
 //! wants (the paper's steps 2 and 3), before the cuts of a road's two ends are reconciled.
 
 use super::legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
-use super::limits::{GORE_MAX, MAX_CUT, MIN_CUT};
+use super::limits::{MAX_CUT, MIN_CUT};
 use rayon::prelude::*;
 use roadgen_ir::{IdVec, Road, RoadGraph, RoadId};
 
@@ -65,13 +65,14 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
                             // Two legs meeting at one node touch from the first section on;
                             // legs of joined nodes may start the node group's extent apart.
                             let start = legs[i].half_width + legs[o].half_width + extent.diagonal();
-                            overlap_extent(&reaches[i], &reaches[o], start)
+                            let up_to = legs[i].gore_max.min(legs[o].gore_max);
+                            overlap_extent(&reaches[i], &reaches[o], start, up_to)
                         })
                         .fold(0.0, f64::max);
                     let want = left
                         .max(right)
                         .max(overlap)
-                        .clamp(MIN_CUT, limit.max(GORE_MAX));
+                        .clamp(MIN_CUT, limit.max(leg.gore_max));
                     (leg.road, leg.at_end, want)
                 })
                 .collect();

@@ -1,7 +1,7 @@
 //! The legs of a junction seen from it, the rounded corner between two neighbouring legs, and
 //! how far two legs' surfaces overlap.
 
-use super::limits::{GORE_MAX, MIN_CUT};
+use super::limits::{FAST_GORE_MAX, FAST_SPEED, GORE_MAX, MIN_CUT};
 use crate::geometry::{bezier, intersect, offset, polygon, polyline};
 use roadgen_ir::{End, Junction, Point2, Road, RoadId};
 
@@ -23,6 +23,9 @@ pub(super) struct Leg {
     /// Outward axis, extended `BACK` metres behind the node.
     pub(super) axis: Vec<Point2>,
     pub(super) half_width: f64,
+    /// How far the leg may be cut where it parts from another of its kind (`GORE_MAX`, or
+    /// `FAST_GORE_MAX` on fast roads).
+    pub(super) gore_max: f64,
     /// Direction from the junction centre (radians), as the grouping ordered the legs.
     pub(super) angle: f64,
     pub(super) radius: f64,
@@ -103,6 +106,11 @@ pub(super) fn legs_of(
                 right: boundary(&axis, -half_width),
                 axis,
                 half_width,
+                gore_max: if r.attrs.speed_kmh >= FAST_SPEED {
+                    FAST_GORE_MAX
+                } else {
+                    GORE_MAX
+                },
                 angle,
                 radius: radius(r),
             }
@@ -176,7 +184,7 @@ pub(super) const OVERLAP_INSET: f64 = 0.05;
 pub(super) const OVERLAP_STEP: f64 = 1.0;
 
 /// What the overlap test needs of a leg: its cross-sections every `OVERLAP_STEP` metres from the
-/// node out to `GORE_MAX`, and its surface that far (with its box).
+/// node out to its `gore_max`, and its surface that far (with its box).
 pub(super) struct Reach {
     pub(super) sections: Vec<(f64, Point2, Point2)>,
     pub(super) surface: Vec<Point2>,
@@ -188,7 +196,7 @@ pub(super) fn reach(leg: &Leg) -> Reach {
     let axis = polyline::slice(
         &leg.axis,
         BACK,
-        BACK + len.min(GORE_MAX + 2.0 * leg.half_width),
+        BACK + len.min(leg.gore_max + 2.0 * leg.half_width),
     );
     let surface = if axis.len() >= 2 {
         offset::band(&axis, leg.half_width)
@@ -200,7 +208,7 @@ pub(super) fn reach(leg: &Leg) -> Reach {
     let mut sections = Vec::new();
     let mut s = MIN_CUT;
     let mut piece = 0;
-    while s <= len.min(GORE_MAX) && axis.len() >= 2 {
+    while s <= len.min(leg.gore_max) && axis.len() >= 2 {
         while piece + 2 < axis.len() && st[piece + 1] < s {
             piece += 1;
         }
@@ -224,12 +232,12 @@ pub(super) fn reach(leg: &Leg) -> Reach {
     }
 }
 
-/// How far along leg `a` (from its node) its surface still overlaps leg `b`'s, up to `GORE_MAX`:
+/// How far along leg `a` (from its node) its surface still overlaps leg `b`'s, up to `up_to`:
 /// the end of the run of cross-sections of `a` touching `b`'s surface that begins within
 /// `start_within` metres of the node, plus one step. Only that run is the gore: where the two
 /// legs meet again farther on (the two ends of a loop, a road that bends back beside another),
 /// they are apart at the junction and the Intersection must not reach out to there.
-pub(super) fn overlap_extent(a: &Reach, b: &Reach, start_within: f64) -> f64 {
+pub(super) fn overlap_extent(a: &Reach, b: &Reach, start_within: f64, up_to: f64) -> f64 {
     if b.surface.len() < 3 {
         return 0.0;
     }
@@ -243,6 +251,7 @@ pub(super) fn overlap_extent(a: &Reach, b: &Reach, start_within: f64) -> f64 {
     let mut run = a
         .sections
         .iter()
+        .take_while(|s| s.0 <= up_to)
         .skip_while(|s| !touches(s) && s.0 <= start_within);
     let last = match run.next() {
         Some(first) if first.0 <= start_within && touches(&first) => run
