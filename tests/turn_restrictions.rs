@@ -306,12 +306,55 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         .filter(|f| f["properties"]["layer"] == "ilanes")
         .count();
     assert_eq!(ilanes, n.ilanes.len());
-    if let Some(checker) = shared_tool("check-sumo-net") {
-        let r = run_checker(
-            &checker,
-            &[dir.path().join("out.net.xml").to_str().unwrap()],
+    let net_file = dir.path().join("out.net.xml");
+    common::assert_checkers_pass(Some(&net_file), Some(&dir.path().join("out.xodr")));
+    // SUMO's router keeps each class to its own movements: a car from the east turns north by a
+    // detour, a bus turns there; a bus may not take the car exception's turn south.
+    let duarouter = common::sumo_binary("duarouter");
+    if shared_tool("check-sumo-net").is_some() && duarouter.exists() {
+        let trips = dir.path().join("trips.xml");
+        std::fs::write(
+            &trips,
+            r#"<routes><vType id="car" vClass="passenger"/><vType id="bus" vClass="bus"/>
+<trip id="car_north" type="car" depart="0" from="-10#0" to="11#0"/>
+<trip id="bus_north" type="bus" depart="0" from="-10#0" to="11#0"/>
+<trip id="car_south" type="car" depart="0" from="-10#0" to="13#0"/>
+<trip id="bus_south" type="bus" depart="0" from="-10#0" to="13#0"/></routes>"#,
+        )
+        .unwrap();
+        let routes = dir.path().join("routes.xml");
+        let status = std::process::Command::new(&duarouter)
+            .args(["-n", net_file.to_str().unwrap(), "-r"])
+            .arg(&trips)
+            .arg("-o")
+            .arg(&routes)
+            .output()
+            .unwrap();
+        assert!(status.status.success(), "{status:?}");
+        let text = std::fs::read_to_string(&routes).unwrap();
+        let route = |id: &str| -> String {
+            let at = text.find(&format!("id=\"{id}\"")).unwrap();
+            text[at..]
+                .split("edges=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap()
+                .to_owned()
+        };
+        assert_eq!(route("bus_north"), "-10#0 11#0");
+        assert_eq!(route("car_south"), "-10#0 13#0");
+        assert!(
+            !route("car_north").starts_with("-10#0 11#0"),
+            "{}",
+            route("car_north")
         );
-        assert_eq!(r["result"], "PASS", "{}", r["output"]);
+        assert!(
+            !route("bus_south").starts_with("-10#0 13#0"),
+            "{}",
+            route("bus_south")
+        );
     }
 }
 
