@@ -11,7 +11,7 @@
 //! 5. the command line (`src/main.rs`, feature `cli`).
 //!
 //! Besides: the [`options`] and the [`typemap`] (road classes) with the [`tags`] that refine
-//! them (and [`access`]: who may use each lane), the local metric CRS ([`projection`]), the DEMs as one height field ([`dems`]), the
+//! them (and [`access`]: who may use each lane; [`sidewalks`]: the sidewalks beside it), the local metric CRS ([`projection`]), the DEMs as one height field ([`dems`]), the
 //! geometry the stages share ([`geometry`]), the [`summary`] (the report) and the [`demo`].
 
 pub mod access;
@@ -26,6 +26,7 @@ pub mod options;
 pub mod pipeline;
 pub mod projection;
 pub mod read;
+pub mod sidewalks;
 pub mod stages;
 pub mod summary;
 pub mod tag_values;

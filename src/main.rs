@@ -191,6 +191,11 @@ struct GraphArgs {
     /// lies in; the report says which and why).
     #[arg(long, value_name = "SIDE")]
     driving_side: Option<SideArg>,
+    /// Sidewalks beside the carriageways, from `sidewalk=*` tags, else guessed for the class on
+    /// roads of 50 km/h or less (the typemap's `sidewalks`). Walking areas and crossings at the
+    /// Intersections are not built yet.
+    #[arg(long)]
+    sidewalks: bool,
 }
 
 /// `--driving-side`'s values.
@@ -259,6 +264,7 @@ impl GraphArgs {
                 SideArg::Left => roadgen_ir::DrivingSide::Left,
                 SideArg::Right => roadgen_ir::DrivingSide::Right,
             }),
+            sidewalks: self.sidewalks,
         })
     }
 }

@@ -41,6 +41,10 @@ pub struct BuildOptions {
     /// The side of the road traffic keeps to (`--driving-side`); `None`: the side of the country
     /// the data lies in ([`crate::driving_side`]).
     pub driving_side: Option<roadgen_ir::DrivingSide>,
+    /// Sidewalks beside the carriageways: from `sidewalk=*` tags, else the typemap's guess for the
+    /// class (`sidewalks`, on roads of 50 km/h or less, as netconvert's `--sidewalks.guess`).
+    /// Off by default until the Intersections' walking areas and crossings join them.
+    pub sidewalks: bool,
 }
 
 impl Default for BuildOptions {
@@ -58,6 +62,7 @@ impl Default for BuildOptions {
             terrain_mesh: true,
             texture_size: 2048,
             imagery: None,
+            sidewalks: false,
             imagery_crs: None,
             dem_crs: None,
             driving_side: None,

@@ -165,6 +165,8 @@ pub fn road_attrs(
         oneway,
         width,
         lane_width: width / lanes_total,
+        sidewalk_left: 0.0,
+        sidewalk_right: 0.0,
         speed_kmh,
         design_speed_kmh: spec.design_speed,
         side_friction: spec.side_friction,

@@ -28,6 +28,10 @@ pub struct ClassSpec {
     pub min_sag_radius: Option<f64>,
     /// Who may use the class's roads where no access tag says otherwise.
     pub allow: Modes,
+    /// Whether its roads have sidewalks on both sides where no `sidewalk` tag says (with
+    /// `--sidewalks`, on roads of 50 km/h or less), and how wide a sidewalk is (metres).
+    pub sidewalks: bool,
+    pub sidewalk_width: f64,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -46,6 +50,8 @@ struct PartialClass {
     min_crest_radius: Option<f64>,
     min_sag_radius: Option<f64>,
     allow: Option<Vec<String>>,
+    sidewalks: Option<bool>,
+    sidewalk_width: Option<f64>,
 }
 
 impl PartialClass {
@@ -65,6 +71,8 @@ impl PartialClass {
             min_crest_radius: self.min_crest_radius.or(base.min_crest_radius),
             min_sag_radius: self.min_sag_radius.or(base.min_sag_radius),
             allow: self.allow.clone().or_else(|| base.allow.clone()),
+            sidewalks: self.sidewalks.or(base.sidewalks),
+            sidewalk_width: self.sidewalk_width.or(base.sidewalk_width),
         }
     }
 
@@ -86,6 +94,10 @@ impl PartialClass {
             max_grade: self.max_grade,
             min_crest_radius: self.min_crest_radius,
             min_sag_radius: self.min_sag_radius,
+            sidewalks: self.sidewalks.ok_or_else(|| missing("sidewalks"))?,
+            sidewalk_width: self
+                .sidewalk_width
+                .ok_or_else(|| missing("sidewalk_width"))?,
             allow: match &self.allow {
                 None => Modes::ALL,
                 Some(names) => names
@@ -120,6 +132,7 @@ impl PartialClass {
             ("speed", spec.speed),
             ("design_speed", spec.design_speed),
             ("side_friction", spec.side_friction),
+            ("sidewalk_width", spec.sidewalk_width),
         ];
         if let Some((f, v)) = positive.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
             return Err(format!(

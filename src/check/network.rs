@@ -138,7 +138,13 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
         let mut arriving: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
             roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
-        for l in &net.lanes {
+        // Sidewalks are joined by walking areas, not I_Lanes.
+        let traffic = || {
+            net.lanes
+                .iter()
+                .filter(|l| l.kind == roadgen_ir::LaneKind::Traffic)
+        };
+        for l in traffic() {
             if let Some(i) = l.from {
                 leaving[i].push((l.road, l.allowed));
             }
@@ -146,7 +152,7 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
                 arriving[i].push((l.road, l.allowed));
             }
         }
-        for l in &net.lanes {
+        for l in traffic() {
             // A lane with no exit is fine only where every exit would be a U-turn (no lane leaves the
             // Intersection on another road), or admits none of the lane's road users that turn
             // restrictions let make the movement, and likewise for entries.

@@ -1,5 +1,6 @@
-//! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction. The carriageway is
-//! divided evenly: under right-hand traffic forward lanes fill it from the right edge and backward
+//! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction, and the sidewalks
+//! at the surface's edges (index 0 of the direction whose kerb they are at; a one-way road's far
+//! sidewalk after its lanes). The carriageway between them is divided evenly: under right-hand traffic forward lanes fill it from the right edge and backward
 //! lanes from the left edge (left-hand traffic mirrors it), so on two-way roads the divider is the
 //! Seg_Axis when both directions have as many lanes. Lanes are numbered from the kerb and carry who may
 //! use them (the road's lane uses, [`crate::access`]). Lane centre lines are offsets of the
@@ -9,7 +10,19 @@ use super::ends::seg_end_point;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::offset;
-use roadgen_ir::{DrivingSide, Lane, LaneId, LaneUse, Side};
+use roadgen_ir::{DrivingSide, Lane, LaneId, LaneKind, LaneUse, Side};
+
+/// Speed limit written on sidewalks (km/h): SUMO's pedestrians keep their own pace.
+const WALKING_SPEED_KMH: f64 = 5.0;
+
+/// What one lane carries, beside its place.
+#[derive(Clone)]
+struct LaneSpec {
+    turns: Option<String>,
+    uses: LaneUse,
+    speed: f64,
+    kind: LaneKind,
+}
 
 pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
@@ -18,8 +31,10 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     for r in &net.roads {
         let a = &r.attrs;
         let (f, bw) = (a.lanes_forward, a.lanes_backward);
-        let lw = a.width / f64::from(f + bw);
         let half = a.width / 2.0;
+        // The carriageway between the sidewalks (offsets from the axis, left positive).
+        let (right_edge, left_edge) = (-half + a.sidewalk_right, half - a.sidewalk_left);
+        let lw = (left_edge - right_edge) / f64::from(f + bw);
         // turn:lanes, the lane uses and the lanes' speeds list lanes left to right; ours are
         // numbered from the kerb.
         let turns = |tag: &Option<String>, count: u8| {
@@ -34,69 +49,121 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let bwd_uses = from_kerb(&a.lane_use_backward, bw, LaneUse::OPEN, side);
         let fwd_speeds = from_kerb(&a.lane_speed_forward, f, a.speed_kmh, side);
         let bwd_speeds = from_kerb(&a.lane_speed_backward, bw, a.speed_kmh, side);
+        // The forward direction's kerb: the right edge under right-hand traffic.
+        let right_kerb = side == DrivingSide::Right;
+        let (fwd_kerb, fwd_far) = if right_kerb {
+            (a.sidewalk_right, a.sidewalk_left)
+        } else {
+            (a.sidewalk_left, a.sidewalk_right)
+        };
+        let mut add = |forward: bool, index: u8, off: f64, width: f64, lane: LaneSpec| {
+            let mut centre: Vec<_> = offset::offset(&r.seg_axis, off)
+                .into_iter()
+                .map(|o| o.p)
+                .collect();
+            // Exact ends on the cut lines (as the Links' and Intersections' cut points are
+            // computed), as the I_Lanes will be built on them.
+            let last = centre.len() - 1;
+            centre[0] = seg_end_point(r, false, off);
+            centre[last] = seg_end_point(r, true, off);
+            let (from, to) = if forward {
+                (r.start, r.end)
+            } else {
+                (r.end, r.start)
+            };
+            if !forward {
+                centre.reverse();
+            }
+            // A lane on the axis (the one lane of a one-way road) is its direction's.
+            let half_of = if off < 0.0 {
+                Side::Right
+            } else if off > 0.0 {
+                Side::Left
+            } else if forward {
+                side.forward_side()
+            } else {
+                side.forward_side().other()
+            };
+            let link = if half_of == Side::Left {
+                r.left_link
+            } else {
+                r.right_link
+            };
+            let id = LaneId::new(lanes.len());
+            lanes.push(Lane {
+                id,
+                road: r.id,
+                link,
+                forward,
+                index_from_kerb: index,
+                offset: off,
+                width,
+                centre,
+                from,
+                to,
+                turns: lane.turns,
+                allowed: lane.uses.allowed,
+                destination_only: lane.uses.destination_only,
+                speed_kmh: lane.speed,
+                kind: lane.kind,
+                heights: None,
+            });
+            net.links[link].lanes.push(id);
+        };
+        // Sidewalk centres: at the kerb of each direction, or, on a one-way road, the far one
+        // after the forward lanes.
+        let sidewalk = |kerb_of_forward: bool, width: f64| {
+            let at_right = kerb_of_forward == right_kerb;
+            if at_right {
+                -half + width / 2.0
+            } else {
+                half - width / 2.0
+            }
+        };
+        let walk = LaneSpec {
+            turns: None,
+            uses: roadgen_ir::LaneUse {
+                allowed: roadgen_ir::Modes::of(roadgen_ir::Mode::Pedestrian),
+                destination_only: roadgen_ir::Modes::NONE,
+            },
+            speed: WALKING_SPEED_KMH,
+            kind: LaneKind::Sidewalk,
+        };
         for (forward, count, turn_list, use_list, speed_list) in [
             (true, f, fwd_turns, fwd_uses, fwd_speeds),
             (false, bw, bwd_turns, bwd_uses, bwd_speeds),
         ] {
+            let kerb = if forward { fwd_kerb } else { fwd_far };
+            let shift = u8::from(kerb > 0.0 && count > 0);
+            if shift == 1 {
+                add(forward, 0, sidewalk(forward, kerb), kerb, walk.clone());
+            }
             for k in 0..count {
-                // From the right edge forward and the left edge backward, mirrored on the left.
-                let off = side.sign()
-                    * if forward {
-                        -half + (f64::from(k) + 0.5) * lw
-                    } else {
-                        half - (f64::from(k) + 0.5) * lw
-                    };
-                let mut centre: Vec<_> = offset::offset(&r.seg_axis, off)
-                    .into_iter()
-                    .map(|o| o.p)
-                    .collect();
-                // Exact ends on the cut lines (as the Links' and Intersections' cut points are
-                // computed), as the I_Lanes will be built on them.
-                let last = centre.len() - 1;
-                centre[0] = seg_end_point(r, false, off);
-                centre[last] = seg_end_point(r, true, off);
-                let (from, to) = if forward {
-                    (r.start, r.end)
+                // From the direction's kerb edge: the right edge forward under right-hand
+                // traffic, the left backward; mirrored on the left.
+                let from_right = forward == right_kerb;
+                let off = if from_right {
+                    right_edge + (f64::from(k) + 0.5) * lw
                 } else {
-                    (r.end, r.start)
+                    left_edge - (f64::from(k) + 0.5) * lw
                 };
-                if !forward {
-                    centre.reverse();
-                }
-                // A lane on the axis (the one lane of a one-way road) is its direction's.
-                let half_of = if off < 0.0 {
-                    Side::Right
-                } else if off > 0.0 {
-                    Side::Left
-                } else if forward {
-                    side.forward_side()
-                } else {
-                    side.forward_side().other()
-                };
-                let link = if half_of == Side::Left {
-                    r.left_link
-                } else {
-                    r.right_link
-                };
-                let id = LaneId::new(lanes.len());
-                lanes.push(Lane {
-                    id,
-                    road: r.id,
-                    link,
-                    forward,
-                    index_from_kerb: k,
-                    offset: off,
-                    width: lw,
-                    centre,
-                    from,
-                    to,
+                let lane = LaneSpec {
                     turns: turn_list[k as usize].clone(),
-                    allowed: use_list[k as usize].allowed,
-                    destination_only: use_list[k as usize].destination_only,
-                    speed_kmh: speed_list[k as usize],
-                    heights: None,
-                });
-                net.links[link].lanes.push(id);
+                    uses: use_list[k as usize],
+                    speed: speed_list[k as usize],
+                    kind: LaneKind::Traffic,
+                };
+                add(forward, k + shift, off, lw, lane);
+            }
+            // A one-way road's far sidewalk goes with the forward lanes.
+            if forward && bw == 0 && fwd_far > 0.0 {
+                add(
+                    true,
+                    count + shift,
+                    sidewalk(false, fwd_far),
+                    fwd_far,
+                    walk.clone(),
+                );
             }
         }
     }

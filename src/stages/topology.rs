@@ -347,7 +347,11 @@ fn split(
                     reversed: w.reversed,
                     country: country.as_deref(),
                 };
-                tags::road_attrs(&way, &b.options.typemap, side, diag)
+                let mut attrs = tags::road_attrs(&way, &b.options.typemap, side, diag);
+                if b.options.sidewalks {
+                    crate::sidewalks::add(&mut attrs, &way, diag);
+                }
+                attrs
             })
             .clone();
         let mut points: Vec<Point2> = Vec::with_capacity(piece.len());

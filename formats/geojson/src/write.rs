@@ -125,6 +125,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "index": l.index_from_kerb, "width": (l.width * 100.0).round() / 100.0,
                 "from_intersection": l.from.map(|x| x.index()), "to_intersection": l.to.map(|x| x.index()), "turns": l.turns,
                 "allowed": l.allowed, "destination_only": l.destination_only, "speed_kmh": l.speed_kmh,
+                "kind": l.kind,
             }),
         )?;
     }

@@ -42,9 +42,16 @@ pub struct RoadAttrs {
     pub lanes_backward: u8,
     /// True when traffic runs only start to end (`oneway=-1` ways are reversed when read).
     pub oneway: bool,
-    /// Carriageway width in metres (`width` tag, else lanes × lane width).
+    /// Surface width in metres: the carriageway (`width` tag, else lanes × lane width) and the
+    /// sidewalks beside it.
     pub width: f64,
+    /// Each carriageway lane's width.
     pub lane_width: f64,
+    /// Widths of the sidewalks left and right of the carriageway, looking along the segment
+    /// (metres, within `width`; 0: none). Only when sidewalks are asked for
+    /// (`BuildOptions::sidewalks`).
+    pub sidewalk_left: f64,
+    pub sidewalk_right: f64,
     /// Speed limit in km/h (`maxspeed`, else the typemap's default for the class).
     pub speed_kmh: f64,
     /// The paper's design speed v (km/h), side friction u and superelevation i for corner radii.
@@ -75,6 +82,11 @@ pub struct RoadAttrs {
 }
 
 impl RoadAttrs {
+    /// The width of the carriageway: the surface without its sidewalks.
+    pub fn carriageway_width(&self) -> f64 {
+        self.width - self.sidewalk_left - self.sidewalk_right
+    }
+
     /// The level a road is on: roads on different levels pass over or under each other.
     pub fn level(&self) -> (i8, bool, bool) {
         (self.layer, self.bridge, self.tunnel)

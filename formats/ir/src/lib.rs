@@ -46,7 +46,8 @@ pub use restriction::{ForbiddenMove, RestrictionKind, TurnRestriction, Via};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,
-    Lane, LaneId, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign, Turn,
+    Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign,
+    Turn,
 };
 pub use sign::{ApproachSign, PrioritySign, SegmentSign};
 pub use source::{

@@ -247,8 +247,22 @@ pub struct Lane {
     pub destination_only: crate::Modes,
     /// Its speed limit (km/h; see [`crate::RoadAttrs::lane_speed_forward`]).
     pub speed_kmh: f64,
+    /// A lane of the carriageway, or a sidewalk beside it.
+    pub kind: LaneKind,
     /// Height of each point of `centre`, when a DEM was given (`elevation` stage).
     pub heights: Option<Vec<f64>>,
+}
+
+/// What a lane is part of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LaneKind {
+    /// The carriageway (vehicles, and whoever its access tags admit).
+    Traffic,
+    /// A sidewalk at the carriageway's edge, for pedestrians only. It runs along its road's
+    /// direction like the lanes beside it (SUMO's pedestrians walk it both ways); an
+    /// Intersection's walking areas join the sidewalks around it, not I_Lanes.
+    Sidewalk,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
