@@ -92,6 +92,8 @@ const INTERSECTION: [u8; 4] = [142, 68, 173, 230];
 const AXIS: [u8; 4] = [241, 196, 15, 255];
 const LANE: [u8; 4] = [52, 152, 219, 255];
 const ILANE: [u8; 4] = [255, 255, 255, 220];
+/// Sidewalks: a light paving band over the Link.
+const SIDEWALK: [u8; 4] = [190, 180, 160, 255];
 
 /// The picture as PNG bytes.
 pub fn render_png(net: &Network, view: View) -> Result<Vec<u8>, String> {
@@ -151,10 +153,21 @@ pub fn render_png(net: &Network, view: View) -> Result<Vec<u8>, String> {
     for i in &net.intersections {
         c.fill(&i.polygon, INTERSECTION);
     }
+    for l in net
+        .lanes
+        .iter()
+        .filter(|l| l.kind == roadgen_ir::LaneKind::Sidewalk)
+    {
+        c.line(&l.centre, false, SIDEWALK, l.width, 1.0);
+    }
     for r in &net.roads {
         c.line(&r.seg_axis, false, AXIS, 0.2, 0.6);
     }
-    for l in &net.lanes {
+    for l in net
+        .lanes
+        .iter()
+        .filter(|l| l.kind == roadgen_ir::LaneKind::Traffic)
+    {
         c.line(&l.centre, false, LANE, 0.15, 0.5);
     }
     for il in &net.ilanes {
