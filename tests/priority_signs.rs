@@ -62,15 +62,7 @@ fn write(dir: &Path, o: &Outcome) -> (String, String) {
 fn states(net: &str, from_edge: &str) -> Vec<String> {
     net.lines()
         .filter(|l| l.contains(&format!("<connection from=\"{from_edge}\"")))
-        .map(|l| {
-            l.split("state=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap()
-                .to_owned()
-        })
+        .map(|l| common::attr(l, "state").unwrap().to_owned())
         .collect()
 }
 

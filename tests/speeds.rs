@@ -66,17 +66,8 @@ fn lanes_carry_their_own_limits_in_every_writer() {
     write_outputs(dir.path(), "out", &formats, &o, &OutputOptions::default()).unwrap();
     let net = std::fs::read_to_string(dir.path().join("out.net.xml")).unwrap();
     let speed = |lane: &str| -> String {
-        let l = net
-            .lines()
-            .find(|l| l.contains(&format!("<lane id=\"{lane}\"")))
-            .unwrap();
-        l.split("speed=\"")
-            .nth(1)
-            .unwrap()
-            .split('"')
-            .next()
-            .unwrap()
-            .to_owned()
+        let l = common::line_with(&net, &format!("<lane id=\"{lane}\""));
+        common::attr(l, "speed").unwrap().to_owned()
     };
     assert_eq!(
         [speed("10#0_0"), speed("10#0_1"), speed("10#0_2")],

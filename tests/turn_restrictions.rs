@@ -245,24 +245,10 @@ fn restrictions_forbid_their_movements_in_every_writer() {
     // connections netconvert rebuilds it from (SUMO's router keeps cars off it: they turn round
     // at the next dead end instead, measured with duarouter).
     let via = |from: &str, to: &str| -> String {
-        let l = net
-            .lines()
-            .find(|l| l.contains(&format!("<connection from=\"{from}\" to=\"{to}\"")))
-            .unwrap_or_else(|| panic!("no connection {from} -> {to}"));
-        l.split("via=\"")
-            .nth(1)
-            .unwrap()
-            .split('"')
-            .next()
-            .unwrap()
-            .to_owned()
+        let l = common::line_with(&net, &format!("<connection from=\"{from}\" to=\"{to}\""));
+        common::attr(l, "via").unwrap().to_owned()
     };
-    let internal = |id: &str| {
-        net.lines()
-            .find(|l| l.contains(&format!("<lane id=\"{id}\"")))
-            .unwrap()
-            .to_owned()
-    };
+    let internal = |id: &str| common::line_with(&net, &format!("<lane id=\"{id}\"")).to_owned();
     assert!(internal(&via("-10#0", "11#0")).contains("allow=\"bus coach\""));
     let car_only_left = internal(&via("-10#0", "13#0"));
     assert!(car_only_left.contains("disallow=") && car_only_left.contains(" bus coach "));
@@ -334,14 +320,7 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         let text = std::fs::read_to_string(&routes).unwrap();
         let route = |id: &str| -> String {
             let at = text.find(&format!("id=\"{id}\"")).unwrap();
-            text[at..]
-                .split("edges=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap()
-                .to_owned()
+            common::attr(&text[at..], "edges").unwrap().to_owned()
         };
         assert_eq!(route("bus_north"), "-10#0 11#0");
         assert_eq!(route("car_south"), "-10#0 13#0");

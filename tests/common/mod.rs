@@ -140,6 +140,19 @@ pub fn run_checker(script: &Path, args: &[&str]) -> std::collections::BTreeMap<S
     map
 }
 
+/// The value of attribute `key` in one line of XML (`key="value"`), if it has one.
+pub fn attr<'a>(line: &'a str, key: &str) -> Option<&'a str> {
+    let at = line.find(&format!(" {key}=\""))? + key.len() + 3;
+    line[at..].split('"').next()
+}
+
+/// The first line of `text` holding `needle`.
+pub fn line_with<'a>(text: &'a str, needle: &str) -> &'a str {
+    text.lines()
+        .find(|l| l.contains(needle))
+        .unwrap_or_else(|| panic!("no line with {needle}"))
+}
+
 /// `check-sumo-net` on a `.net.xml` and `check-xodr --strict-libopendrive` on a `.xodr`, where
 /// the checkers are (`../shared/tools`): both must pass.
 #[allow(dead_code)]
