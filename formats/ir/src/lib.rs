@@ -42,12 +42,12 @@ pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, IdVec, ids};
 pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
-pub use restriction::{ForbiddenMove, RestrictionKind, TurnRestriction, Via};
+pub use restriction::{RestrictionKind, TurnRestriction, Via};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
-    Conflict, ConflictKind, Connector, DrivingSide, ILane, ILaneId, Intersection, IntersectionId,
-    Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road, RoadId, Side, Sign,
-    Turn,
+    Conflict, ConflictKind, Connector, DrivingSide, ForbiddenMove, ILane, ILaneId, Intersection,
+    IntersectionId, Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road,
+    RoadId, Side, Sign, Turn,
 };
 pub use sign::{ApproachSign, PrioritySign, SegmentSign};
 pub use source::{

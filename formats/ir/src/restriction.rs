@@ -2,7 +2,7 @@
 //! node ids, on the [`crate::RoadGraph`]), from OSM's `type=restriction` relations as the
 //! readers find them ([`crate::SourceRelation`]).
 
-use crate::{Modes, RoadId};
+use crate::Modes;
 use serde::Serialize;
 
 /// Whether a restriction forbids its movement (`no_*`) or forbids every other movement from its
@@ -35,13 +35,4 @@ pub struct TurnRestriction {
     pub from: i64,
     pub via: Via,
     pub to: i64,
-}
-
-/// A movement through an Intersection (incoming road → outgoing road) that turn restrictions
-/// forbid to the road users `modes`: the I_Lanes of the movement admit none of them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
-pub struct ForbiddenMove {
-    pub from: RoadId,
-    pub to: RoadId,
-    pub modes: Modes,
 }

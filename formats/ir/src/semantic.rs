@@ -209,7 +209,16 @@ pub struct Intersection {
     pub ilanes: Vec<ILaneId>,
     /// Movements that turn restrictions forbid here, to whom: no I_Lane of the movement admits
     /// them (`ilanes` stage). Sorted by movement, one entry per movement.
-    pub forbidden: Vec<crate::ForbiddenMove>,
+    pub forbidden: Vec<ForbiddenMove>,
+}
+
+/// A movement through an Intersection (incoming road → outgoing road) that turn restrictions
+/// forbid to the road users `modes`: the I_Lanes of the movement admit none of them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+pub struct ForbiddenMove {
+    pub from: RoadId,
+    pub to: RoadId,
+    pub modes: crate::Modes,
 }
 
 impl Intersection {
