@@ -97,6 +97,12 @@ fn fixture() -> String {
         ],
         &[("way", 12, "from"), ("node", 1, "via"), ("way", 20, "to")],
     );
+    // At a dead end (way 14's far end): no Intersection to apply it at; skipped and named.
+    s += &relation(
+        108,
+        &no("no_u_turn"),
+        &[("way", 14, "from"), ("node", 7, "via"), ("way", 14, "to")],
+    );
     // Broken: no to way.
     s += &relation(
         107,
@@ -208,6 +214,7 @@ fn restrictions_forbid_their_movements_in_every_writer() {
         1
     );
     assert_eq!(skipped("not one from way and one to way"), 1);
+    assert_eq!(skipped("its via is on no junction of two or more legs"), 1);
 
     // The writers: SUMO connections, OpenDRIVE connecting roads, GeoJSON I_Lanes.
     let formats: Vec<_> = OUTPUTS

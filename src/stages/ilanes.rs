@@ -289,6 +289,20 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         }
         net.intersections[inter].forbidden = forbidden;
     }
+    // A restriction whose via lies on no Intersection (a dead end, say) would be lost unseen.
+    let at_intersections: BTreeSet<_> = net.intersections.iter().map(|i| i.junction).collect();
+    for list in restrictions
+        .iter()
+        .filter(|(j, _)| !at_intersections.contains(*j))
+        .map(|(_, l)| l)
+    {
+        for r in list {
+            cx.diagnostics.warn(
+                &super::restrictions::skipped("its via is on no junction of two or more legs"),
+                || format!("relation {}", r.id),
+            );
+        }
+    }
     cx.stats.turn_restrictions_applied = applied.len() as u64;
     for il in &ilanes {
         net.intersections[il.intersection].ilanes.push(il.id);
