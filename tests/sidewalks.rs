@@ -164,7 +164,24 @@ fn sumo_and_opendrive_read_the_sidewalks() {
     assert!(lane("10#0_1").contains("disallow=\"pedestrian "));
     assert!(lane("12#0_2").contains("allow=\"pedestrian\""));
     let xodr = std::fs::read_to_string(dir.path().join("walk.xodr")).unwrap();
-    assert!(xodr.contains("type=\"walking\""));
+    // OpenDRIVE: a walking lane raised by the kerb, behind the carriageway's edge line.
+    let walking: Vec<&str> = xodr
+        .split("<lane id=")
+        .skip(1)
+        .filter(|l| l.contains("type=\"walking\""))
+        .collect();
+    let sidewalks = o
+        .network()
+        .lanes
+        .iter()
+        .filter(|l| l.kind == LaneKind::Sidewalk)
+        .count();
+    assert_eq!(walking.len(), sidewalks);
+    assert!(
+        walking
+            .iter()
+            .all(|l| l.contains("<height sOffset=\"0\" inner=\"0.15\" outer=\"0.15\"/>"))
+    );
     let Some(checker) = common::shared_tool("check-sumo-net") else {
         return;
     };

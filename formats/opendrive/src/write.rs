@@ -7,7 +7,7 @@ use crate::signals::Signal;
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
-use roadgen_ir::{Modes, Network};
+use roadgen_ir::{LaneKind, Modes, Network};
 use std::io::{self, Write};
 
 pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -279,8 +279,18 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
     for p in r.lane_width(id) {
         poly(w, "width", "sOffset", &p)?;
     }
-    // Each lane's mark is on its outer border: the road's edge, or between lanes of one direction.
-    let (kind, change) = if outermost {
+    let sidewalk = |l: Option<&&roadgen_ir::Lane>| l.is_some_and(|l| l.kind == LaneKind::Sidewalk);
+    let (side, k) = if id > 0 {
+        (&r.left, id as usize - 1)
+    } else {
+        (&r.right, (-id) as usize - 1)
+    };
+    // Each lane's mark is on its outer border: the road's edge, or between lanes of one
+    // direction; a carriageway lane's edge line where a sidewalk is beyond it (the kerb), and
+    // none at a sidewalk's back.
+    let (kind, change) = if sidewalk(side.get(k)) {
+        ("none", "none")
+    } else if outermost || sidewalk(side.get(k + 1)) {
         ("solid", "none")
     } else {
         ("broken", "both")
@@ -296,8 +306,20 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
         ],
     )?;
     access(w, lane.allowed, lane.destination_only)?;
+    if lane.kind == LaneKind::Sidewalk {
+        // Raised by the kerb over the carriageway.
+        let up = num(KERB_HEIGHT);
+        empty(
+            w,
+            "height",
+            &[("sOffset", "0"), ("inner", &up), ("outer", &up)],
+        )?;
+    }
     close(w, "lane")
 }
+
+/// How far a sidewalk stands above the carriageway (metres).
+const KERB_HEIGHT: f64 = 0.15;
 
 /// The lane's `<access>` rule where it has one (after `speed`, as the schema orders): one
 /// element per road user, in the `restriction` attribute. OpenDRIVE 1.8 also allows
