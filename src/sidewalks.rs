@@ -14,12 +14,6 @@ const GUESS_MAX_SPEED: f64 = 50.0;
 /// Widens `attrs` (the road of `way`, already in its forward direction) by its sidewalks.
 pub fn add(attrs: &mut RoadAttrs, way: &Way, diag: &mut Diagnostics) {
     let (left, right) = sides(way, attrs.speed_kmh, diag);
-    // Tags name the sides of the way as drawn; a reversed way's left is its forward right.
-    let (left, right) = if way.reversed {
-        (right, left)
-    } else {
-        (left, right)
-    };
     let mut width = |on: bool, side: &str| -> f64 {
         if !on {
             return 0.0;
@@ -41,16 +35,15 @@ pub fn add(attrs: &mut RoadAttrs, way: &Way, diag: &mut Diagnostics) {
         }
         way.spec.sidewalk_width
     };
-    // The width keys name the drawn sides too.
-    let (drawn_left, drawn_right) = if way.reversed {
-        ("right", "left")
+    let (left, right) = (width(left, "left"), width(right, "right"));
+    // Tags name the sides of the way as drawn; a reversed way's left is its forward right.
+    (attrs.sidewalk_left, attrs.sidewalk_right) = if way.reversed {
+        (right, left)
     } else {
-        ("left", "right")
+        (left, right)
     };
-    attrs.sidewalk_left = width(left, drawn_left);
-    attrs.sidewalk_right = width(right, drawn_right);
     attrs.width += attrs.sidewalk_left + attrs.sidewalk_right;
-    if left || right {
+    if left > 0.0 || right > 0.0 {
         for u in attrs
             .lane_use_forward
             .iter_mut()

@@ -118,12 +118,10 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             }
             None => Vec::new(),
         };
+        net.intersections[inter].forbidden = forbidden;
+        let here = &net.intersections[inter];
         // Whom the restrictions forbid a movement.
-        let denied = |from: RoadId, to: RoadId| {
-            forbidden
-                .binary_search_by(|m| (m.from, m.to).cmp(&(from, to)))
-                .map_or(Modes::NONE, |k| forbidden[k].modes)
-        };
+        let denied = |from: RoadId, to: RoadId| here.forbidden_to(from, to);
         // A leg may be entered from another if some lane arriving by it admits someone the
         // restrictions let through.
         let allowed_move = |from: RoadId, to: RoadId| {
@@ -287,7 +285,6 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 length,
             });
         }
-        net.intersections[inter].forbidden = forbidden;
     }
     // A restriction whose via lies on no Intersection (a dead end, say) would be lost unseen.
     let at_intersections: BTreeSet<_> = net.intersections.iter().map(|i| i.junction).collect();

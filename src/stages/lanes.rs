@@ -1,10 +1,10 @@
 //! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction, and the sidewalks
 //! at the surface's edges (index 0 of the direction whose kerb they are at; a one-way road's far
-//! sidewalk after its lanes). The carriageway between them is divided evenly: under right-hand traffic forward lanes fill it from the right edge and backward
-//! lanes from the left edge (left-hand traffic mirrors it), so on two-way roads the divider is the
-//! Seg_Axis when both directions have as many lanes. Lanes are numbered from the kerb and carry who may
-//! use them (the road's lane uses, [`crate::access`]). Lane centre lines are offsets of the
-//! Seg_Axis.
+//! sidewalk after its lanes). The carriageway between them is divided evenly: under right-hand
+//! traffic forward lanes fill it from the right edge and backward lanes from the left edge
+//! (left-hand traffic mirrors it), so on two-way roads the divider is the Seg_Axis when both
+//! directions have as many lanes. Lanes are numbered from the kerb and carry who may use them (the
+//! road's lane uses, [`crate::access`]). Lane centre lines are offsets of the Seg_Axis.
 
 use super::ends::seg_end_point;
 use super::{Built, Context};
