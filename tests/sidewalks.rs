@@ -101,13 +101,13 @@ fn sidewalks_sit_at_each_kerb_and_mirror_on_the_left() {
         west,
         "guessed on an untagged residential road"
     );
-    // One-way: the far sidewalk after the forward lane.
+    // One-way: the far sidewalk is the other direction's only lane.
     assert_eq!(
         lanes_of(net, 12),
         vec![
             (true, 0, -2.5, 2.0, Sidewalk),
             (true, 1, 0.0, 3.0, Traffic),
-            (true, 2, 2.5, 2.0, Sidewalk),
+            (false, 0, 2.5, 2.0, Sidewalk),
         ]
     );
     // The right side only, 3 m: the forward direction's kerb.
@@ -162,7 +162,7 @@ fn sumo_and_opendrive_read_the_sidewalks() {
     };
     assert!(lane("10#0_0").contains("allow=\"pedestrian\""));
     assert!(lane("10#0_1").contains("disallow=\"pedestrian "));
-    assert!(lane("12#0_2").contains("allow=\"pedestrian\""));
+    assert!(lane("-12#0_0").contains("allow=\"pedestrian\""));
     let xodr = std::fs::read_to_string(dir.path().join("walk.xodr")).unwrap();
     // OpenDRIVE: a walking lane raised by the kerb, behind the carriageway's edge line.
     let walking: Vec<&str> = xodr

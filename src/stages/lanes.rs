@@ -1,6 +1,7 @@
 //! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction, and the sidewalks
-//! at the surface's edges (index 0 of the direction whose kerb they are at; a one-way road's far
-//! sidewalk after its lanes). The carriageway between them is divided evenly: under right-hand
+//! at the surface's edges (index 0 of the direction whose kerb they are at: a one-way road's far
+//! sidewalk is the only lane of its other direction, as SUMO models it, whose pedestrians walk the
+//! first sidewalk of an edge only). The carriageway between them is divided evenly: under right-hand
 //! traffic forward lanes fill it from the right edge and backward lanes from the left edge
 //! (left-hand traffic mirrors it), so on two-way roads the divider is the Seg_Axis when both
 //! directions have as many lanes. Lanes are numbered from the kerb and carry who may use them (the
@@ -110,8 +111,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             });
             net.links[link].lanes.push(id);
         };
-        // Sidewalk centres: at the kerb of each direction, or, on a one-way road, the far one
-        // after the forward lanes.
+        // Sidewalk centres: at the kerb of each direction.
         let sidewalk = |kerb_of_forward: bool, width: f64| {
             let at_right = kerb_of_forward == right_kerb;
             if at_right {
@@ -134,7 +134,7 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             (false, bw, bwd_turns, bwd_uses, bwd_speeds),
         ] {
             let kerb = if forward { fwd_kerb } else { fwd_far };
-            let shift = u8::from(kerb > 0.0 && count > 0);
+            let shift = u8::from(kerb > 0.0);
             if shift == 1 {
                 add(forward, 0, sidewalk(forward, kerb), kerb, walk.clone());
             }
@@ -154,16 +154,6 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                     kind: LaneKind::Traffic,
                 };
                 add(forward, k + shift, off, lw, lane);
-            }
-            // A one-way road's far sidewalk goes with the forward lanes.
-            if forward && bw == 0 && fwd_far > 0.0 {
-                add(
-                    true,
-                    count + shift,
-                    sidewalk(false, fwd_far),
-                    fwd_far,
-                    walk.clone(),
-                );
             }
         }
     }
