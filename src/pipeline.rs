@@ -8,7 +8,8 @@ use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
     Built, Context, PassId, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
-    intersections, junctions, lanes, links, merge, outlines, roads, surfaces, topology, widths,
+    intersections, junctions, lanes, links, merge, outlines, roads, surfaces, topology, walking,
+    widths,
 };
 use crate::summary::{SourceSummary, Summary};
 use crate::{BuildError, BuildOptions};
@@ -76,6 +77,7 @@ pub fn build(
     run.apply(PassId::Lanes, &mut b, lanes::run)?;
     run.apply(PassId::ILanes, &mut b, ilanes::run)?;
     run.apply(PassId::Conflicts, &mut b, conflicts::run)?;
+    run.apply(PassId::Walking, &mut b, walking::run)?;
     let dems = run.apply(PassId::Elevation, &mut b, elevation::run)?;
     if options.terrain_mesh {
         if let Some(dems) = &dems {

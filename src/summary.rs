@@ -31,6 +31,11 @@ pub struct NetworkSummary {
     pub ilanes_by_turn: BTreeMap<String, u64>,
     pub connectors: u64,
     pub conflicts_by_kind: BTreeMap<String, u64>,
+    /// Pedestrians' walking areas and crossings at the Intersections (with sidewalks only).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub walking_areas: u64,
+    #[serde(skip_serializing_if = "is_zero")]
+    pub crossings: u64,
     pub passes: crate::stages::Stats,
     pub quality: crate::measure::Quality,
 }
@@ -288,6 +293,8 @@ fn network_summary(
         ilanes_by_turn: by_turn,
         connectors: net.connectors.len() as u64,
         conflicts_by_kind: by_kind,
+        walking_areas: net.walking_areas.len() as u64,
+        crossings: net.crossings.len() as u64,
         passes,
         quality,
     }
@@ -433,4 +440,8 @@ pub fn table(s: &Summary) -> String {
     let _ = writeln!(t, "local CRS        {crs}");
     let _ = writeln!(t, "local origin     {:.0}, {:.0}", c.origin[0], c.origin[1]);
     t
+}
+
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }

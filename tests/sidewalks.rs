@@ -1,6 +1,7 @@
-//! Sidewalks (issue 22, first step: `--sidewalks`): from `sidewalk=*` tags and the class's guess,
-//! a pedestrian lane at each kerb, the carriageway between them closed to pedestrians, mirrored
-//! under left-hand traffic; the SUMO and OpenDRIVE checkers pass with pedestrians walking.
+//! Sidewalks (issue 22, `--sidewalks`): from `sidewalk=*` tags and the class's guess, a pedestrian
+//! lane at each kerb, the carriageway between them closed to pedestrians, mirrored under left-hand
+//! traffic; walking areas at the junction's corners and crossings over its legs, in SUMO's model
+//! (sumo walks people over them); the SUMO and OpenDRIVE checkers pass with pedestrians walking.
 
 mod common;
 
@@ -12,17 +13,22 @@ use roadgen_ir::{DrivingSide, LaneKind, Mode, Network};
 /// A crossing of four legs: west (way 10, `sidewalk=both`), east (11, untagged residential: both
 /// guessed), south (12, one-way away from the junction, `sidewalk=both`), north (13, tertiary
 /// drawn towards the junction, `sidewalk=right` 3 m wide: its west side).
-fn fixture() -> String {
+fn fixture(signals: bool) -> String {
     let mut s = String::from("<osm version=\"0.6\">\n");
     for (id, x, y) in [
         (1, -100.0, 0.0),
-        (2, 0.0, 0.0),
         (3, 100.0, 0.0),
         (4, 0.0, -100.0),
         (5, 0.0, 100.0),
     ] {
         s += &osm_node(id, x, y);
     }
+    let centre = osm_node(2, 0.0, 0.0);
+    s += &if signals {
+        centre.replace("/>", "><tag k=\"highway\" v=\"traffic_signals\"/></node>")
+    } else {
+        centre
+    };
     s += &osm_way(
         10,
         &[1, 2],
@@ -51,8 +57,16 @@ fn fixture() -> String {
 }
 
 fn build_with(dir: &std::path::Path, side: Option<DrivingSide>) -> roadgen::Outcome {
+    build_fixture(dir, side, false)
+}
+
+fn build_fixture(
+    dir: &std::path::Path,
+    side: Option<DrivingSide>,
+    signals: bool,
+) -> roadgen::Outcome {
     let input = dir.join("walk.osm");
-    std::fs::write(&input, fixture()).unwrap();
+    std::fs::write(&input, fixture(signals)).unwrap();
     let options = BuildOptions {
         sidewalks: true,
         driving_side: side,
@@ -196,4 +210,143 @@ fn sumo_and_opendrive_read_the_sidewalks() {
     assert_eq!(r["result"], "PASS", "{}", r["output"]);
     assert_eq!(r["persons_arrived"], "50", "{}", r["output"]);
     common::assert_checkers_pass(None, Some(&dir.path().join("walk.xodr")));
+}
+
+/// Walking areas fill the four corners, each joining the two sidewalks there; a crossing goes over
+/// each leg between the corners beside it. Unmarked, only vehicles turning into the road crossed
+/// give way to it; signalised, all of them do (the signal decides when).
+#[test]
+fn walking_areas_fill_the_corners_and_crossings_cross_every_leg() {
+    let dir = tempfile::tempdir().unwrap();
+    for signals in [false, true] {
+        let o = build_fixture(dir.path(), None, signals);
+        let net = o.network();
+        let x = net
+            .intersections
+            .iter()
+            .find(|x| x.nodes == [2])
+            .expect("the junction");
+        let areas: Vec<_> = net
+            .walking_areas
+            .iter()
+            .filter(|a| a.intersection == x.id)
+            .collect();
+        let crossings: Vec<_> = net
+            .crossings
+            .iter()
+            .filter(|c| c.intersection == x.id)
+            .collect();
+        assert_eq!((areas.len(), crossings.len()), (4, 4));
+        let way = |l: roadgen_ir::LaneId| net.roads[net.lanes[l].road].way_id;
+        let mut crossed: Vec<i64> = Vec::new();
+        for c in &crossings {
+            crossed.push(net.roads[c.road].way_id);
+            // Its two walking areas each hold a sidewalk of the road crossed (north has one).
+            let ends = [c.from, c.to].map(|a| {
+                net.walking_areas[a.index()]
+                    .lanes
+                    .iter()
+                    .any(|l| net.roads[net.lanes[*l].road].id == c.road)
+            });
+            assert!(ends.iter().filter(|e| **e).count() >= 1, "{ends:?}");
+            assert!((c.width - 3.0).abs() < 1e-9);
+            for f in &c.foes {
+                let il = &net.ilanes[f.ilane];
+                let onto = net.lanes[il.to].road == c.road && il.turn != roadgen_ir::Turn::Straight;
+                assert_eq!(f.ilane_yields, signals || onto, "{il:?}");
+            }
+            // Every I_Lane from or onto the road crossed passes over it.
+            let over = x
+                .ilanes
+                .iter()
+                .filter(|il| {
+                    let il = &net.ilanes[**il];
+                    [il.from, il.to]
+                        .iter()
+                        .any(|l| net.lanes[*l].road == c.road)
+                })
+                .count();
+            assert_eq!(c.foes.len(), over);
+        }
+        crossed.sort();
+        assert_eq!(crossed, [10, 11, 12, 13]);
+        // A corner joins the sidewalks of its two legs; north has none on its east side.
+        let mut joined: Vec<Vec<i64>> = areas
+            .iter()
+            .map(|a| {
+                assert!(
+                    a.lanes
+                        .iter()
+                        .all(|l| net.lanes[*l].kind == LaneKind::Sidewalk)
+                );
+                let mut ways: Vec<i64> = a.lanes.iter().map(|l| way(*l)).collect();
+                ways.sort();
+                ways
+            })
+            .collect();
+        joined.sort();
+        assert_eq!(joined, [vec![10, 12], vec![10, 13], vec![11], vec![11, 12]]);
+    }
+}
+
+/// sumo walks people over the crossings: along the west leg's southern sidewalk, over the west
+/// leg to its northern one, and over the south leg to the east; at the signalised junction too.
+#[test]
+fn sumo_walks_people_over_the_crossings() {
+    let sumo = common::sumo_binary("sumo");
+    if common::shared_tool("check-sumo-net").is_none() || !sumo.exists() {
+        return;
+    }
+    for signals in [false, true] {
+        let dir = tempfile::tempdir().unwrap();
+        let o = build_fixture(dir.path(), None, signals);
+        let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
+        write_outputs(dir.path(), "walk", &formats, &o, &OutputOptions::default()).unwrap();
+        let net_file = dir.path().join("walk.net.xml");
+        let persons = dir.path().join("persons.xml");
+        std::fs::write(
+            &persons,
+            r#"<routes>
+<person id="over_west" depart="0"><walk from="10#0" to="-10#0" arrivalPos="50"/></person>
+<person id="to_east" depart="0"><walk from="10#0" to="11#0" arrivalPos="50"/></person>
+</routes>"#,
+        )
+        .unwrap();
+        let fcd = dir.path().join("fcd.xml");
+        let out = std::process::Command::new(&sumo)
+            .args(["-n", net_file.to_str().unwrap(), "-r"])
+            .arg(&persons)
+            .arg("--fcd-output")
+            .arg(&fcd)
+            .args(["--end", "600", "--no-step-log"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{out:?}");
+        let text = std::fs::read_to_string(&fcd).unwrap();
+        let walked = |id: &str| -> std::collections::BTreeSet<String> {
+            text.lines()
+                .filter(|l| l.contains(&format!("<person id=\"{id}\"")))
+                .filter_map(|l| common::attr(l, "edge").map(str::to_owned))
+                .collect()
+        };
+        let crossing_of = |way: &str| -> String {
+            let net = std::fs::read_to_string(&net_file).unwrap();
+            let line = net
+                .lines()
+                .find(|l| {
+                    l.contains("function=\"crossing\"")
+                        && common::attr(l, "crossingEdges")
+                            .is_some_and(|e| e.split(' ').any(|e| e.trim_start_matches('-') == way))
+                })
+                .unwrap_or_else(|| panic!("no crossing over {way}"));
+            common::attr(line, "id").unwrap().to_owned()
+        };
+        let (west, south) = (crossing_of("10#0"), crossing_of("12#0"));
+        let a = walked("over_west");
+        assert!(a.contains(&west), "signals {signals}: {a:?}");
+        assert!(a.contains("-10#0"), "{a:?}");
+        let b = walked("to_east");
+        assert!(b.contains(&south), "signals {signals}: {b:?}");
+        assert!(b.contains("11#0"), "{b:?}");
+    }
 }

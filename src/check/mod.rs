@@ -10,6 +10,7 @@ mod graph;
 mod meshes;
 mod network;
 mod violations;
+mod walking;
 
 use crate::stages::ground_mesh::alone::Alone;
 use crate::stages::{Built, PassId};

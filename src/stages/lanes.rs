@@ -13,8 +13,9 @@ use crate::BuildError;
 use crate::geometry::offset;
 use roadgen_ir::{DrivingSide, Lane, LaneId, LaneKind, LaneUse, Side};
 
-/// Speed limit written on sidewalks (km/h): SUMO's pedestrians keep their own pace.
-const WALKING_SPEED_KMH: f64 = 5.0;
+/// Speed limit written on sidewalks (km/h): 2.78 m/s, as netconvert writes it, above any
+/// pedestrian's pace (SUMO's pedestrians walk at most as fast as their lane allows).
+const WALKING_SPEED_KMH: f64 = 10.0;
 
 /// What one lane carries, beside its place.
 #[derive(Clone)]

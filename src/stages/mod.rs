@@ -13,6 +13,7 @@
 //! | [`links`], [`clearance`] | Seg_Axes, polygons | the Links; overlaps cut back |
 //! | [`outlines`] | Link and Intersection polygons | the same, cleaned of centimetre zigzags and spikes |
 //! | [`lanes`], [`ilanes`], [`conflicts`] | Links | L_Lanes; I_Lanes and Connectors; right of way |
+//! | [`walking`] | sidewalks, I_Lanes | walking areas and crossings, who gives way at them |
 //! | [`elevation`] | the network, the DEMs | profiles and heights; the [`crate::dems::Dems`] it read |
 //! | [`ground_mesh`] | the network, the DEMs | the terrain with the roads cut in |
 //! | [`surfaces`] | the network and its ground | decks, portals, markings |
@@ -42,6 +43,7 @@ pub mod roads;
 mod state;
 pub mod surfaces;
 pub mod topology;
+pub mod walking;
 pub mod widths;
 
 pub use pass::PassId;

@@ -28,6 +28,8 @@ pub enum PassId {
     ILanes,
     /// Conflicts between I_Lanes and right of way.
     Conflicts,
+    /// Walking areas and crossings where sidewalks meet an Intersection.
+    Walking,
     /// Heights: flat Intersections, smooth grade-limited profiles (with a DEM).
     Elevation,
     /// The terrain over the extent of DEMs and imagery, for `roadgen terrain` (no roads).
@@ -54,6 +56,7 @@ impl PassId {
             PassId::Lanes => "lanes",
             PassId::ILanes => "ilanes",
             PassId::Conflicts => "conflicts",
+            PassId::Walking => "walking areas",
             PassId::Elevation => "elevation",
             PassId::TerrainExtent => "terrain extent",
             PassId::GroundMesh => "terrain",

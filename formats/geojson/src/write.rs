@@ -1,6 +1,7 @@
 //! GeoJSON (RFC 7946, WGS84) of the semantic network: one FeatureCollection, each feature with a
-//! `layer` property (links, intersections, seg_axes, lanes, ilanes, connectors), its id and its
-//! relations, for checking in QGIS or geojson.io. Written feature by feature.
+//! `layer` property (links, intersections, seg_axes, lanes, ilanes, connectors, and with sidewalks
+//! walking_areas and crossings), its id and its relations, for checking in QGIS or geojson.io.
+//! Written feature by feature.
 
 use roadgen_ir::{Network, Point2, Sign};
 use serde_json::{Value, json};
@@ -162,6 +163,30 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             line(f, &[at(c.from), at(c.to)]),
             json!({
                 "layer": "connectors", "intersection": c.intersection.index(), "from_link": c.from.index(), "to_link": c.to.index(),
+            }),
+        )?;
+    }
+    for a in &net.walking_areas {
+        feature(
+            out,
+            polygon(f, &a.polygon),
+            json!({
+                "layer": "walking_areas", "id": a.id.index(), "intersection": a.intersection.index(),
+                "lanes": a.lanes.iter().map(|l| l.index()).collect::<Vec<_>>(),
+            }),
+        )?;
+    }
+    for c in &net.crossings {
+        // The strip the pedestrians walk: the centre line widened to both sides.
+        let (a, b) = (c.centre[0], *c.centre.last().expect("centre"));
+        let side = (b - a).unit().left() * (c.width / 2.0);
+        feature(
+            out,
+            polygon(f, &[a - side, b - side, b + side, a + side]),
+            json!({
+                "layer": "crossings", "id": c.id.index(), "intersection": c.intersection.index(), "road": c.road.index(),
+                "from_area": c.from.index(), "to_area": c.to.index(), "kind": c.kind, "width": c.width,
+                "foes": c.foes.len(),
             }),
         )?;
     }

@@ -27,6 +27,7 @@ mod scene;
 mod semantic;
 mod sign;
 mod source;
+mod walking;
 
 pub use access::{LaneUse, Mode, Modes};
 pub use builder::LineSetBuilder;
@@ -54,3 +55,4 @@ pub use source::{
     AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
     SourceWay, Tags,
 };
+pub use walking::{Crossing, CrossingFoe, CrossingId, CrossingKind, WalkingArea, WalkingAreaId};

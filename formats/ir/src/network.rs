@@ -2,7 +2,10 @@
 //! CRS of its [`Georef`], with the heights' road mask, the ground mesh and the scene when the
 //! stages made them.
 
-use crate::{Conflict, Connector, DrivingSide, Georef, ILane, Intersection, Lane, Link, Road};
+use crate::{
+    Conflict, Connector, Crossing, DrivingSide, Georef, ILane, Intersection, Lane, Link, Road,
+    WalkingArea,
+};
 use serde::Serialize;
 
 /// The semantic network every writer consumes.
@@ -18,6 +21,9 @@ pub struct Network {
     pub ilanes: Vec<ILane>,
     pub connectors: Vec<Connector>,
     pub conflicts: Vec<Conflict>,
+    /// Where pedestrians go inside the Intersections (`walking` stage, with sidewalks).
+    pub walking_areas: Vec<WalkingArea>,
+    pub crossings: Vec<Crossing>,
     /// The road surface on a grid (`elevation` stage, with a DEM): where the terrain gives way to the
     /// roads.
     pub road_mask: Option<crate::RoadMask>,
@@ -44,6 +50,8 @@ impl Network {
             ilanes: Vec::new(),
             connectors: Vec::new(),
             conflicts: Vec::new(),
+            walking_areas: Vec::new(),
+            crossings: Vec::new(),
             road_mask: None,
             ground_mesh: None,
             scene: None,

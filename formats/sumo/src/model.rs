@@ -3,8 +3,8 @@
 //! order, with the right-of-way matrices SUMO's `request` rows are made of.
 
 use roadgen_ir::{
-    ConflictKind, DrivingSide, IntersectionId, LaneId, MAX_REGULATED_ILANES, Modes, Network,
-    Point2, RoadId, Turn,
+    ConflictKind, CrossingId, DrivingSide, IntersectionId, LaneId, MAX_REGULATED_ILANES, Modes,
+    Network, Point2, RoadId, Turn, WalkingAreaId,
 };
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -43,7 +43,12 @@ pub struct Junction {
     pub inc_lanes: Vec<LaneId>,
     /// In link index order: one per I_Lane, and a turnaround at a dead end of a two-way road.
     pub links: Vec<Link>,
-    /// `foes[i][j]`: links i and j cross or merge. `response[i][j]`: link i gives way to j.
+    /// The pedestrians' crossings, links after `links` (as netconvert numbers them), and the
+    /// walking areas they lead between (`:J_wK` is `walking_areas[K]`).
+    pub crossings: Vec<CrossingId>,
+    pub walking_areas: Vec<WalkingAreaId>,
+    /// `foes[i][j]`: links i and j cross or merge. `response[i][j]`: link i gives way to j. Both
+    /// over the links and then the crossings.
     pub foes: Vec<Vec<bool>>,
     pub response: Vec<Vec<bool>>,
     pub intersection: Option<IntersectionId>,
@@ -84,6 +89,8 @@ pub struct SumoNet<'a> {
     pub(crate) edges: Vec<Edge>,
     /// Per L_Lane: its edge and its index there.
     pub(crate) lane_place: roadgen_ir::IdVec<roadgen_ir::Lane, (usize, u8)>,
+    /// Per I_Lane: its junction and link index.
+    pub(crate) link_place: roadgen_ir::IdVec<roadgen_ir::ILane, (usize, usize)>,
 }
 
 /// Vehicles turn around at a dead end (as netconvert lets them) on a half circle this far (metres)
@@ -100,6 +107,45 @@ impl SumoNet<'_> {
     /// The internal edge of link `k` of junction `j`: `:JUNCTION_K`.
     pub fn internal_edge_id(&self, j: usize, k: usize) -> String {
         format!(":{}_{k}", self.junctions[j].id)
+    }
+
+    /// The edge of crossing `k` of junction `j` (`:JUNCTION_cK`), and its link index.
+    pub fn crossing_edge_id(&self, j: usize, k: usize) -> String {
+        format!(":{}_c{k}", self.junctions[j].id)
+    }
+
+    /// The edges a crossing of junction `j` goes over (SUMO's `crossingEdges`): those of its
+    /// road with vehicles (not a one-way road's sidewalk-only edge, which netconvert refuses).
+    pub fn crossed_edges(&self, j: usize, c: &roadgen_ir::Crossing) -> Vec<&str> {
+        let vehicles = |e: &&Edge| {
+            e.lanes
+                .iter()
+                .any(|l| self.net.lanes[*l].kind == roadgen_ir::LaneKind::Traffic)
+        };
+        self.edges
+            .iter()
+            .filter(|e| e.road == c.road && (e.from == j || e.to == j))
+            .filter(vehicles)
+            .map(|e| e.id.as_str())
+            .collect()
+    }
+
+    pub fn crossing_link(&self, j: usize, k: usize) -> usize {
+        self.junctions[j].links.len() + k
+    }
+
+    /// The edge of walking area `k` of junction `j`: `:JUNCTION_wK`.
+    pub fn walking_edge_id(&self, j: usize, k: usize) -> String {
+        format!(":{}_w{k}", self.junctions[j].id)
+    }
+
+    /// The position of a walking area among its junction's.
+    pub fn walking_index(&self, j: usize, area: WalkingAreaId) -> usize {
+        self.junctions[j]
+            .walking_areas
+            .iter()
+            .position(|a| *a == area)
+            .expect("a crossing's walking areas are its junction's")
     }
 
     pub fn edge_of(&self, lane: LaneId) -> &Edge {
@@ -211,12 +257,20 @@ fn build(net: &Network) -> SumoNet<'_> {
             shape: x.polygon.clone(),
             inc_lanes: Vec::new(),
             links: Vec::new(),
+            crossings: Vec::new(),
+            walking_areas: Vec::new(),
             foes: Vec::new(),
             response: Vec::new(),
             intersection: Some(x.id),
             z: x.height,
         })
         .collect();
+    for a in &net.walking_areas {
+        junctions[a.intersection.index()].walking_areas.push(a.id);
+    }
+    for c in &net.crossings {
+        junctions[c.intersection.index()].crossings.push(c.id);
+    }
     // Dead ends, after the Intersections, in road order.
     let mut start_junction: roadgen_ir::IdVec<roadgen_ir::Road, _> =
         roadgen_ir::IdVec::filled(0usize, net.roads.len());
@@ -353,7 +407,7 @@ fn build(net: &Network) -> SumoNet<'_> {
         if j.kind == JunctionKind::TrafficLight && j.links.is_empty() {
             j.kind = JunctionKind::Priority;
         }
-        let n = j.links.len();
+        let n = j.links.len() + j.crossings.len();
         if n > MAX_REGULATED_ILANES {
             // The build decided no conflicts here; SUMO would refuse the junction's logic.
             j.kind = JunctionKind::Unregulated;
@@ -379,11 +433,30 @@ fn build(net: &Network) -> SumoNet<'_> {
             j.response[b][a] = true;
         }
     }
+    for j in &mut junctions {
+        if j.kind == JunctionKind::Unregulated {
+            continue;
+        }
+        for (ci, c) in j.crossings.iter().enumerate() {
+            let kc = j.links.len() + ci;
+            for f in &net.crossings[c.index()].foes {
+                let (_, kv) = link_place[f.ilane];
+                j.foes[kc][kv] = true;
+                j.foes[kv][kc] = true;
+                if f.ilane_yields {
+                    j.response[kv][kc] = true;
+                } else {
+                    j.response[kc][kv] = true;
+                }
+            }
+        }
+    }
     SumoNet {
         net,
         junctions,
         edges,
         lane_place,
+        link_place,
     }
 }
 
@@ -395,6 +468,8 @@ fn dead_end(node: i64, at: Point2, outward: Point2, half_width: f64, z: Option<f
         shape: dead_end_shape(at, outward, half_width),
         inc_lanes: Vec::new(),
         links: Vec::new(),
+        crossings: Vec::new(),
+        walking_areas: Vec::new(),
         foes: Vec::new(),
         response: Vec::new(),
         intersection: None,

@@ -23,6 +23,10 @@ pub fn write_net(m: &SumoNet, out: &mut dyn Write) -> io::Result<()> {
     let mut root = BytesStart::new("net");
     root.push_attribute(("version", NET_VERSION));
     root.push_attribute(("junctionCornerDetail", "5"));
+    if !net.walking_areas.is_empty() {
+        // The pedestrians' router then keeps them to crossings (else they cross anywhere).
+        root.push_attribute(("walkingareas", "true"));
+    }
     if net.driving_side == roadgen_ir::DrivingSide::Left {
         root.push_attribute(("lefthand", "true"));
     }
@@ -133,6 +137,72 @@ fn turn_speed(link: &Link, limit: f64) -> f64 {
     limit.min((TURN_ACCELERATION * radius).sqrt()).max(1.0)
 }
 
+/// The speed written on crossings and walking areas (m/s), as netconvert writes it: pedestrians
+/// keep their own pace below it.
+const WALKING_SPEED: &str = "2.78";
+
+/// Crossings and walking areas: one lane each, for pedestrians.
+fn walking_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> io::Result<()> {
+    let j = &m.junctions[ji];
+    let z = j.z;
+    let flat = |pts: &[Point2]| z.map(|z| vec![z; pts.len()]);
+    for (k, c) in j.crossings.iter().enumerate() {
+        let c = &m.net.crossings[c.index()];
+        let id = m.crossing_edge_id(ji, k);
+        let crossed = m.crossed_edges(ji, c);
+        w.create_element("edge")
+            .with_attributes([
+                ("id", id.as_str()),
+                ("function", "crossing"),
+                ("crossingEdges", crossed.join(" ").as_str()),
+            ])
+            .write_inner_content(|w| {
+                empty(
+                    w,
+                    "lane",
+                    &[
+                        ("id", &format!("{id}_0")),
+                        ("index", "0"),
+                        ("allow", "pedestrian"),
+                        ("speed", WALKING_SPEED),
+                        ("length", &f2(polyline_length(&c.centre).max(0.1))),
+                        ("width", &f2(c.width)),
+                        ("shape", &shape3(&c.centre, flat(&c.centre).as_deref())),
+                    ],
+                )
+            })?;
+    }
+    for (k, a) in j.walking_areas.iter().enumerate() {
+        let a = &m.net.walking_areas[a.index()];
+        let id = m.walking_edge_id(ji, k);
+        // Its length is what a pedestrian walks across it: the widest span of its outline.
+        let span = a
+            .polygon
+            .iter()
+            .flat_map(|p| a.polygon.iter().map(move |q| p.distance(*q)))
+            .fold(0.1_f64, f64::max);
+        let mut ring = a.polygon.clone();
+        ring.push(ring[0]);
+        w.create_element("edge")
+            .with_attributes([("id", id.as_str()), ("function", "walkingarea")])
+            .write_inner_content(|w| {
+                empty(
+                    w,
+                    "lane",
+                    &[
+                        ("id", &format!("{id}_0")),
+                        ("index", "0"),
+                        ("allow", "pedestrian"),
+                        ("speed", WALKING_SPEED),
+                        ("length", &f2(span)),
+                        ("shape", &shape3(&ring, flat(&ring).as_deref())),
+                    ],
+                )
+            })?;
+    }
+    Ok(())
+}
+
 fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
         for (k, link) in j.links.iter().enumerate() {
@@ -158,6 +228,7 @@ fn internal_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                     )
                 })?;
         }
+        walking_edges(w, m, ji)?;
     }
     Ok(())
 }
@@ -255,10 +326,20 @@ fn bits(row: &[bool]) -> String {
 
 fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
     for (ji, j) in m.junctions.iter().enumerate() {
-        let inc: Vec<String> = j.inc_lanes.iter().map(|l| m.lane_id(*l)).collect();
-        let int: Vec<String> = (0..j.links.len())
+        // Lanes into the junction: the normal lanes, then the walking areas crossings start from;
+        // its internal lanes: the links', then the crossings' (netconvert's order).
+        let mut inc: Vec<String> = j.inc_lanes.iter().map(|l| m.lane_id(*l)).collect();
+        let mut int: Vec<String> = (0..j.links.len())
             .map(|k| format!("{}_0", m.internal_edge_id(ji, k)))
             .collect();
+        for (k, c) in j.crossings.iter().enumerate() {
+            let from = m.walking_index(ji, m.net.crossings[c.index()].from);
+            let w = format!("{}_0", m.walking_edge_id(ji, from));
+            if !inc.contains(&w) {
+                inc.push(w);
+            }
+            int.push(format!("{}_0", m.crossing_edge_id(ji, k)));
+        }
         let (x, y) = (f2(j.pos.x), f2(j.pos.y));
         let z = j.z.map(f2);
         let flat = j.z.map(|z| vec![z; j.shape.len()]);
@@ -279,12 +360,13 @@ fn junctions<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             ("shape", outline.as_str()),
         ]);
         let e = w.create_element("junction").with_attributes(attrs);
-        if j.links.is_empty() || j.kind == JunctionKind::Unregulated {
+        let n = j.links.len() + j.crossings.len();
+        if n == 0 || j.kind == JunctionKind::Unregulated {
             e.write_empty()?;
             continue;
         }
         e.write_inner_content(|w| {
-            for k in 0..j.links.len() {
+            for k in 0..n {
                 empty(
                     w,
                     "request",
@@ -369,6 +451,58 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
                 ],
             )?;
         }
+    }
+    for ji in 0..m.junctions.len() {
+        walking_connections(w, m, ji)?;
+    }
+    Ok(())
+}
+
+/// Pedestrians' ways through junction `ji`: their lanes into and out of its walking areas, walking
+/// areas onto crossings (the crossing's link), crossings onto walking areas.
+fn walking_connections<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> io::Result<()> {
+    let j = &m.junctions[ji];
+    let connect =
+        |w: &mut Writer<W>, from: &str, to: &str, lanes: (&str, &str), extra: &[(&str, &str)]| {
+            let mut attrs = vec![
+                ("from", from),
+                ("to", to),
+                ("fromLane", lanes.0),
+                ("toLane", lanes.1),
+            ];
+            attrs.extend_from_slice(extra);
+            attrs.push(("dir", "s"));
+            if !extra.iter().any(|(k, _)| *k == "state") {
+                attrs.push(("state", "M"));
+            }
+            empty(w, "connection", &attrs)
+        };
+    for (k, a) in j.walking_areas.iter().enumerate() {
+        let area = m.walking_edge_id(ji, k);
+        for &s in &m.net.walking_areas[a.index()].lanes {
+            let (edge, index) = (&m.edge_of(s).id, m.lane_place[s].1.to_string());
+            if m.net.lanes[s].to == j.intersection {
+                connect(w, edge, &area, (&index, "0"), &[])?;
+            } else {
+                connect(w, &area, edge, ("0", &index), &[])?;
+            }
+        }
+    }
+    for (k, c) in j.crossings.iter().enumerate() {
+        let c = &m.net.crossings[c.index()];
+        let crossing = m.crossing_edge_id(ji, k);
+        let from = m.walking_edge_id(ji, m.walking_index(ji, c.from));
+        let to = m.walking_edge_id(ji, m.walking_index(ji, c.to));
+        let index = m.crossing_link(ji, k).to_string();
+        let onto: Vec<(&str, &str)> = if j.kind == JunctionKind::TrafficLight {
+            vec![("tl", &j.id), ("linkIndex", &index), ("state", "O")]
+        } else if c.pedestrians_first() {
+            vec![("state", "M")]
+        } else {
+            vec![("state", "m")]
+        };
+        connect(w, &from, &crossing, ("0", "0"), &onto)?;
+        connect(w, &crossing, &to, ("0", "0"), &[])?;
     }
     Ok(())
 }

@@ -164,6 +164,33 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
             empty(w, "connection", &attrs)?;
         }
     }
+    // Crossings, with the link index our signal programs give them; netconvert builds the
+    // walking areas between them itself.
+    for (ji, j) in m.junctions.iter().enumerate() {
+        for (k, c) in j.crossings.iter().enumerate() {
+            let c = &m.net.crossings[c.index()];
+            let crossed = m.crossed_edges(ji, c);
+            let (edges, width) = (crossed.join(" "), crate::xml::f2(c.width));
+            let index = m.crossing_link(ji, k).to_string();
+            let mut attrs = vec![
+                ("node", j.id.as_str()),
+                ("edges", edges.as_str()),
+                (
+                    "priority",
+                    if c.pedestrians_first() {
+                        "true"
+                    } else {
+                        "false"
+                    },
+                ),
+                ("width", width.as_str()),
+            ];
+            if j.kind == JunctionKind::TrafficLight {
+                attrs.push(("linkIndex", index.as_str()));
+            }
+            empty(w, "crossing", &attrs)?;
+        }
+    }
     Ok(())
 }
 

@@ -2,14 +2,18 @@
 //! approaches from opposite directions get green together (their through and right-turn links
 //! `G`, links that must yield to an oncoming one, such as left turns, `g`: green but yield), then
 //! yellow, while every other link is red. An approach with no opposite one, or whose links would
-//! cross the opposite's with neither giving way, runs alone. Users who want real plans load them
-//! from their own `.tll.xml`.
+//! cross the opposite's with neither giving way, runs alone. A crossing is green while every
+//! vehicle over it is stopped or turns onto the road it crosses (giving way: `g`); crossings that
+//! never are get a phase of their own. Users who want real plans load them from their own
+//! `.tll.xml`.
 
 use crate::model::{Junction, SumoNet};
 use roadgen_ir::Point2;
 
 pub const GREEN_S: u32 = 31;
 pub const YELLOW_S: u32 = 4;
+/// A phase for pedestrians alone, where no vehicle phase lets them cross.
+pub const PEDESTRIAN_S: u32 = 15;
 /// Two approaches are opposite when their directions into the junction differ by at least this
 /// (radians: 135°).
 const OPPOSITE: f64 = std::f64::consts::PI * 0.75;
@@ -47,8 +51,9 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
         }
         sets.push(links);
     }
-    let n = j.links.len();
+    let n = j.links.len() + j.crossings.len();
     let mut out = Vec::new();
+    let mut crossing_green = vec![false; j.crossings.len()];
     for ks in &sets {
         let mut green = vec!['r'; n];
         let mut yellow = vec!['r'; n];
@@ -59,10 +64,48 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
             green[k] = if yields { 'g' } else { 'G' };
             yellow[k] = 'y';
         }
+        for (ci, walks) in crossing_green.iter_mut().enumerate() {
+            *walks |= pedestrians_green(m, j, ci, &mut green);
+        }
         out.push((GREEN_S, green.into_iter().collect()));
         out.push((YELLOW_S, yellow.into_iter().collect()));
     }
+    // Crossings whose foes are never all stopped or turning get a phase of their own, every
+    // vehicle stopped.
+    if crossing_green.iter().any(|g| !g) {
+        let mut walk = vec!['r'; n];
+        for c in &mut walk[j.links.len()..] {
+            *c = 'G';
+        }
+        out.push((PEDESTRIAN_S, walk.into_iter().collect()));
+    }
     out
+}
+
+/// Green for crossing `ci` in a phase whose vehicle states are `state`, if every vehicle over it
+/// is stopped or turns onto the road it crosses (and those give way: `g`); then the state is
+/// changed so.
+fn pedestrians_green(m: &SumoNet, j: &Junction, ci: usize, state: &mut [char]) -> bool {
+    let net = m.net;
+    let c = &net.crossings[j.crossings[ci].index()];
+    let turning_onto = |il: &roadgen_ir::ILane| {
+        let (from, to) = (net.lanes[il.from].road, net.lanes[il.to].road);
+        to == c.road && from != c.road && il.turn != roadgen_ir::Turn::Straight
+    };
+    let clear = c.foes.iter().all(|f| {
+        let k = m.link_place[f.ilane].1;
+        state[k] == 'r' || (f.ilane_yields && turning_onto(&net.ilanes[f.ilane]))
+    });
+    if clear {
+        for f in &c.foes {
+            let k = m.link_place[f.ilane].1;
+            if state[k] != 'r' {
+                state[k] = 'g';
+            }
+        }
+        state[j.links.len() + ci] = 'G';
+    }
+    clear
 }
 
 /// The direction an internal lane leaves its incoming lane in.

@@ -1,0 +1,342 @@
+//! Stage `walking`: the walking areas and crossings of each Intersection that pedestrians reach.
+//!
+//! Going round an Intersection clockwise, its boundary is a leg's mouth (between the leg's two
+//! Links), a corner, the next leg's mouth, and so on. Pedestrians arrive at a Link's end on its
+//! sidewalk, or, on a road without one, on its kerb lane where that admits them. A leg whose
+//! carriageway is closed to pedestrians (a road with sidewalks, a trunk road) is a barrier; the
+//! mouth of any other leg is walked over, as the road is. A walking area fills the corners between
+//! two barriers and the mouths between them, joining the pedestrians' lanes there and the
+//! crossings ending there; where no leg is a barrier, it is the whole Intersection. A crossing goes
+//! over a barrier's mouth, from the walking area before it to the one after it, when both exist
+//! and differ and the Intersection has three legs or more (where one road meets the next, the
+//! sidewalks simply go on). This is how netconvert models pedestrians at a junction.
+//!
+//! A crossing lies just inside the Intersection, so vehicles wait for it at their stop lines and
+//! their I_Lanes pass over it; those are its foes. At a signalised Intersection it has its own
+//! signal; elsewhere it is unmarked, and pedestrians wait for a gap, except in front of vehicles
+//! turning into the road they cross, which give way to them.
+//!
+//! Loops (a road with both ends at one Intersection) are left without walking areas.
+
+use super::ends::seg_end_point;
+use super::{Built, Context};
+use crate::BuildError;
+use crate::geometry::{polygon, polyline};
+use roadgen_ir::{
+    Crossing, CrossingFoe, CrossingId, CrossingKind, IdVec, Intersection, LaneId, LaneKind, Link,
+    LinkId, Mode, Network, Point2, RoadId, Side, Turn, WalkingArea, WalkingAreaId,
+};
+
+/// A crossing's width (metres): a zebra's stripes are 2.5 to 4 m long.
+pub const CROSSING_WIDTH: f64 = 3.0;
+
+/// The warning for Intersections left without walking areas.
+pub const LOOP_SKIPPED: &str =
+    "sidewalks at a junction a road leaves and returns to: no walking areas or crossings there";
+
+pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+    let net = &mut b.network;
+    if net.lanes.iter().all(|l| l.kind != LaneKind::Sidewalk) {
+        return Ok(());
+    }
+    let walk_lane = walk_lanes(net);
+    let mut areas: Vec<WalkingArea> = Vec::new();
+    let mut crossings: Vec<Crossing> = Vec::new();
+    for x in &net.intersections {
+        let Some(legs) = legs(net, x, &walk_lane) else {
+            cx.diagnostics
+                .warn(LOOP_SKIPPED, || format!("junction at nodes {:?}", x.nodes));
+            continue;
+        };
+        plan(net, x, &legs, &mut areas, &mut crossings);
+    }
+    net.walking_areas = areas;
+    net.crossings = crossings;
+    Ok(())
+}
+
+/// The lane pedestrians walk in each Link: its sidewalk, else its kerb lane if that admits them.
+fn walk_lanes(net: &Network) -> IdVec<Link, Option<LaneId>> {
+    let mut out: IdVec<Link, Option<LaneId>> = IdVec::filled(None, net.links.len());
+    for l in net.lanes.iter().filter(|l| l.kind == LaneKind::Sidewalk) {
+        out[l.link] = Some(l.id);
+    }
+    for link in &net.links {
+        if out[link.id].is_none() {
+            out[link.id] = link
+                .lanes
+                .iter()
+                .copied()
+                .min_by_key(|l| net.lanes[*l].index_from_kerb)
+                .filter(|l| net.lanes[*l].allowed.contains(Mode::Pedestrian));
+        }
+    }
+    out
+}
+
+/// One leg's end at an Intersection: its road, where its surface and carriageway meet the cut
+/// line, and where pedestrians walk.
+struct Leg {
+    road: RoadId,
+    /// Per Link (in clockwise order): the surface's outer corner on the cut line, the
+    /// carriageway's edge there (the kerb, or the outer corner without a sidewalk), and the lane
+    /// pedestrians walk in.
+    outer: [Point2; 2],
+    kerb: [Point2; 2],
+    walk: [Option<LaneId>; 2],
+    /// Its carriageway is closed to pedestrians.
+    barrier: bool,
+    /// The road's direction into the Intersection.
+    inward: Point2,
+}
+
+/// The legs of `x` in clockwise order; `None` for a loop, or Links not paired by leg.
+fn legs(
+    net: &Network,
+    x: &Intersection,
+    walk_lane: &IdVec<Link, Option<LaneId>>,
+) -> Option<Vec<Leg>> {
+    let n = x.links.len();
+    let road = |k: usize| net.links[x.links[k % n].0].road;
+    if n < 4 || n % 2 == 1 {
+        return None;
+    }
+    // Rotate so that the ring starts at a leg's first Link.
+    let first = (0..n).find(|&k| road(k) == road(k + 1))?;
+    let mut legs = Vec::with_capacity(n / 2);
+    for i in 0..n / 2 {
+        let (k, k2) = (first + 2 * i, first + 2 * i + 1);
+        let r = &net.roads[road(k)];
+        if road(k2) != r.id || (r.start == Some(x.id) && r.end == Some(x.id)) {
+            return None;
+        }
+        let at_end = r.end == Some(x.id);
+        let links = [x.links[k % n].0, x.links[k2 % n].0];
+        let half = r.attrs.width / 2.0;
+        let sign = |l: LinkId| match net.links[l].side {
+            Side::Left => 1.0,
+            Side::Right => -1.0,
+        };
+        let outer = links.map(|l| seg_end_point(r, at_end, sign(l) * half));
+        let walk = links.map(|l| walk_lane[l]);
+        let is_sidewalk =
+            |l: Option<LaneId>| l.is_some_and(|l| net.lanes[l].kind == LaneKind::Sidewalk);
+        let kerb = [0, 1].map(|k| {
+            let width = match net.links[links[k]].side {
+                Side::Left => r.attrs.sidewalk_left,
+                Side::Right => r.attrs.sidewalk_right,
+            };
+            if is_sidewalk(walk[k]) {
+                seg_end_point(r, at_end, sign(links[k]) * (half - width))
+            } else {
+                outer[k]
+            }
+        });
+        let barrier = links.iter().all(|l| {
+            net.links[*l].lanes.iter().all(|id| {
+                let lane = &net.lanes[*id];
+                lane.kind == LaneKind::Sidewalk || !lane.allowed.contains(Mode::Pedestrian)
+            })
+        });
+        let a = &r.seg_axis;
+        let inward = if at_end {
+            (a[a.len() - 1] - a[a.len() - 2]).unit()
+        } else {
+            (a[0] - a[1]).unit()
+        };
+        legs.push(Leg {
+            road: r.id,
+            outer,
+            kerb,
+            walk,
+            barrier,
+            inward,
+        });
+    }
+    Some(legs)
+}
+
+/// The walking areas and crossings of `x`, appended to the lists.
+fn plan(
+    net: &Network,
+    x: &Intersection,
+    legs: &[Leg],
+    areas: &mut Vec<WalkingArea>,
+    crossings: &mut Vec<Crossing>,
+) {
+    let n = legs.len();
+    // Corner i lies between leg i and leg i+1. Runs of corners between barriers, each from the
+    // leg after a barrier (or leg 0 when none is) to the next barrier.
+    let barriers: Vec<usize> = (0..n).filter(|&i| legs[i].barrier).collect();
+    let runs: Vec<(usize, usize)> = if barriers.is_empty() {
+        vec![(0, n)]
+    } else {
+        barriers
+            .iter()
+            .enumerate()
+            .map(|(k, &b)| {
+                let until = barriers[(k + 1) % barriers.len()];
+                (b, (until + n - b - 1) % n + 1)
+            })
+            .collect()
+    };
+    let anchors: Vec<usize> = legs
+        .iter()
+        .flat_map(|l| l.outer)
+        .map(|p| nearest_vertex(&x.polygon, p))
+        .collect();
+    // The walking area of each run (starting at leg `b`, `corners` corners long), if pedestrians
+    // reach it; crossings come after, over the barriers between two of them.
+    let mut area_after: Vec<Option<WalkingAreaId>> = vec![None; n];
+    let mut planned = Vec::new();
+    for &(b, corners) in &runs {
+        let lanes: Vec<LaneId> = (0..corners)
+            .flat_map(|c| {
+                let (a, z) = (&legs[(b + c) % n], &legs[(b + c + 1) % n]);
+                [a.walk[1], z.walk[0]]
+            })
+            .flatten()
+            .collect();
+        if lanes.is_empty() {
+            continue;
+        }
+        planned.push((b, corners, lanes));
+    }
+    let crossed = |i: usize| -> bool {
+        let before = planned.iter().position(|p| (p.0 + p.1) % n == i);
+        let after = planned.iter().position(|p| p.0 == i);
+        n >= 3 && legs[i].barrier && before.is_some() && after.is_some() && before != after
+    };
+    for (b, corners, lanes) in &planned {
+        let (b, corners) = (*b, *corners);
+        let e = (b + corners) % n;
+        let joins = lanes.len() + usize::from(crossed(b)) + usize::from(crossed(e));
+        if joins < 2 {
+            continue;
+        }
+        let ring = if corners == n && barriers.is_empty() {
+            x.polygon.clone()
+        } else {
+            // The outer corners and kerb corners round from leg b to leg e, over the mouths
+            // between, then back along the carriageway's edge, past the crossings' ends.
+            let mut ring = Vec::new();
+            for c in 0..corners {
+                let (i, k) = ((b + c) % n, (b + c + 1) % n);
+                ring.push(legs[i].outer[1]);
+                ring.extend(corner_arc(&x.polygon, &anchors, 2 * i + 1, 2 * k));
+                ring.push(legs[k].outer[0]);
+            }
+            let (first, last) = (&legs[b], &legs[e]);
+            ring.push(last.kerb[0]);
+            if crossed(e) {
+                ring.push(last.kerb[0] + last.inward * CROSSING_WIDTH);
+            }
+            if crossed(b) {
+                ring.push(first.kerb[1] + first.inward * CROSSING_WIDTH);
+            }
+            ring.push(first.kerb[1]);
+            ring
+        };
+        let mut ring = ring;
+        polyline::dedup(&mut ring);
+        if ring.len() > 1 && ring[0] == ring[ring.len() - 1] {
+            ring.pop();
+        }
+        if polygon::signed_area2(&ring) < 0.0 {
+            ring.reverse();
+        }
+        area_after[b] = Some(WalkingAreaId::new(areas.len()));
+        areas.push(WalkingArea {
+            id: WalkingAreaId::new(areas.len()),
+            intersection: x.id,
+            polygon: ring,
+            lanes: lanes.clone(),
+        });
+    }
+    let kind = if x.traffic_signals {
+        CrossingKind::Signals
+    } else {
+        CrossingKind::Unmarked
+    };
+    for (i, leg) in legs.iter().enumerate() {
+        if !crossed(i) {
+            continue;
+        }
+        // The area before leg i is the run ending at it.
+        let before = planned
+            .iter()
+            .find(|p| (p.0 + p.1) % n == i)
+            .and_then(|p| area_after[p.0]);
+        let (Some(from), Some(to)) = (before, area_after[i]) else {
+            continue;
+        };
+        let mid = leg.inward * (CROSSING_WIDTH / 2.0);
+        let mut c = Crossing {
+            id: CrossingId::new(crossings.len()),
+            intersection: x.id,
+            road: leg.road,
+            from,
+            to,
+            centre: vec![leg.kerb[0] + mid, leg.kerb[1] + mid],
+            width: CROSSING_WIDTH,
+            kind,
+            foes: Vec::new(),
+        };
+        c.foes = foes(net, x, &c);
+        crossings.push(c);
+    }
+}
+
+/// The I_Lanes of `x` from or onto the crossing's road, and which of them give way: all of them
+/// where pedestrians come first, else those turning onto the road crossed.
+fn foes(net: &Network, x: &Intersection, c: &Crossing) -> Vec<CrossingFoe> {
+    x.ilanes
+        .iter()
+        .filter_map(|&id| {
+            let il = &net.ilanes[id];
+            let (from, to) = (net.lanes[il.from].road, net.lanes[il.to].road);
+            if from != c.road && to != c.road {
+                return None;
+            }
+            let turning_in = to == c.road && il.turn != Turn::Straight;
+            Some(CrossingFoe {
+                ilane: id,
+                ilane_yields: c.pedestrians_first() || turning_in,
+            })
+        })
+        .collect()
+}
+
+fn nearest_vertex(ring: &[Point2], p: Point2) -> usize {
+    (0..ring.len())
+        .min_by(|&a, &b| ring[a].distance(p).total_cmp(&ring[b].distance(p)))
+        .unwrap_or(0)
+}
+
+/// The Intersection polygon's vertices strictly between the outer corners `from` and `to` (indices
+/// into `anchors`, the vertices nearest each Link's outer corner), going round the way that passes
+/// no other Link's corner; none when neither way does (a corner too tight to round).
+fn corner_arc(ring: &[Point2], anchors: &[usize], from: usize, to: usize) -> Vec<Point2> {
+    let n = ring.len();
+    let (a, b) = (anchors[from], anchors[to]);
+    let others: Vec<usize> = anchors
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| k != from && k != to)
+        .map(|(_, &v)| v)
+        .collect();
+    for step in [n - 1, 1] {
+        let mut out = Vec::new();
+        let mut k = (a + step) % n;
+        let mut clear = a != b;
+        while k != b && clear {
+            clear = !others.contains(&k);
+            out.push(ring[k]);
+            k = (k + step) % n;
+        }
+        if clear {
+            return out;
+        }
+    }
+    Vec::new()
+}
