@@ -2,7 +2,10 @@
 //! `sidewalk`, `sidewalk:both|left|right` and `sidewalk[:side]:width` tags, else the typemap's
 //! guess for the class on roads of 50 km/h or less (netconvert's `--sidewalks.guess` keeps to
 //! that speed too). `separate` means a footway mapped on its own: no sidewalk here, so it is not
-//! there twice. Where a road has a sidewalk, its carriageway is closed to pedestrians.
+//! there twice. Where a road has a sidewalk, its carriageway is closed to pedestrians. A road with
+//! none that pedestrians may walk gets verges instead (the typemap's `verge_width`, 0 for classes
+//! where they share the carriageway): on rural roads they walk beside the traffic, and a simulator
+//! that put them in a lane would have its cars crawl behind them.
 
 use crate::tag_values::parse_width;
 use crate::tags::Way;
@@ -14,6 +17,23 @@ const GUESS_MAX_SPEED: f64 = 50.0;
 /// Widens `attrs` (the road of `way`, already in its forward direction) by its sidewalks.
 pub fn add(attrs: &mut RoadAttrs, way: &Way, diag: &mut Diagnostics) {
     let (left, right) = sides(way, attrs.speed_kmh, diag);
+    let walked = attrs
+        .lane_use_forward
+        .iter()
+        .chain(&attrs.lane_use_backward)
+        .any(|u| u.allowed.contains(Mode::Pedestrian));
+    let separate = way
+        .tags
+        .iter()
+        .any(|(k, v)| k.starts_with("sidewalk") && v == "separate");
+    if !left && !right && walked && !separate && way.spec.verge_width > 0.0 {
+        // No sidewalk: pedestrians walk the verges, beside the traffic.
+        let verge = way.spec.verge_width;
+        (attrs.sidewalk_left, attrs.sidewalk_right, attrs.verges) = (verge, verge, true);
+        attrs.width += 2.0 * verge;
+        close_carriageway(attrs);
+        return;
+    }
     let mut width = |on: bool, side: &str| -> f64 {
         if !on {
             return 0.0;
@@ -44,16 +64,21 @@ pub fn add(attrs: &mut RoadAttrs, way: &Way, diag: &mut Diagnostics) {
     };
     attrs.width += attrs.sidewalk_left + attrs.sidewalk_right;
     if left > 0.0 || right > 0.0 {
-        for u in attrs
-            .lane_use_forward
-            .iter_mut()
-            .chain(attrs.lane_use_backward.iter_mut())
-        {
-            let without = u.allowed.with(Mode::Pedestrian, false);
-            if !without.is_empty() {
-                u.allowed = without;
-                u.destination_only = u.destination_only.intersection(without);
-            }
+        close_carriageway(attrs);
+    }
+}
+
+/// Pedestrians off the carriageway (they have their walkways), unless it is theirs alone.
+fn close_carriageway(attrs: &mut RoadAttrs) {
+    for u in attrs
+        .lane_use_forward
+        .iter_mut()
+        .chain(attrs.lane_use_backward.iter_mut())
+    {
+        let without = u.allowed.with(Mode::Pedestrian, false);
+        if !without.is_empty() {
+            u.allowed = without;
+            u.destination_only = u.destination_only.intersection(without);
         }
     }
 }

@@ -167,6 +167,7 @@ pub fn road_attrs(
         lane_width: width / lanes_total,
         sidewalk_left: 0.0,
         sidewalk_right: 0.0,
+        verges: false,
         speed_kmh,
         design_speed_kmh: spec.design_speed,
         side_friction: spec.side_friction,

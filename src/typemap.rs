@@ -32,6 +32,9 @@ pub struct ClassSpec {
     /// `--sidewalks`, on roads of 50 km/h or less), and how wide a sidewalk is (metres).
     pub sidewalks: bool,
     pub sidewalk_width: f64,
+    /// With `--sidewalks`, the width of the verges pedestrians walk on along its roads that have
+    /// no sidewalk (metres; 0: they share the carriageway, as on service roads).
+    pub verge_width: f64,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -52,6 +55,7 @@ struct PartialClass {
     allow: Option<Vec<String>>,
     sidewalks: Option<bool>,
     sidewalk_width: Option<f64>,
+    verge_width: Option<f64>,
 }
 
 impl PartialClass {
@@ -73,6 +77,7 @@ impl PartialClass {
             allow: self.allow.clone().or_else(|| base.allow.clone()),
             sidewalks: self.sidewalks.or(base.sidewalks),
             sidewalk_width: self.sidewalk_width.or(base.sidewalk_width),
+            verge_width: self.verge_width.or(base.verge_width),
         }
     }
 
@@ -98,6 +103,7 @@ impl PartialClass {
             sidewalk_width: self
                 .sidewalk_width
                 .ok_or_else(|| missing("sidewalk_width"))?,
+            verge_width: self.verge_width.ok_or_else(|| missing("verge_width"))?,
             allow: match &self.allow {
                 None => Modes::ALL,
                 Some(names) => names
@@ -137,6 +143,12 @@ impl PartialClass {
         if let Some((f, v)) = positive.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
             return Err(format!(
                 "class '{class}': '{f}' must be a positive number, not {v}"
+            ));
+        }
+        if !(spec.verge_width.is_finite() && spec.verge_width >= 0.0) {
+            return Err(format!(
+                "class '{class}': 'verge_width' must be 0 or more, not {}",
+                spec.verge_width
             ));
         }
         if spec.lanes == 0 {

@@ -133,7 +133,9 @@ fn sidewalks_sit_at_each_kerb_and_mirror_on_the_left() {
     assert_eq!(north[0].3, 3.0);
     for l in &net.lanes {
         match l.kind {
-            Sidewalk => assert_eq!(l.allowed, roadgen_ir::Modes::of(Mode::Pedestrian)),
+            Sidewalk | LaneKind::Verge => {
+                assert_eq!(l.allowed, roadgen_ir::Modes::of(Mode::Pedestrian))
+            }
             Traffic => assert!(!l.allowed.contains(Mode::Pedestrian), "lane {:?}", l.id),
         }
     }
@@ -349,4 +351,61 @@ fn sumo_walks_people_over_the_crossings() {
         assert!(b.contains(&south), "signals {signals}: {b:?}");
         assert!(b.contains("11#0"), "{b:?}");
     }
+}
+
+/// A road pedestrians may walk that has no sidewalk gets verges they walk on, level with its
+/// carriageway (closed to them); a living street's carriageway is theirs to share, a
+/// `sidewalk=separate` road leaves them to its footway, and a trunk road admits none.
+#[test]
+fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x) in [(1, -200.0), (2, 0.0), (3, 200.0), (4, 400.0), (5, 600.0)] {
+        s += &osm_node(id, x, 0.0);
+    }
+    s += &osm_way(20, &[1, 2], &[("highway", "secondary")]);
+    s += &osm_way(21, &[2, 3], &[("highway", "living_street")]);
+    s += &osm_way(
+        22,
+        &[3, 4],
+        &[("highway", "secondary"), ("sidewalk", "separate")],
+    );
+    s += &osm_way(23, &[4, 5], &[("highway", "trunk")]);
+    s += "</osm>\n";
+    let input = dir.path().join("verges.osm");
+    std::fs::write(&input, s).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let net = o.network();
+    use LaneKind::{Traffic, Verge};
+    assert_eq!(
+        lanes_of(net, 20),
+        vec![
+            (true, 0, -4.0, 1.5, Verge),
+            (true, 1, -1.63, 3.25, Traffic),
+            (false, 1, 1.63, 3.25, Traffic),
+            (false, 0, 4.0, 1.5, Verge),
+        ]
+    );
+    for l in net.lanes.iter().filter(|l| net.roads[l.road].way_id == 20) {
+        assert_eq!(
+            l.allowed.contains(Mode::Pedestrian),
+            l.kind == Verge,
+            "{l:?}"
+        );
+    }
+    for way in [21, 22, 23] {
+        let lanes = lanes_of(net, way);
+        assert!(lanes.iter().all(|l| l.4 == Traffic), "way {way}: {lanes:?}");
+    }
+    let walks = |way: i64| {
+        net.lanes
+            .iter()
+            .filter(|l| net.roads[l.road].way_id == way)
+            .any(|l| l.allowed.contains(Mode::Pedestrian))
+    };
+    assert!(walks(21) && walks(22) && !walks(23));
 }

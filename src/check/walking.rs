@@ -3,7 +3,7 @@
 //! its foes are I_Lanes there from or onto the road it crosses.
 
 use super::violations::Violations;
-use roadgen_ir::{IdVec, Lane, LaneKind, Mode, Network};
+use roadgen_ir::{IdVec, Lane, Mode, Network};
 
 pub fn check(net: &Network) -> Violations {
     let mut v = Violations::default();
@@ -29,7 +29,7 @@ pub fn check(net: &Network) -> Violations {
                 });
                 continue;
             };
-            if l.kind != LaneKind::Sidewalk && !l.allowed.contains(Mode::Pedestrian) {
+            if !l.kind.is_walkway() && !l.allowed.contains(Mode::Pedestrian) {
                 v.add(|| {
                     format!(
                         "walking area {i}: pedestrians may not walk lane {}",

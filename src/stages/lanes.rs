@@ -128,7 +128,11 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 destination_only: roadgen_ir::Modes::NONE,
             },
             speed: WALKING_SPEED_KMH,
-            kind: LaneKind::Sidewalk,
+            kind: if a.verges {
+                LaneKind::Verge
+            } else {
+                LaneKind::Sidewalk
+            },
         };
         for (forward, count, turn_list, use_list, speed_list) in [
             (true, f, fwd_turns, fwd_uses, fwd_speeds),

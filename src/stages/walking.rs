@@ -23,12 +23,17 @@ use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{polygon, polyline};
 use roadgen_ir::{
-    Crossing, CrossingFoe, CrossingId, CrossingKind, IdVec, Intersection, LaneId, LaneKind, Link,
-    LinkId, Mode, Network, Point2, RoadId, Side, Turn, WalkingArea, WalkingAreaId,
+    Crossing, CrossingFoe, CrossingId, CrossingKind, IdVec, Intersection, LaneId, Link, LinkId,
+    Mode, Network, Point2, RoadId, Side, Turn, WalkingArea, WalkingAreaId,
 };
 
 /// A crossing's width (metres): a zebra's stripes are 2.5 to 4 m long.
 pub const CROSSING_WIDTH: f64 = 3.0;
+
+/// Roads shorter than this (metres of Seg_Axis) are not crossed: they join two nodes of one real
+/// junction (a dual carriageway's gap, a split approach), where a crossing would stand in both,
+/// and vehicles, which may not stop on it, could not wait between them.
+pub const MIN_CROSSED_ROAD: f64 = 15.0;
 
 /// The warning for Intersections left without walking areas.
 pub const LOOP_SKIPPED: &str =
@@ -36,7 +41,7 @@ pub const LOOP_SKIPPED: &str =
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
-    if net.lanes.iter().all(|l| l.kind != LaneKind::Sidewalk) {
+    if net.lanes.iter().all(|l| !l.kind.is_walkway()) {
         return Ok(());
     }
     let walk_lane = walk_lanes(net);
@@ -55,20 +60,20 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     Ok(())
 }
 
-/// The lane pedestrians walk in each Link: its sidewalk, else its kerb lane if that admits them.
+/// The lane pedestrians walk in each Link: its sidewalk or verge, else its kerb lane (index 0) if that
+/// admits them.
 fn walk_lanes(net: &Network) -> IdVec<Link, Option<LaneId>> {
     let mut out: IdVec<Link, Option<LaneId>> = IdVec::filled(None, net.links.len());
-    for l in net.lanes.iter().filter(|l| l.kind == LaneKind::Sidewalk) {
+    for l in net.lanes.iter().filter(|l| l.kind.is_walkway()) {
         out[l.link] = Some(l.id);
     }
     for link in &net.links {
         if out[link.id].is_none() {
-            out[link.id] = link
-                .lanes
-                .iter()
-                .copied()
-                .min_by_key(|l| net.lanes[*l].index_from_kerb)
-                .filter(|l| net.lanes[*l].allowed.contains(Mode::Pedestrian));
+            // Only a kerb lane: a one-way road's far Link holds its inner lanes.
+            out[link.id] = link.lanes.iter().copied().find(|l| {
+                let l = &net.lanes[*l];
+                l.index_from_kerb == 0 && l.allowed.contains(Mode::Pedestrian)
+            });
         }
     }
     out
@@ -119,8 +124,7 @@ fn legs(
         };
         let outer = links.map(|l| seg_end_point(r, at_end, sign(l) * half));
         let walk = links.map(|l| walk_lane[l]);
-        let is_sidewalk =
-            |l: Option<LaneId>| l.is_some_and(|l| net.lanes[l].kind == LaneKind::Sidewalk);
+        let is_sidewalk = |l: Option<LaneId>| l.is_some_and(|l| net.lanes[l].kind.is_walkway());
         let kerb = [0, 1].map(|k| {
             let width = match net.links[links[k]].side {
                 Side::Left => r.attrs.sidewalk_left,
@@ -135,7 +139,7 @@ fn legs(
         let barrier = links.iter().all(|l| {
             net.links[*l].lanes.iter().all(|id| {
                 let lane = &net.lanes[*id];
-                lane.kind == LaneKind::Sidewalk || !lane.allowed.contains(Mode::Pedestrian)
+                lane.kind.is_walkway() || !lane.allowed.contains(Mode::Pedestrian)
             })
         });
         let a = &r.seg_axis;
@@ -205,7 +209,8 @@ fn plan(
     let crossed = |i: usize| -> bool {
         let before = planned.iter().position(|p| (p.0 + p.1) % n == i);
         let after = planned.iter().position(|p| p.0 == i);
-        n >= 3 && legs[i].barrier && before.is_some() && after.is_some() && before != after
+        let long = polyline::length(&net.roads[legs[i].road].seg_axis) >= MIN_CROSSED_ROAD;
+        n >= 3 && long && legs[i].barrier && before.is_some() && after.is_some() && before != after
     };
     for (b, corners, lanes) in &planned {
         let (b, corners) = (*b, *corners);

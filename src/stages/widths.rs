@@ -16,6 +16,9 @@ use rstar::{AABB, RTree};
 pub const MIN_LANE_WIDTH: f64 = 2.5;
 /// Road pieces meeting at less than this angle (radians) count as running alongside each other.
 const ALONGSIDE: f64 = 0.5;
+/// The narrowest sidewalk or verge kept (metres): two of SUMO's 0.64 m walking stripes.
+const MIN_WALKWAY_WIDTH: f64 = 1.3;
+
 /// Near a junction two roads share, closeness is the Intersection's business, not the widths'.
 const NEAR_SHARED_JUNCTION: f64 = MAX_CUT;
 /// Axis pieces are compared in lengths of at most this (metres).
@@ -127,9 +130,33 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let narrowed = limit[i].max(lanes * MIN_LANE_WIDTH);
         if narrowed < r.attrs.width - 1e-6 {
             let before = r.attrs.width;
+            // The whole cross-section shrinks in proportion, the lanes no narrower than their
+            // minimum (the sidewalks give up the rest).
+            let walks = r.attrs.sidewalk_left + r.attrs.sidewalk_right;
+            let carriageway = ((before - walks) * narrowed / before)
+                .max(lanes * MIN_LANE_WIDTH)
+                .min(narrowed);
+            let walks_k = if walks > 0.0 {
+                (narrowed - carriageway) / walks
+            } else {
+                0.0
+            };
+            // A walkway squeezed below two walking stripes is dropped: people walking both ways
+            // could not pass on it (a dual carriageway mapped as two close one-way roads).
+            let keep = |w: f64| {
+                if w * walks_k < MIN_WALKWAY_WIDTH {
+                    0.0
+                } else {
+                    w * walks_k
+                }
+            };
+            let (left, right) = (keep(r.attrs.sidewalk_left), keep(r.attrs.sidewalk_right));
+            let carriageway = narrowed - left - right;
             for attrs in [&mut r.attrs, &mut graph.segments[r.segment].attrs] {
                 attrs.width = narrowed;
-                attrs.lane_width = narrowed / lanes;
+                attrs.lane_width = carriageway / lanes;
+                attrs.sidewalk_left = left;
+                attrs.sidewalk_right = right;
             }
             cx.diagnostics.warn(
                 "road narrowed to fit beside another (mapped closer than its width)",

@@ -52,6 +52,9 @@ pub struct RoadAttrs {
     /// (`BuildOptions::sidewalks`).
     pub sidewalk_left: f64,
     pub sidewalk_right: f64,
+    /// Those walkways are verges: level with the carriageway, without a kerb, where pedestrians
+    /// walk along a road that has no sidewalk (a rural road).
+    pub verges: bool,
     /// Speed limit in km/h (`maxspeed`, else the typemap's default for the class).
     pub speed_kmh: f64,
     /// The paper's design speed v (km/h), side friction u and superelevation i for corner radii.

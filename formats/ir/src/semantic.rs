@@ -268,10 +268,20 @@ pub struct Lane {
 pub enum LaneKind {
     /// The carriageway (vehicles, and whoever its access tags admit).
     Traffic,
-    /// A sidewalk at the carriageway's edge, for pedestrians only. It runs along its road's
-    /// direction like the lanes beside it (SUMO's pedestrians walk it both ways); an
-    /// Intersection's walking areas join the sidewalks around it, not I_Lanes.
+    /// A sidewalk at the carriageway's edge, raised by a kerb, for pedestrians only. It runs
+    /// along its road's direction like the lanes beside it (SUMO's pedestrians walk it both
+    /// ways); an Intersection's walking areas join the sidewalks around it, not I_Lanes.
     Sidewalk,
+    /// A verge at the carriageway's edge, level with it, where pedestrians walk along a road
+    /// without a sidewalk; otherwise as a sidewalk.
+    Verge,
+}
+
+impl LaneKind {
+    /// A sidewalk or a verge: for pedestrians, beside the carriageway.
+    pub fn is_walkway(self) -> bool {
+        matches!(self, LaneKind::Sidewalk | LaneKind::Verge)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

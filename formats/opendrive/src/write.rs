@@ -279,15 +279,15 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
     for p in r.lane_width(id) {
         poly(w, "width", "sOffset", &p)?;
     }
-    let sidewalk = |l: Option<&&roadgen_ir::Lane>| l.is_some_and(|l| l.kind == LaneKind::Sidewalk);
+    let sidewalk = |l: Option<&&roadgen_ir::Lane>| l.is_some_and(|l| l.kind.is_walkway());
     let (side, k) = if id > 0 {
         (&r.left, id as usize - 1)
     } else {
         (&r.right, (-id) as usize - 1)
     };
     // Each lane's mark is on its outer border: the road's edge, or between lanes of one
-    // direction; a carriageway lane's edge line where a sidewalk is beyond it (the kerb), and
-    // none at a sidewalk's back.
+    // direction; a carriageway lane's edge line where a sidewalk or verge is beyond it, and none
+    // at a walkway's back.
     let (kind, change) = if sidewalk(side.get(k)) {
         ("none", "none")
     } else if outermost || sidewalk(side.get(k + 1)) {

@@ -153,11 +153,7 @@ pub fn render_png(net: &Network, view: View) -> Result<Vec<u8>, String> {
     for i in &net.intersections {
         c.fill(&i.polygon, INTERSECTION);
     }
-    for l in net
-        .lanes
-        .iter()
-        .filter(|l| l.kind == roadgen_ir::LaneKind::Sidewalk)
-    {
+    for l in net.lanes.iter().filter(|l| l.kind.is_walkway()) {
         c.line(&l.centre, false, SIDEWALK, l.width, 1.0);
     }
     for r in &net.roads {
