@@ -150,27 +150,11 @@ fn walking_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> io::Res
         let c = &m.net.crossings[c.index()];
         let id = m.crossing_edge_id(ji, k);
         let crossed = m.crossed_edges(ji, c);
-        w.create_element("edge")
-            .with_attributes([
-                ("id", id.as_str()),
-                ("function", "crossing"),
-                ("crossingEdges", crossed.join(" ").as_str()),
-            ])
-            .write_inner_content(|w| {
-                empty(
-                    w,
-                    "lane",
-                    &[
-                        ("id", &format!("{id}_0")),
-                        ("index", "0"),
-                        ("allow", "pedestrian"),
-                        ("speed", WALKING_SPEED),
-                        ("length", &f2(polyline_length(&c.centre).max(0.1))),
-                        ("width", &f2(c.width)),
-                        ("shape", &shape3(&c.centre, flat(&c.centre).as_deref())),
-                    ],
-                )
-            })?;
+        let (length, width) = (f2(polyline_length(&c.centre).max(0.1)), f2(c.width));
+        let edge = [("crossingEdges", crossed.join(" "))];
+        let lane = [("length", length), ("width", width)];
+        let shape = shape3(&c.centre, flat(&c.centre).as_deref());
+        pedestrian_edge(w, &id, "crossing", &edge, &lane, &shape)?;
     }
     for (k, a) in j.walking_areas.iter().enumerate() {
         let a = &m.net.walking_areas[a.index()];
@@ -183,23 +167,35 @@ fn walking_edges<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> io::Res
             .fold(0.1_f64, f64::max);
         let mut ring = a.polygon.clone();
         ring.push(ring[0]);
-        w.create_element("edge")
-            .with_attributes([("id", id.as_str()), ("function", "walkingarea")])
-            .write_inner_content(|w| {
-                empty(
-                    w,
-                    "lane",
-                    &[
-                        ("id", &format!("{id}_0")),
-                        ("index", "0"),
-                        ("allow", "pedestrian"),
-                        ("speed", WALKING_SPEED),
-                        ("length", &f2(span)),
-                        ("shape", &shape3(&ring, flat(&ring).as_deref())),
-                    ],
-                )
-            })?;
+        let shape = shape3(&ring, flat(&ring).as_deref());
+        pedestrian_edge(w, &id, "walkingarea", &[], &[("length", f2(span))], &shape)?;
     }
+    Ok(())
+}
+
+/// A crossing's or walking area's edge: one lane, for pedestrians.
+fn pedestrian_edge<W: Write>(
+    w: &mut Writer<W>,
+    id: &str,
+    function: &str,
+    edge: &[(&str, String)],
+    lane: &[(&str, String)],
+    shape: &str,
+) -> io::Result<()> {
+    let mut attrs = vec![("id", id), ("function", function)];
+    attrs.extend(edge.iter().map(|(k, v)| (*k, v.as_str())));
+    let lane_id = format!("{id}_0");
+    let mut lane_attrs = vec![
+        ("id", lane_id.as_str()),
+        ("index", "0"),
+        ("allow", "pedestrian"),
+        ("speed", WALKING_SPEED),
+    ];
+    lane_attrs.extend(lane.iter().map(|(k, v)| (*k, v.as_str())));
+    lane_attrs.push(("shape", shape));
+    w.create_element("edge")
+        .with_attributes(attrs)
+        .write_inner_content(|w| empty(w, "lane", &lane_attrs))?;
     Ok(())
 }
 
