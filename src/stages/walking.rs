@@ -169,8 +169,9 @@ fn plan(
     crossings: &mut Vec<Crossing>,
 ) {
     let n = legs.len();
-    // Corner i lies between leg i and leg i+1. Runs of corners between barriers, each from the
-    // leg after a barrier (or leg 0 when none is) to the next barrier.
+    // Corner i lies between leg i and leg i+1. Runs of corners between barriers: each starts at
+    // a barrier leg b (its first corner is corner b) and ends at the next barrier (one run of
+    // every corner from leg 0 when there is none).
     let barriers: Vec<usize> = (0..n).filter(|&i| legs[i].barrier).collect();
     let runs: Vec<(usize, usize)> = if barriers.is_empty() {
         vec![(0, n)]
@@ -219,7 +220,7 @@ fn plan(
         if joins < 2 {
             continue;
         }
-        let ring = if corners == n && barriers.is_empty() {
+        let mut ring = if corners == n && barriers.is_empty() {
             x.polygon.clone()
         } else {
             // The outer corners and kerb corners round from leg b to leg e, over the mouths
@@ -242,7 +243,6 @@ fn plan(
             ring.push(first.kerb[1]);
             ring
         };
-        let mut ring = ring;
         polyline::dedup(&mut ring);
         if ring.len() > 1 && ring[0] == ring[ring.len() - 1] {
             ring.pop();
