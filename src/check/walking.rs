@@ -1,6 +1,7 @@
-//! Invariants of the walking areas and crossings (`walking` stage on): a walking area joins lanes pedestrians walk in that reach its
-//! Intersection (each lane end at most one), a crossing leads between two walking areas of its Intersection, and
-//! its foes are I_Lanes there from or onto the road it crosses.
+//! Invariants of the walking areas and crossings (`walking` stage on): a walking area joins lanes
+//! pedestrians walk in that reach its Intersection (each lane end at most one), a crossing leads
+//! between two walking areas of its Intersection, and its foes are I_Lanes there from or onto the
+//! road it crosses.
 
 use super::violations::Violations;
 use roadgen_ir::{IdVec, Lane, Mode, Network};
@@ -12,7 +13,7 @@ pub fn check(net: &Network) -> Violations {
     for (i, a) in net.walking_areas.iter().enumerate() {
         let x = &net.intersections[a.intersection];
         if a.id.index() != i || a.polygon.len() < 3 {
-            v.add(|| format!("walking area {i}: bad id, Intersection or polygon"));
+            v.add(|| format!("walking area {i}: bad id or polygon"));
         }
         for &s in &a.lanes {
             let l = &net.lanes[s];
@@ -23,7 +24,7 @@ pub fn check(net: &Network) -> Violations {
             } else {
                 v.add(|| {
                     format!(
-                        "walking area {i}: sidewalk {} is not at its junction",
+                        "walking area {i}: lane {} is not at its junction",
                         s.index()
                     )
                 });

@@ -24,7 +24,7 @@ use crate::BuildError;
 use crate::geometry::{polygon, polyline};
 use roadgen_ir::{
     Crossing, CrossingFoe, CrossingId, CrossingKind, IdVec, Intersection, LaneId, Link, LinkId,
-    Mode, Network, Point2, RoadId, Side, Turn, WalkingArea, WalkingAreaId,
+    Mode, Network, Point2, RoadId, Side, WalkingArea, WalkingAreaId,
 };
 
 /// A crossing's width (metres): a zebra's stripes are 2.5 to 4 m long.
@@ -60,8 +60,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     Ok(())
 }
 
-/// The lane pedestrians walk in each Link: its sidewalk or verge, else its kerb lane (index 0) if that
-/// admits them.
+/// The lane pedestrians walk in each Link: its sidewalk or verge, else its kerb lane (index 0) if
+/// that admits them.
 fn walk_lanes(net: &Network) -> IdVec<Link, Option<LaneId>> {
     let mut out: IdVec<Link, Option<LaneId>> = IdVec::filled(None, net.links.len());
     for l in net.lanes.iter().filter(|l| l.kind.is_walkway()) {
@@ -124,13 +124,13 @@ fn legs(
         };
         let outer = links.map(|l| seg_end_point(r, at_end, sign(l) * half));
         let walk = links.map(|l| walk_lane[l]);
-        let is_sidewalk = |l: Option<LaneId>| l.is_some_and(|l| net.lanes[l].kind.is_walkway());
+        let on_walkway = |l: Option<LaneId>| l.is_some_and(|l| net.lanes[l].kind.is_walkway());
         let kerb = [0, 1].map(|k| {
             let width = match net.links[links[k]].side {
                 Side::Left => r.attrs.sidewalk_left,
                 Side::Right => r.attrs.sidewalk_right,
             };
-            if is_sidewalk(walk[k]) {
+            if on_walkway(walk[k]) {
                 seg_end_point(r, at_end, sign(links[k]) * (half - width))
             } else {
                 outer[k]
@@ -190,9 +190,8 @@ fn plan(
         .flat_map(|l| l.outer)
         .map(|p| nearest_vertex(&x.polygon, p))
         .collect();
-    // The walking area of each run (starting at leg `b`, `corners` corners long), if pedestrians
-    // reach it; crossings come after, over the barriers between two of them.
-    let mut area_after: Vec<Option<WalkingAreaId>> = vec![None; n];
+    // The runs pedestrians reach (starting at leg `b`, `corners` corners long); crossings come
+    // after, over the barriers between two of them.
     let mut planned = Vec::new();
     for &(b, corners) in &runs {
         let lanes: Vec<LaneId> = (0..corners)
@@ -207,16 +206,30 @@ fn plan(
         }
         planned.push((b, corners, lanes));
     }
-    let crossed = |i: usize| -> bool {
-        let before = planned.iter().position(|p| (p.0 + p.1) % n == i);
-        let after = planned.iter().position(|p| p.0 == i);
-        let long = polyline::length(&net.roads[legs[i].road].seg_axis) >= MIN_CROSSED_ROAD;
-        n >= 3 && long && legs[i].barrier && before.is_some() && after.is_some() && before != after
-    };
-    for (b, corners, lanes) in &planned {
+    // Per leg, the planned run that ends at it and the one that starts at it.
+    let ending: Vec<Option<usize>> = (0..n)
+        .map(|i| planned.iter().position(|p| (p.0 + p.1) % n == i))
+        .collect();
+    let starting: Vec<Option<usize>> = (0..n)
+        .map(|i| planned.iter().position(|p| p.0 == i))
+        .collect();
+    let crossed: Vec<bool> = (0..n)
+        .map(|i| {
+            let long = polyline::length(&net.roads[legs[i].road].seg_axis) >= MIN_CROSSED_ROAD;
+            n >= 3
+                && long
+                && legs[i].barrier
+                && ending[i].is_some()
+                && starting[i].is_some()
+                && ending[i] != starting[i]
+        })
+        .collect();
+    // The walking area of each planned run, if it joins enough to be one.
+    let mut area_of: Vec<Option<WalkingAreaId>> = vec![None; planned.len()];
+    for (run, (b, corners, lanes)) in planned.iter().enumerate() {
         let (b, corners) = (*b, *corners);
         let e = (b + corners) % n;
-        let joins = lanes.len() + usize::from(crossed(b)) + usize::from(crossed(e));
+        let joins = lanes.len() + usize::from(crossed[b]) + usize::from(crossed[e]);
         if joins < 2 {
             continue;
         }
@@ -234,10 +247,10 @@ fn plan(
             }
             let (first, last) = (&legs[b], &legs[e]);
             ring.push(last.kerb[0]);
-            if crossed(e) {
+            if crossed[e] {
                 ring.push(last.kerb[0] + last.inward * CROSSING_WIDTH);
             }
-            if crossed(b) {
+            if crossed[b] {
                 ring.push(first.kerb[1] + first.inward * CROSSING_WIDTH);
             }
             ring.push(first.kerb[1]);
@@ -247,10 +260,8 @@ fn plan(
         if ring.len() > 1 && ring[0] == ring[ring.len() - 1] {
             ring.pop();
         }
-        if polygon::signed_area2(&ring) < 0.0 {
-            ring.reverse();
-        }
-        area_after[b] = Some(WalkingAreaId::new(areas.len()));
+        polygon::make_ccw(&mut ring);
+        area_of[run] = Some(WalkingAreaId::new(areas.len()));
         areas.push(WalkingArea {
             id: WalkingAreaId::new(areas.len()),
             intersection: x.id,
@@ -264,15 +275,12 @@ fn plan(
         CrossingKind::Unmarked
     };
     for (i, leg) in legs.iter().enumerate() {
-        if !crossed(i) {
+        if !crossed[i] {
             continue;
         }
-        // The area before leg i is the run ending at it.
-        let before = planned
-            .iter()
-            .find(|p| (p.0 + p.1) % n == i)
-            .and_then(|p| area_after[p.0]);
-        let (Some(from), Some(to)) = (before, area_after[i]) else {
+        // From the area of the run ending at leg i to that of the run starting there.
+        let area = |run: Option<usize>| run.and_then(|r| area_of[r]);
+        let (Some(from), Some(to)) = (area(ending[i]), area(starting[i])) else {
             continue;
         };
         let mid = leg.inward * (CROSSING_WIDTH / 2.0);
@@ -303,10 +311,9 @@ fn foes(net: &Network, x: &Intersection, c: &Crossing) -> Vec<CrossingFoe> {
             if from != c.road && to != c.road {
                 return None;
             }
-            let turning_in = to == c.road && il.turn != Turn::Straight;
             Some(CrossingFoe {
                 ilane: id,
-                ilane_yields: c.pedestrians_first() || turning_in,
+                ilane_yields: c.pedestrians_first() || net.turns_onto(id, c.road),
             })
         })
         .collect()

@@ -38,6 +38,17 @@ pub struct Network {
 }
 
 impl Network {
+    /// Whether I_Lane `il` turns (not straight on) onto `road` from another road: vehicles that do
+    /// give way to pedestrians crossing the road they turn into.
+    pub fn turns_onto(&self, il: crate::ILaneId, road: crate::RoadId) -> bool {
+        let il = &self.ilanes[il.index()];
+        let (from, to) = (
+            self.lanes[il.from.index()].road,
+            self.lanes[il.to.index()].road,
+        );
+        to == road && from != road && il.turn != crate::Turn::Straight
+    }
+
     /// A network with nothing in it yet but its georeference.
     pub fn empty(georef: Georef) -> Self {
         Self {

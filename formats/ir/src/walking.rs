@@ -20,8 +20,8 @@ pub type CrossingId = Id<Crossing>;
 pub struct WalkingArea {
     pub id: WalkingAreaId,
     pub intersection: IntersectionId,
-    /// Closed ring (first point not repeated), counter-clockwise: the sidewalks' ends at the legs' cut lines, the
-    /// Intersection's kerb corner between them, and the carriageway's edge.
+    /// Closed ring (first point not repeated), counter-clockwise: the sidewalks' ends at the legs'
+    /// cut lines, the Intersection's kerb corner between them, and the carriageway's edge.
     pub polygon: Vec<Point2>,
     /// The lanes pedestrians walk in that end or start here, in the Intersection's clockwise
     /// order of Links: sidewalks, and the kerb lanes of roads without one that admit them.

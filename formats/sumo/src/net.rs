@@ -458,29 +458,26 @@ fn connections<W: Write>(w: &mut Writer<W>, m: &SumoNet) -> io::Result<()> {
 /// areas onto crossings (the crossing's link), crossings onto walking areas.
 fn walking_connections<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> io::Result<()> {
     let j = &m.junctions[ji];
-    let connect =
-        |w: &mut Writer<W>, from: &str, to: &str, lanes: (&str, &str), extra: &[(&str, &str)]| {
-            let mut attrs = vec![
-                ("from", from),
-                ("to", to),
-                ("fromLane", lanes.0),
-                ("toLane", lanes.1),
-            ];
-            attrs.extend_from_slice(extra);
-            attrs.push(("dir", "s"));
-            if !extra.iter().any(|(k, _)| *k == "state") {
-                attrs.push(("state", "M"));
-            }
-            empty(w, "connection", &attrs)
-        };
+    // As the vehicles' connections: the signal's link after the lanes, then direction and state.
+    let connect = |w: &mut Writer<W>, ends: [&str; 4], signal: &[(&str, &str)], state: &str| {
+        let mut attrs = vec![
+            ("from", ends[0]),
+            ("to", ends[1]),
+            ("fromLane", ends[2]),
+            ("toLane", ends[3]),
+        ];
+        attrs.extend_from_slice(signal);
+        attrs.extend([("dir", "s"), ("state", state)]);
+        empty(w, "connection", &attrs)
+    };
     for (k, a) in j.walking_areas.iter().enumerate() {
         let area = m.walking_edge_id(ji, k);
         for &s in &m.net.walking_areas[a.index()].lanes {
             let (edge, index) = (&m.edge_of(s).id, m.lane_place[s].1.to_string());
             if m.net.lanes[s].to == j.intersection {
-                connect(w, edge, &area, (&index, "0"), &[])?;
+                connect(w, [edge, &area, &index, "0"], &[], "M")?;
             } else {
-                connect(w, &area, edge, ("0", &index), &[])?;
+                connect(w, [&area, edge, "0", &index], &[], "M")?;
             }
         }
     }
@@ -490,15 +487,15 @@ fn walking_connections<W: Write>(w: &mut Writer<W>, m: &SumoNet, ji: usize) -> i
         let from = m.walking_edge_id(ji, m.walking_index(ji, c.from));
         let to = m.walking_edge_id(ji, m.walking_index(ji, c.to));
         let index = m.crossing_link(ji, k).to_string();
-        let onto: Vec<(&str, &str)> = if j.kind == JunctionKind::TrafficLight {
-            vec![("tl", &j.id), ("linkIndex", &index), ("state", "O")]
+        let (signal, state): (&[(&str, &str)], &str) = if j.kind == JunctionKind::TrafficLight {
+            (&[("tl", &j.id), ("linkIndex", &index)], "O")
         } else if c.pedestrians_first() {
-            vec![("state", "M")]
+            (&[], "M")
         } else {
-            vec![("state", "m")]
+            (&[], "m")
         };
-        connect(w, &from, &crossing, ("0", "0"), &onto)?;
-        connect(w, &crossing, &to, ("0", "0"), &[])?;
+        connect(w, [&from, &crossing, "0", "0"], signal, state)?;
+        connect(w, [&crossing, &to, "0", "0"], &[], "M")?;
     }
     Ok(())
 }

@@ -88,13 +88,9 @@ pub fn phases(m: &SumoNet, j: &Junction) -> Vec<(u32, String)> {
 fn pedestrians_green(m: &SumoNet, j: &Junction, ci: usize, state: &mut [char]) -> bool {
     let net = m.net;
     let c = &net.crossings[j.crossings[ci].index()];
-    let turning_onto = |il: &roadgen_ir::ILane| {
-        let (from, to) = (net.lanes[il.from].road, net.lanes[il.to].road);
-        to == c.road && from != c.road && il.turn != roadgen_ir::Turn::Straight
-    };
     let clear = c.foes.iter().all(|f| {
         let k = m.link_place[f.ilane].1;
-        state[k] == 'r' || (f.ilane_yields && turning_onto(&net.ilanes[f.ilane]))
+        state[k] == 'r' || (f.ilane_yields && net.turns_onto(f.ilane, c.road))
     });
     if clear {
         for f in &c.foes {
