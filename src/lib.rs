@@ -16,6 +16,7 @@
 
 pub mod access;
 pub mod check;
+pub mod cycleways;
 pub mod demo;
 pub mod dems;
 pub mod driving_side;

@@ -192,10 +192,15 @@ struct GraphArgs {
     #[arg(long, value_name = "SIDE")]
     driving_side: Option<SideArg>,
     /// Sidewalks beside the carriageways, from `sidewalk=*` tags, else guessed for the class on
-    /// roads of 50 km/h or less (the typemap's `sidewalks`). Walking areas and crossings at the
-    /// Intersections are not built yet.
+    /// roads of 50 km/h or less (the typemap's `sidewalks`); verges on walkable roads without
+    /// them; walking areas and crossings at the junctions (and where `highway=crossing` maps one).
     #[arg(long)]
     sidewalks: bool,
+    /// Cycle lanes and tracks where `cycleway=*` tags map them (`lane`, `track`,
+    /// `opposite_lane`, per side with `cycleway:left|right`), between the carriageway and the
+    /// sidewalk, joined through junctions.
+    #[arg(long)]
+    cycleways: bool,
 }
 
 /// `--driving-side`'s values.
@@ -265,6 +270,7 @@ impl GraphArgs {
                 SideArg::Right => roadgen_ir::DrivingSide::Right,
             }),
             sidewalks: self.sidewalks,
+            cycleways: self.cycleways,
         })
     }
 }

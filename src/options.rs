@@ -43,8 +43,12 @@ pub struct BuildOptions {
     pub driving_side: Option<roadgen_ir::DrivingSide>,
     /// Sidewalks beside the carriageways: from `sidewalk=*` tags, else the typemap's guess for the
     /// class (`sidewalks`, on roads of 50 km/h or less, as netconvert's `--sidewalks.guess`).
-    /// Off by default until the Intersections' walking areas and crossings join them.
+    /// With them, verges, walking areas, crossings. Off by default: they widen every road they
+    /// are on, which a network for motor traffic alone does not want.
     pub sidewalks: bool,
+    /// Cycle lanes and tracks where `cycleway=*` tags map them (as netconvert's
+    /// `--osm.bike-access`), with their I_Lanes through Intersections.
+    pub cycleways: bool,
 }
 
 impl Default for BuildOptions {
@@ -63,6 +67,7 @@ impl Default for BuildOptions {
             texture_size: 2048,
             imagery: None,
             sidewalks: false,
+            cycleways: false,
             imagery_crs: None,
             dem_crs: None,
             driving_side: None,

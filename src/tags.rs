@@ -168,6 +168,8 @@ pub fn road_attrs(
         sidewalk_left: 0.0,
         sidewalk_right: 0.0,
         verges: false,
+        cycle_left: None,
+        cycle_right: None,
         speed_kmh,
         design_speed_kmh: spec.design_speed,
         side_friction: spec.side_friction,

@@ -149,6 +149,8 @@ fn porto_ribeira_on_the_eu_dem_has_no_seams() {
 
 /// The clip's GeoJSON read with GEOS (shapely), as PostGIS, QGIS and GDAL read it: every Link and
 /// Intersection polygon OGC-valid on the coordinates as written, and the report counting the same.
+/// Built with sidewalks (the widest roads, so the closest calls) and so with walking areas, which
+/// check-geojson then reads in place of the Intersections from a copy of the file.
 /// (Same-level overlaps, which check-geojson also counts, are not yet all gone: the limit here is
 /// lifted to look at validity alone.)
 #[test]
@@ -156,11 +158,20 @@ fn andorra_clip_polygons_are_valid_as_written() {
     let Some(clip) = shared_data("andorra/andorra-la-vella-clip-2021-06-22.osm") else {
         return;
     };
-    let o = roadgen::build(&clip, &BuildOptions::default(), &roadgen::pipeline::Silent).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        ..BuildOptions::default()
+    };
+    let o = roadgen::build(&clip, &options, &roadgen::pipeline::Silent).unwrap();
     let q = &o.summary().network.quality;
     assert_eq!(
         (q.invalid_link_polygons, q.invalid_intersection_polygons),
         (0, 0)
+    );
+    assert!(
+        o.network().walking_areas.len() > 1000,
+        "{}",
+        o.network().walking_areas.len()
     );
     let Some(checker) = shared_tool("check-geojson") else {
         return;
@@ -173,4 +184,31 @@ fn andorra_clip_polygons_are_valid_as_written() {
     assert_eq!(r["result"], "PASS", "{}", r["output"]);
     assert_eq!(number(&r, "invalid_link_polygons"), 0.0);
     assert_eq!(number(&r, "invalid_intersection_polygons"), 0.0);
+    // The walking areas as the layer check-geojson reads for Intersections.
+    let walking = dir.path().join("walking.geojson");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let mut doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let features = doc["features"].as_array_mut().unwrap();
+    let layer = |f: &serde_json::Value| f["properties"]["layer"].as_str().unwrap_or("").to_owned();
+    features.retain(|f| matches!(layer(f).as_str(), "links" | "seg_axes" | "walking_areas"));
+    for f in features.iter_mut() {
+        if layer(f) == "walking_areas" {
+            f["properties"]["layer"] = "intersections".into();
+        }
+    }
+    std::fs::write(&walking, serde_json::to_string(&doc).unwrap()).unwrap();
+    let r = run_checker(
+        &checker,
+        &[walking.to_str().unwrap(), "--max-overlap", "1e9"],
+    );
+    assert_eq!(
+        number(&r, "intersection_polygons"),
+        o.network().walking_areas.len() as f64
+    );
+    assert_eq!(
+        number(&r, "invalid_intersection_polygons"),
+        0.0,
+        "{}",
+        r["output"]
+    );
 }

@@ -137,6 +137,7 @@ fn sidewalks_sit_at_each_kerb_and_mirror_on_the_left() {
                 assert_eq!(l.allowed, roadgen_ir::Modes::of(Mode::Pedestrian))
             }
             Traffic => assert!(!l.allowed.contains(Mode::Pedestrian), "lane {:?}", l.id),
+            LaneKind::CycleLane | LaneKind::CycleTrack => panic!("no cycle lanes asked for"),
         }
     }
     // No I_Lane starts or ends on a sidewalk (walking areas will join them).
@@ -291,6 +292,54 @@ fn walking_areas_fill_the_corners_and_crossings_cross_every_leg() {
     }
 }
 
+/// The edges sumo walks each person of `persons` (a routes file's text) along on `net_file`, as
+/// its fcd output records them.
+fn walked_edges(
+    sumo: &std::path::Path,
+    net_file: &std::path::Path,
+    persons: &str,
+) -> std::collections::BTreeMap<String, std::collections::BTreeSet<String>> {
+    let dir = net_file.parent().unwrap();
+    let routes = dir.join("persons.xml");
+    std::fs::write(&routes, persons).unwrap();
+    let fcd = dir.join("fcd.xml");
+    let out = std::process::Command::new(sumo)
+        .args(["-n", net_file.to_str().unwrap(), "-r"])
+        .arg(&routes)
+        .arg("--fcd-output")
+        .arg(&fcd)
+        .args(["--end", "600", "--no-step-log"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{out:?}");
+    let mut walked = std::collections::BTreeMap::<_, std::collections::BTreeSet<_>>::new();
+    for line in std::fs::read_to_string(&fcd).unwrap().lines() {
+        if line.trim_start().starts_with("<person ")
+            && let (Some(id), Some(edge)) = (common::attr(line, "id"), common::attr(line, "edge"))
+        {
+            walked
+                .entry(id.to_owned())
+                .or_default()
+                .insert(edge.to_owned());
+        }
+    }
+    walked
+}
+
+/// The id of the crossing edge over `way`'s edge (`10#0`) in a `.net.xml`.
+fn crossing_over(net_file: &std::path::Path, edge: &str) -> String {
+    let net = std::fs::read_to_string(net_file).unwrap();
+    let line = net
+        .lines()
+        .find(|l| {
+            l.contains("function=\"crossing\"")
+                && common::attr(l, "crossingEdges")
+                    .is_some_and(|e| e.split(' ').any(|e| e.trim_start_matches('-') == edge))
+        })
+        .unwrap_or_else(|| panic!("no crossing over {edge}"));
+    common::attr(line, "id").unwrap().to_owned()
+}
+
 /// sumo walks people over the crossings: along the west leg's southern sidewalk, over the west
 /// leg to its northern one, and over the south leg to the east; at the signalised junction too.
 #[test]
@@ -305,52 +354,95 @@ fn sumo_walks_people_over_the_crossings() {
         let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
         write_outputs(dir.path(), "walk", &formats, &o, &OutputOptions::default()).unwrap();
         let net_file = dir.path().join("walk.net.xml");
-        let persons = dir.path().join("persons.xml");
-        std::fs::write(
-            &persons,
+        let walked = walked_edges(
+            &sumo,
+            &net_file,
             r#"<routes>
 <person id="over_west" depart="0"><walk from="10#0" to="-10#0" arrivalPos="50"/></person>
 <person id="to_east" depart="0"><walk from="10#0" to="11#0" arrivalPos="50"/></person>
 </routes>"#,
-        )
-        .unwrap();
-        let fcd = dir.path().join("fcd.xml");
-        let out = std::process::Command::new(&sumo)
-            .args(["-n", net_file.to_str().unwrap(), "-r"])
-            .arg(&persons)
-            .arg("--fcd-output")
-            .arg(&fcd)
-            .args(["--end", "600", "--no-step-log"])
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{out:?}");
-        let text = std::fs::read_to_string(&fcd).unwrap();
-        let walked = |id: &str| -> std::collections::BTreeSet<String> {
-            text.lines()
-                .filter(|l| l.contains(&format!("<person id=\"{id}\"")))
-                .filter_map(|l| common::attr(l, "edge").map(str::to_owned))
-                .collect()
-        };
-        let crossing_of = |way: &str| -> String {
-            let net = std::fs::read_to_string(&net_file).unwrap();
-            let line = net
-                .lines()
-                .find(|l| {
-                    l.contains("function=\"crossing\"")
-                        && common::attr(l, "crossingEdges")
-                            .is_some_and(|e| e.split(' ').any(|e| e.trim_start_matches('-') == way))
-                })
-                .unwrap_or_else(|| panic!("no crossing over {way}"));
-            common::attr(line, "id").unwrap().to_owned()
-        };
-        let (west, south) = (crossing_of("10#0"), crossing_of("12#0"));
-        let a = walked("over_west");
+        );
+        let (west, south) = (
+            crossing_over(&net_file, "10#0"),
+            crossing_over(&net_file, "12#0"),
+        );
+        let a = &walked["over_west"];
         assert!(a.contains(&west), "signals {signals}: {a:?}");
         assert!(a.contains("-10#0"), "{a:?}");
-        let b = walked("to_east");
+        let b = &walked["to_east"];
         assert!(b.contains(&south), "signals {signals}: {b:?}");
         assert!(b.contains("11#0"), "{b:?}");
     }
+}
+
+/// The street fixture: its mapped zebra becomes a junction of two legs with one crossing, where
+/// vehicles give way to pedestrians; the signalised junction gets a crossing over each leg; sumo
+/// walks one person over each.
+#[test]
+fn mapped_zebra_and_signalised_crossings_are_walked_over() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("street.osm");
+    std::fs::write(&input, common::fixtures::street()).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let net = o.network();
+    let at = |node: i64| {
+        net.intersections
+            .iter()
+            .find(|x| x.nodes == [node])
+            .unwrap_or_else(|| panic!("no junction at node {node}"))
+    };
+    let crossings_at = |node: i64| -> Vec<&roadgen_ir::Crossing> {
+        let x = at(node).id;
+        net.crossings
+            .iter()
+            .filter(|c| c.intersection == x)
+            .collect()
+    };
+    let zebra = crossings_at(2);
+    assert_eq!(zebra.len(), 1, "{zebra:?}");
+    assert_eq!(zebra[0].kind, roadgen_ir::CrossingKind::Zebra);
+    assert!(!zebra[0].foes.is_empty() && zebra[0].foes.iter().all(|f| f.ilane_yields));
+    let signals = crossings_at(3);
+    assert_eq!(signals.len(), 4);
+    assert!(
+        signals
+            .iter()
+            .all(|c| c.kind == roadgen_ir::CrossingKind::Signals)
+    );
+    let sumo = common::sumo_binary("sumo");
+    if common::shared_tool("check-sumo-net").is_none() || !sumo.exists() {
+        return;
+    }
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
+    write_outputs(
+        dir.path(),
+        "street",
+        &formats,
+        &o,
+        &OutputOptions::default(),
+    )
+    .unwrap();
+    let net_file = dir.path().join("street.net.xml");
+    // Both start on Main Street's south side walking east: one crosses at the zebra, at the end
+    // of its first edge; the other 10 m before the junction, at the junction's west crossing.
+    let walked = walked_edges(
+        &sumo,
+        &net_file,
+        r#"<routes>
+<person id="zebra" depart="0"><walk from="20#0" to="-20#0" arrivalPos="50"/></person>
+<person id="signals" depart="0" departPos="60"><walk from="20#1" to="-20#1" arrivalPos="30"/></person>
+</routes>"#,
+    );
+    let zebra = crossing_over(&net_file, "20#0");
+    assert!(walked["zebra"].contains(&zebra), "{walked:?}");
+    assert!(walked["zebra"].contains("-20#0"), "{walked:?}");
+    let west = crossing_over(&net_file, "20#1");
+    assert!(walked["signals"].contains(&west), "{walked:?}");
+    assert!(walked["signals"].contains("-20#1"), "{walked:?}");
 }
 
 /// A road pedestrians may walk that has no sidewalk gets verges they walk on, level with its

@@ -138,12 +138,8 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
             roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
         let mut arriving: roadgen_ir::IdVec<roadgen_ir::Intersection, _> =
             roadgen_ir::IdVec::filled(Vec::new(), net.intersections.len());
-        // Sidewalks are joined by walking areas, not I_Lanes.
-        let traffic = || {
-            net.lanes
-                .iter()
-                .filter(|l| l.kind == roadgen_ir::LaneKind::Traffic)
-        };
+        // Sidewalks are joined by walking areas, not I_Lanes; cycle lanes by I_Lanes.
+        let traffic = || net.lanes.iter().filter(|l| l.kind.is_vehicle_way());
         for l in traffic() {
             if let Some(i) = l.from {
                 leaving[i].push((l.road, l.allowed));

@@ -14,7 +14,7 @@
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{self, bezier, polyline};
-use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, LaneKind, Modes, Point2, RoadId, Turn};
+use roadgen_ir::{Connector, ILane, ILaneId, Lane, LaneId, Modes, Point2, RoadId, Turn};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The way on at a junction may bend by up to this (radians, 60°) and still be straight on.
@@ -66,8 +66,9 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let mut connectors = BTreeSet::new();
     let mut incoming: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
     let mut outgoing: Vec<Vec<LaneId>> = vec![Vec::new(); net.intersections.len()];
-    // Sidewalks are joined by the Intersections' walking areas, not by I_Lanes.
-    for l in net.lanes.iter().filter(|l| l.kind == LaneKind::Traffic) {
+    // Sidewalks are joined by the Intersections' walking areas, not by I_Lanes; cycle lanes are
+    // joined like the carriageway's lanes.
+    for l in net.lanes.iter().filter(|l| l.kind.is_vehicle_way()) {
         if let Some(i) = l.to {
             incoming[i.index()].push(l.id);
         }

@@ -1,5 +1,5 @@
-//! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction, and the sidewalks
-//! at the surface's edges (index 0 of the direction whose kerb they are at: a one-way road's far
+//! Stage `lanes`: L_Lanes inside each Link, from the lane counts per direction, the sidewalks
+//! at the surface's edges and the cycle lanes inside them (index 0 of the direction whose kerb they are at: a one-way road's far
 //! sidewalk is the only lane of its other direction, as SUMO models it, whose pedestrians walk the
 //! first sidewalk of an edge only). The carriageway between them is divided evenly: under right-hand
 //! traffic forward lanes fill it from the right edge and backward lanes from the left edge
@@ -34,8 +34,14 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let a = &r.attrs;
         let (f, bw) = (a.lanes_forward, a.lanes_backward);
         let half = a.width / 2.0;
-        // The carriageway between the sidewalks (offsets from the axis, left positive).
-        let (right_edge, left_edge) = (-half + a.sidewalk_right, half - a.sidewalk_left);
+        let cycle = |c: Option<roadgen_ir::CycleWay>| c.map_or(0.0, |c| c.width);
+        let (cycle_left, cycle_right) = (cycle(a.cycle_left), cycle(a.cycle_right));
+        // The lanes for motor traffic between the sidewalks and cycle lanes (offsets from the
+        // axis, left positive).
+        let (right_edge, left_edge) = (
+            -half + a.sidewalk_right + cycle_right,
+            half - a.sidewalk_left - cycle_left,
+        );
         let lw = (left_edge - right_edge) / f64::from(f + bw);
         // turn:lanes, the lane uses and the lanes' speeds list lanes left to right; ours are
         // numbered from the kerb.
@@ -57,6 +63,11 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             (a.sidewalk_right, a.sidewalk_left)
         } else {
             (a.sidewalk_left, a.sidewalk_right)
+        };
+        let (fwd_cycle, bwd_cycle) = if right_kerb {
+            (a.cycle_right, a.cycle_left)
+        } else {
+            (a.cycle_left, a.cycle_right)
         };
         let mut add = |forward: bool, index: u8, off: f64, width: f64, lane: LaneSpec| {
             let mut centre: Vec<_> = offset::offset(&r.seg_axis, off)
@@ -139,9 +150,28 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             (false, bw, bwd_turns, bwd_uses, bwd_speeds),
         ] {
             let kerb = if forward { fwd_kerb } else { fwd_far };
-            let shift = u8::from(kerb > 0.0);
+            let mut shift = u8::from(kerb > 0.0);
             if shift == 1 {
                 add(forward, 0, sidewalk(forward, kerb), kerb, walk.clone());
+            }
+            // The cycle lane inside the sidewalk.
+            if let Some(c) = if forward { fwd_cycle } else { bwd_cycle } {
+                let centre = sidewalk(forward, 2.0 * kerb + c.width);
+                let lane = LaneSpec {
+                    turns: None,
+                    uses: roadgen_ir::LaneUse {
+                        allowed: roadgen_ir::Modes::of(roadgen_ir::Mode::Bicycle),
+                        destination_only: roadgen_ir::Modes::NONE,
+                    },
+                    speed: a.speed_kmh,
+                    kind: if c.track {
+                        LaneKind::CycleTrack
+                    } else {
+                        LaneKind::CycleLane
+                    },
+                };
+                add(forward, shift, centre, c.width, lane);
+                shift += 1;
             }
             for k in 0..count {
                 // From the direction's kerb edge: the right edge forward under right-hand

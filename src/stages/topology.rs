@@ -282,7 +282,17 @@ fn split(
         *uses.entry(run[0]).or_default() += 1;
         *uses.entry(*run.last().expect("two nodes")).or_default() += 1;
     }
-    let splits = |id: i64| uses[&id] >= 2;
+    // With sidewalks, a mapped crossing far from both ends of its piece becomes a graph node of
+    // its own (a junction of two legs where the crossing is); nearer one, it belongs to the
+    // junction there.
+    let mid_block = if b.options.sidewalks {
+        mid_block_crossings(&runs, &uses, pos, |id| {
+            b.source.node(id).and_then(|n| crossing_kind(&n.tags))
+        })
+    } else {
+        Default::default()
+    };
+    let splits = |id: i64| uses[&id] >= 2 || mid_block.contains(&id);
 
     // Pieces between split nodes, with the source node ids along them.
     let mut pieces: Vec<(&Chosen, Vec<i64>)> = Vec::new();
@@ -322,8 +332,12 @@ fn split(
             id: *nid,
             source_id: sid,
             pos: pos[&sid],
-            traffic_signals: is_signal(&source.tags),
+            // A crossing with its own lights, mapped apart from any junction's signals.
+            traffic_signals: is_signal(&source.tags)
+                || (b.options.sidewalks
+                    && crossing_kind(&source.tags) == Some(roadgen_ir::CrossingKind::Signals)),
             sign: priority_sign(&source.tags, sid),
+            crossing: crossing_kind(&source.tags).filter(|_| b.options.sidewalks),
             junction: roadgen_ir::JunctionId::new(0),
         });
     }
@@ -351,12 +365,16 @@ fn split(
                 if b.options.sidewalks {
                     crate::sidewalks::add(&mut attrs, &way, diag);
                 }
+                if b.options.cycleways {
+                    crate::cycleways::add(&mut attrs, &way, side, diag);
+                }
                 attrs
             })
             .clone();
         let mut points: Vec<Point2> = Vec::with_capacity(piece.len());
         let mut signals = Vec::new();
         let mut signs = Vec::new();
+        let mut crossings = Vec::new();
         let last = piece.len() - 1;
         let mut merged_at = None;
         for (i, &sid) in piece.iter().enumerate() {
@@ -373,6 +391,16 @@ fn split(
             }
             if i > 0 && i < last && b.source.node(sid).is_some_and(|n| is_signal(&n.tags)) {
                 signals.push(points.len() as u32);
+            }
+            if b.options.sidewalks
+                && i > 0
+                && i < last
+                && let Some(kind) = b.source.node(sid).and_then(|n| crossing_kind(&n.tags))
+            {
+                crossings.push(roadgen_ir::SegmentCrossing {
+                    index: points.len() as u32,
+                    kind,
+                });
             }
             if i > 0
                 && i < last
@@ -422,6 +450,7 @@ fn split(
             points,
             signals,
             signs,
+            crossings,
             attrs,
             internal_to: None,
         });
@@ -473,6 +502,73 @@ fn priority_sign(tags: &roadgen_ir::Tags, node: i64) -> Option<roadgen_ir::Appro
         node,
         all_way: kind == PrioritySign::Stop && tags.get("stop").is_some_and(|v| v == "all"),
     })
+}
+
+/// Mapped crossings nearer than this to a junction along their road (metres) are that
+/// junction's crossing over the road (where pedestrians cross beside it); farther ones stand on
+/// their own.
+pub const CROSSING_AT_JUNCTION: f64 = 20.0;
+
+/// The crossing mapped on a node, by how it is marked: `highway=crossing` (or a signal node with
+/// `crossing=*`) with `crossing=*`, `crossing:markings=*`, `crossing:signals=*` or
+/// `crossing_ref=*`. Untagged, or unknown values: unmarked (no right of way is assumed).
+/// `crossing=no` and `informal` are not crossings.
+pub fn crossing_kind(tags: &roadgen_ir::Tags) -> Option<roadgen_ir::CrossingKind> {
+    use roadgen_ir::CrossingKind::{Signals, Unmarked, Zebra};
+    let value = |k: &str| tags.get(k).map(String::as_str);
+    let crossing = value("crossing");
+    let on_node = match value("highway") {
+        Some("crossing") => true,
+        Some("traffic_signals") => crossing.is_some(),
+        _ => false,
+    };
+    if !on_node || matches!(crossing, Some("no" | "informal")) {
+        return None;
+    }
+    let signals = crossing == Some("traffic_signals")
+        || value("crossing:signals") == Some("yes")
+        || value("highway") == Some("traffic_signals");
+    let marked = matches!(crossing, Some("zebra" | "marked" | "uncontrolled"))
+        || value("crossing_ref") == Some("zebra")
+        || value("crossing:markings").is_some_and(|m| m != "no");
+    Some(if signals {
+        Signals
+    } else if marked {
+        Zebra
+    } else {
+        Unmarked
+    })
+}
+
+/// The crossing nodes of the runs that lie at least [`CROSSING_AT_JUNCTION`] along the run from
+/// every node that splits it (and from its ends).
+fn mid_block_crossings(
+    runs: &[(&Chosen, Vec<i64>)],
+    uses: &HashMap<i64, u32>,
+    pos: &HashMap<i64, Point2>,
+    kind: impl Fn(i64) -> Option<roadgen_ir::CrossingKind>,
+) -> std::collections::HashSet<i64> {
+    let mut out = std::collections::HashSet::new();
+    for (_, run) in runs {
+        let pts: Vec<Point2> = run.iter().map(|id| pos[id]).collect();
+        let st = crate::geometry::polyline::stations(&pts);
+        let split_at: Vec<f64> = (0..run.len())
+            .filter(|&i| uses[&run[i]] >= 2)
+            .map(|i| st[i])
+            .collect();
+        for i in 1..run.len() - 1 {
+            if kind(run[i]).is_none() {
+                continue;
+            }
+            let clear = split_at
+                .iter()
+                .all(|s| (s - st[i]).abs() >= CROSSING_AT_JUNCTION);
+            if clear {
+                out.insert(run[i]);
+            }
+        }
+    }
+    out
 }
 
 fn is_signal(tags: &roadgen_ir::Tags) -> bool {

@@ -13,15 +13,17 @@
 //!
 //! A crossing lies just inside the Intersection, so vehicles wait for it at their stop lines and
 //! their I_Lanes pass over it; those are its foes. At a signalised Intersection it has its own
-//! signal; elsewhere it is unmarked, and pedestrians wait for a gap, except in front of vehicles
-//! turning into the road they cross, which give way to them.
+//! signal; elsewhere it is as mapped (a zebra, where vehicles give way), or unmarked, where
+//! pedestrians wait for a gap, except in front of vehicles turning into the road they cross, which
+//! give way to them. A crossing mapped on a leg is laid even where none would be guessed: on a
+//! road where two ways meet, or on a junction of two legs the crossing itself makes.
 //!
 //! Loops (a road with both ends at one Intersection) are left without walking areas.
 
 use super::ends::seg_end_point;
 use super::{Built, Context};
 use crate::BuildError;
-use crate::geometry::{polygon, polyline};
+use crate::geometry::{offset, overlay, polygon, polyline, written};
 use roadgen_ir::{
     Crossing, CrossingFoe, CrossingId, CrossingKind, IdVec, Intersection, LaneId, Link, LinkId,
     Mode, Network, Point2, RoadId, Side, WalkingArea, WalkingAreaId,
@@ -39,6 +41,14 @@ pub const MIN_CROSSED_ROAD: f64 = 15.0;
 pub const LOOP_SKIPPED: &str =
     "sidewalks at a junction a road leaves and returns to: no walking areas or crossings there";
 
+/// The warning for walking areas whose strip along the kerb folded over itself (a corner tighter
+/// than the sidewalk is wide) and that were drawn another way.
+pub const RING_REPAIRED: &str =
+    "walking area folded at a tight corner (drawn as the corner's hull or its largest part)";
+
+/// The width of a walking area's strip where no leg beside it has a sidewalk (metres).
+const DEFAULT_STRIP: f64 = 2.0;
+
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
     if net.lanes.iter().all(|l| !l.kind.is_walkway()) {
@@ -47,13 +57,18 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let walk_lane = walk_lanes(net);
     let mut areas: Vec<WalkingArea> = Vec::new();
     let mut crossings: Vec<Crossing> = Vec::new();
+    let mut repaired = 0;
     for x in &net.intersections {
         let Some(legs) = legs(net, x, &walk_lane) else {
             cx.diagnostics
                 .warn(LOOP_SKIPPED, || format!("junction at nodes {:?}", x.nodes));
             continue;
         };
-        plan(net, x, &legs, &mut areas, &mut crossings);
+        plan(net, x, &legs, &mut areas, &mut crossings, &mut repaired);
+    }
+    if repaired > 0 {
+        cx.diagnostics
+            .warn_many(RING_REPAIRED, repaired, || "walking areas".to_owned());
     }
     net.walking_areas = areas;
     net.crossings = crossings;
@@ -167,6 +182,7 @@ fn plan(
     legs: &[Leg],
     areas: &mut Vec<WalkingArea>,
     crossings: &mut Vec<Crossing>,
+    repaired: &mut u64,
 ) {
     let n = legs.len();
     // Corner i lies between leg i and leg i+1. Runs of corners between barriers: each starts at
@@ -213,10 +229,16 @@ fn plan(
     let starting: Vec<Option<usize>> = (0..n)
         .map(|i| planned.iter().position(|p| p.0 == i))
         .collect();
+    let tagged = |i: usize| {
+        x.tagged_crossings
+            .iter()
+            .find(|(r, _)| *r == legs[i].road)
+            .map(|(_, k)| *k)
+    };
     let crossed: Vec<bool> = (0..n)
         .map(|i| {
             let long = polyline::length(&net.roads[legs[i].road].seg_axis) >= MIN_CROSSED_ROAD;
-            n >= 3
+            (n >= 3 || tagged(i).is_some())
                 && long
                 && legs[i].barrier
                 && ending[i].is_some()
@@ -233,34 +255,19 @@ fn plan(
         if joins < 2 {
             continue;
         }
-        let mut ring = if corners == n && barriers.is_empty() {
+        let ring = if corners == n && barriers.is_empty() {
             x.polygon.clone()
         } else {
-            // The outer corners and kerb corners round from leg b to leg e, over the mouths
-            // between, then back along the carriageway's edge, past the crossings' ends.
-            let mut ring = Vec::new();
-            for c in 0..corners {
-                let (i, k) = ((b + c) % n, (b + c + 1) % n);
-                ring.push(legs[i].outer[1]);
-                ring.extend(corner_arc(&x.polygon, &anchors, 2 * i + 1, 2 * k));
-                ring.push(legs[k].outer[0]);
-            }
-            let (first, last) = (&legs[b], &legs[e]);
-            ring.push(last.kerb[0]);
-            if crossed[e] {
-                ring.push(last.kerb[0] + last.inward * CROSSING_WIDTH);
-            }
-            if crossed[b] {
-                ring.push(first.kerb[1] + first.inward * CROSSING_WIDTH);
-            }
-            ring.push(first.kerb[1]);
-            ring
+            corner_ring(
+                x,
+                legs,
+                &anchors,
+                b,
+                corners,
+                [crossed[b], crossed[e]],
+                repaired,
+            )
         };
-        polyline::dedup(&mut ring);
-        if ring.len() > 1 && ring[0] == ring[ring.len() - 1] {
-            ring.pop();
-        }
-        polygon::make_ccw(&mut ring);
         area_of[run] = Some(WalkingAreaId::new(areas.len()));
         areas.push(WalkingArea {
             id: WalkingAreaId::new(areas.len()),
@@ -269,15 +276,18 @@ fn plan(
             lanes: lanes.clone(),
         });
     }
-    let kind = if x.traffic_signals {
-        CrossingKind::Signals
-    } else {
-        CrossingKind::Unmarked
-    };
     for (i, leg) in legs.iter().enumerate() {
         if !crossed[i] {
             continue;
         }
+        let kind = match (tagged(i), x.traffic_signals) {
+            (_, true) => CrossingKind::Signals,
+            // Pedestrian lights apart from the junction's (which has none): a priority crossing
+            // is the nearest the network can say.
+            (Some(CrossingKind::Signals), false) => CrossingKind::Zebra,
+            (Some(kind), false) => kind,
+            (None, false) => CrossingKind::Unmarked,
+        };
         // From the area of the run ending at leg i to that of the run starting there.
         let area = |run: Option<usize>| run.and_then(|r| area_of[r]);
         let (Some(from), Some(to)) = (area(ending[i]), area(starting[i])) else {
@@ -317,6 +327,103 @@ fn foes(net: &Network, x: &Intersection, c: &Crossing) -> Vec<CrossingFoe> {
             })
         })
         .collect()
+}
+
+/// The ring of a walking area over the corners from leg `b` on: the Intersection's edge from leg
+/// b's outer corner round to the last leg's, and back along that edge moved into the Intersection
+/// by the sidewalks' width, ending at the two legs' kerbs, so the area is the strip the sidewalks
+/// make round the corner. (A chord from kerb to kerb would cut across the carriageway, and out
+/// of the Intersection where the corner is concave.) Where the strip folds, a corner tighter than
+/// the sidewalk is wide, the chord ring is tried, then the largest part of the strip, then its hull;
+/// `repaired` counts those.
+fn corner_ring(
+    x: &Intersection,
+    legs: &[Leg],
+    anchors: &[usize],
+    b: usize,
+    corners: usize,
+    [crossed_first, crossed_last]: [bool; 2],
+    repaired: &mut u64,
+) -> Vec<Point2> {
+    let n = legs.len();
+    let (first, last) = (&legs[b], &legs[(b + corners) % n]);
+    let mut edge = Vec::new();
+    for c in 0..corners {
+        let (i, k) = ((b + c) % n, (b + c + 1) % n);
+        edge.push(legs[i].outer[1]);
+        edge.extend(corner_arc(&x.polygon, anchors, 2 * i + 1, 2 * k));
+        edge.push(legs[k].outer[0]);
+    }
+    polyline::dedup(&mut edge);
+    // The sidewalks' width at the two ends (none where the kerb is the outer corner).
+    let widths: Vec<f64> = [
+        first.outer[1].distance(first.kerb[1]),
+        last.outer[0].distance(last.kerb[0]),
+    ]
+    .into_iter()
+    .filter(|w| *w > 0.1)
+    .collect();
+    let width = if widths.is_empty() {
+        DEFAULT_STRIP
+    } else {
+        widths.iter().sum::<f64>() / widths.len() as f64
+    };
+    let mut strip = edge.clone();
+    if edge.len() >= 2 {
+        // The edge runs clockwise round the Intersection: its inside is on the right.
+        let mut inner: Vec<Point2> = offset::offset(&edge, -width)
+            .into_iter()
+            .map(|o| o.p)
+            .collect();
+        let m = inner.len() - 1;
+        if first.kerb[1] != first.outer[1] {
+            inner[0] = first.kerb[1];
+        }
+        if last.kerb[0] != last.outer[0] {
+            inner[m] = last.kerb[0];
+        }
+        strip.extend(offset::without_loops(inner).into_iter().rev());
+    }
+    let chord = || {
+        let mut ring = edge.clone();
+        ring.push(last.kerb[0]);
+        if crossed_last {
+            ring.push(last.kerb[0] + last.inward * CROSSING_WIDTH);
+        }
+        if crossed_first {
+            ring.push(first.kerb[1] + first.inward * CROSSING_WIDTH);
+        }
+        ring.push(first.kerb[1]);
+        ring
+    };
+    if let Some(ring) = valid(strip.clone()) {
+        return ring;
+    }
+    *repaired += 1;
+    if let Some(ring) = valid(chord()) {
+        return ring;
+    }
+    let parts = geo::unary_union(&[overlay::to_geo(&strip)]);
+    let largest = parts
+        .0
+        .iter()
+        .max_by(|a, b| geo::Area::unsigned_area(*a).total_cmp(&geo::Area::unsigned_area(*b)));
+    if let Some(ring) = largest.and_then(|p| valid(overlay::outer_ring(p, &strip))) {
+        return ring;
+    }
+    let mut hull = polygon::convex_hull(&strip);
+    polygon::make_ccw(&mut hull);
+    hull
+}
+
+/// The ring deduplicated, open, counter-clockwise, if it stays valid once written.
+fn valid(mut ring: Vec<Point2>) -> Option<Vec<Point2>> {
+    polyline::dedup(&mut ring);
+    while ring.len() > 1 && ring[0].distance(ring[ring.len() - 1]) < 1e-6 {
+        ring.pop();
+    }
+    polygon::make_ccw(&mut ring);
+    written::stays_valid(&ring).then_some(ring)
 }
 
 fn nearest_vertex(ring: &[Point2], p: Point2) -> usize {

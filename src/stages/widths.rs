@@ -1,7 +1,8 @@
 //! Stage `widths`: roads whose widths are guesses (lanes × the typemap's lane width) but whose
 //! mapped axes run closer to another road than those widths allow (dual carriageways drawn a few
 //! metres apart, a service road alongside a street) are narrowed to fit, down to
-//! `MIN_LANE_WIDTH` a lane, and counted. Roads that cross without a junction are left alone: that
+//! `MIN_LANE_WIDTH` a lane, and counted; so are roads that come back beside themselves (a loop
+//! whose arms run close before they meet). Roads that cross without a junction are left alone: that
 //! is a different problem (a missing node or a missing layer tag), reported elsewhere.
 
 use super::intersections::MAX_CUT;
@@ -18,6 +19,8 @@ pub const MIN_LANE_WIDTH: f64 = 2.5;
 const ALONGSIDE: f64 = 0.5;
 /// The narrowest sidewalk or verge kept (metres): two of SUMO's 0.64 m walking stripes.
 const MIN_WALKWAY_WIDTH: f64 = 1.3;
+/// The narrowest cycle lane kept (metres): a bicycle's width with a little room.
+const MIN_CYCLE_WIDTH: f64 = 1.0;
 
 /// Near a junction two roads share, closeness is the Intersection's business, not the widths'.
 const NEAR_SHARED_JUNCTION: f64 = MAX_CUT;
@@ -90,7 +93,10 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let len_r = lengths[i];
         for other in tree.locate_in_envelope_intersecting(env) {
             let (o, t0, t1) = other.data;
-            if o == i || roads[o].attrs.level() != r.attrs.level() {
+            // A road beside itself (a loop's arms near its neck) counts as beside another, away
+            // from its own bends, whose insides the offsets cut out.
+            let own_bend = o == i && (t0 - s0).abs() < 2.0 * r.attrs.width + 2.0 * PIECE;
+            if own_bend || roads[o].attrs.level() != r.attrs.level() {
                 continue;
             }
             let ro = &roads[o];
@@ -131,8 +137,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         if narrowed < r.attrs.width - 1e-6 {
             let before = r.attrs.width;
             // The whole cross-section shrinks in proportion, the lanes no narrower than their
-            // minimum (the sidewalks give up the rest).
-            let walks = r.attrs.sidewalk_left + r.attrs.sidewalk_right;
+            // minimum (the sidewalks and cycle lanes give up the rest).
+            let walks = r.attrs.sidewalk_left + r.attrs.sidewalk_right + r.attrs.cycle_width();
             let carriageway = ((before - walks) * narrowed / before)
                 .max(lanes * MIN_LANE_WIDTH)
                 .min(narrowed);
@@ -142,21 +148,35 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 0.0
             };
             // A walkway squeezed below two walking stripes is dropped: people walking both ways
-            // could not pass on it (a dual carriageway mapped as two close one-way roads).
-            let keep = |w: f64| {
-                if w * walks_k < MIN_WALKWAY_WIDTH {
-                    0.0
-                } else {
-                    w * walks_k
-                }
+            // could not pass on it (a dual carriageway mapped as two close one-way roads); so
+            // is a cycle lane below a bicycle's width.
+            let keep = |w: f64, min: f64| {
+                if w * walks_k < min { 0.0 } else { w * walks_k }
             };
-            let (left, right) = (keep(r.attrs.sidewalk_left), keep(r.attrs.sidewalk_right));
-            let carriageway = narrowed - left - right;
+            let (left, right) = (
+                keep(r.attrs.sidewalk_left, MIN_WALKWAY_WIDTH),
+                keep(r.attrs.sidewalk_right, MIN_WALKWAY_WIDTH),
+            );
+            let cycle = |c: Option<roadgen_ir::CycleWay>| {
+                c.and_then(|c| {
+                    let width = keep(c.width, MIN_CYCLE_WIDTH);
+                    (width > 0.0).then_some(roadgen_ir::CycleWay { width, ..c })
+                })
+            };
+            let (cycle_left, cycle_right) = (cycle(r.attrs.cycle_left), cycle(r.attrs.cycle_right));
+            let cycles: f64 = [cycle_left, cycle_right]
+                .iter()
+                .flatten()
+                .map(|c| c.width)
+                .sum();
+            let carriageway = narrowed - left - right - cycles;
             for attrs in [&mut r.attrs, &mut graph.segments[r.segment].attrs] {
                 attrs.width = narrowed;
                 attrs.lane_width = carriageway / lanes;
                 attrs.sidewalk_left = left;
                 attrs.sidewalk_right = right;
+                attrs.cycle_left = cycle_left;
+                attrs.cycle_right = cycle_right;
             }
             cx.diagnostics.warn(
                 "road narrowed to fit beside another (mapped closer than its width)",

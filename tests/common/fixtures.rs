@@ -62,6 +62,7 @@ pub fn named(name: &str) -> String {
         "left-roundabout" => left_roundabout(),
         "bridge" => bridge(),
         "t-dead-ends" => t_dead_ends(),
+        "street" => street(),
         "thirty" => {
             let legs: Vec<(f64, &str)> =
                 (0..30).map(|k| (k as f64 * 12.0, "residential")).collect();
@@ -84,6 +85,7 @@ pub const NAMES: &[&str] = &[
     "bridge",
     "t-dead-ends",
     "thirty",
+    "street",
 ];
 
 /// A T: a secondary road east-west, a residential road from the south, a dead end on each leg.
@@ -115,6 +117,48 @@ pub fn star(legs: &[(f64, &str)]) -> String {
     for (i, (_, class)) in legs.iter().enumerate() {
         s += &way(i as i64 + 10, &[1, i as i64 + 2], &[("highway", class)]);
     }
+    s + "</osm>\n"
+}
+
+/// A town street (built with sidewalks): Main Street (ways 20 and 21, `sidewalk=both`,
+/// `cycleway=lane`, 50 km/h) runs west to east through a signalised junction at the origin with
+/// a residential cross street (22 north, 23 south, `sidewalk=both`); 70 m west of the junction a
+/// zebra (`highway=crossing`, `crossing=zebra`) crosses it, and a bus stop stands beside it east
+/// of the junction.
+pub fn street() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    let tagged = |id: i64, x: f64, y: f64, tags: &[(&str, &str)]| {
+        let n = node(id, x, y);
+        let tags: String = tags
+            .iter()
+            .map(|(k, v)| format!("<tag k=\"{k}\" v=\"{v}\"/>"))
+            .collect();
+        n.replace("/>", &format!(">{tags}</node>"))
+    };
+    s += &node(1, -160.0, 0.0);
+    s += &tagged(
+        2,
+        -70.0,
+        0.0,
+        &[("highway", "crossing"), ("crossing", "zebra")],
+    );
+    s += &tagged(3, 0.0, 0.0, &[("highway", "traffic_signals")]);
+    s += &tagged(4, 60.0, 0.0, &[("highway", "bus_stop"), ("name", "Market")]);
+    s += &node(5, 160.0, 0.0);
+    s += &node(6, 0.0, 120.0);
+    s += &node(7, 0.0, -120.0);
+    let main = [
+        ("highway", "tertiary"),
+        ("name", "Main Street"),
+        ("maxspeed", "50"),
+        ("sidewalk", "both"),
+        ("cycleway", "lane"),
+    ];
+    s += &way(20, &[1, 2, 3], &main);
+    s += &way(21, &[3, 4, 5], &main);
+    let side = [("highway", "residential"), ("sidewalk", "both")];
+    s += &way(22, &[3, 6], &side);
+    s += &way(23, &[7, 3], &side);
     s + "</osm>\n"
 }
 

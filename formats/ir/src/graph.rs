@@ -26,6 +26,8 @@ pub struct Node {
     /// `highway=stop` / `give_way` on this node: where it is a junction, it governs the
     /// approaches other than the main road's (see [`crate::sign`]).
     pub sign: Option<crate::ApproachSign>,
+    /// A pedestrian crossing mapped on this node (`highway=crossing`).
+    pub crossing: Option<crate::CrossingKind>,
     pub junction: JunctionId,
 }
 
@@ -55,6 +57,11 @@ pub struct RoadAttrs {
     /// Those walkways are verges: level with the carriageway, without a kerb, where pedestrians
     /// walk along a road that has no sidewalk (a rural road).
     pub verges: bool,
+    /// Cycle lanes or tracks on the left and right, looking along the segment (within
+    /// `width`, between the carriageway and the sidewalk), each running with the traffic of its
+    /// side. Only when cycleways are asked for (`BuildOptions::cycleways`).
+    pub cycle_left: Option<CycleWay>,
+    pub cycle_right: Option<CycleWay>,
     /// Speed limit in km/h (`maxspeed`, else the typemap's default for the class).
     pub speed_kmh: f64,
     /// The paper's design speed v (km/h), side friction u and superelevation i for corner radii.
@@ -84,10 +91,28 @@ pub struct RoadAttrs {
     pub layer: i8,
 }
 
+/// A cycle lane beside a carriageway: painted on it (`cycleway=lane`), or a track behind its
+/// kerb (`cycleway=track`), for bicycles only.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CycleWay {
+    pub width: f64,
+    pub track: bool,
+}
+
 impl RoadAttrs {
-    /// The width of the carriageway: the surface without its sidewalks.
+    /// The width of the carriageway's lanes for motor traffic: the surface without its
+    /// sidewalks and cycle lanes.
     pub fn carriageway_width(&self) -> f64 {
-        self.width - self.sidewalk_left - self.sidewalk_right
+        self.width - self.sidewalk_left - self.sidewalk_right - self.cycle_width()
+    }
+
+    /// The width the cycle lanes take, both sides.
+    pub fn cycle_width(&self) -> f64 {
+        [self.cycle_left, self.cycle_right]
+            .iter()
+            .flatten()
+            .map(|c| c.width)
+            .sum()
     }
 
     /// The level a road is on: roads on different levels pass over or under each other.
@@ -117,6 +142,8 @@ pub struct Segment {
     pub signals: Vec<u32>,
     /// Stop and give-way signs on interior nodes.
     pub signs: Vec<crate::SegmentSign>,
+    /// Pedestrian crossings mapped on interior nodes.
+    pub crossings: Vec<crate::SegmentCrossing>,
     pub attrs: RoadAttrs,
     /// Set when both ends lie in one joined junction: the segment is part of that junction's area.
     pub internal_to: Option<JunctionId>,

@@ -36,8 +36,8 @@ pub use error::{Location, ReadError};
 pub use geom::{BBox, Point2, polyline_length, polyline_project, samples_to_keep};
 pub use georef::Georef;
 pub use graph::{
-    End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph, Segment,
-    SegmentId,
+    CycleWay, End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph,
+    Segment, SegmentId,
 };
 pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, IdVec, ids};
@@ -50,9 +50,9 @@ pub use semantic::{
     IntersectionId, Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road,
     RoadId, Side, Sign, Turn,
 };
-pub use sign::{ApproachSign, PrioritySign, SegmentSign};
+pub use sign::{ApproachSign, CrossingKind, PrioritySign, SegmentCrossing, SegmentSign};
 pub use source::{
     AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
     SourceWay, Tags,
 };
-pub use walking::{Crossing, CrossingFoe, CrossingId, CrossingKind, WalkingArea, WalkingAreaId};
+pub use walking::{Crossing, CrossingFoe, CrossingId, WalkingArea, WalkingAreaId};

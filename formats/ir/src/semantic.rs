@@ -200,6 +200,10 @@ pub struct Intersection {
     /// The polygon fell back to the convex hull of the cut points (the paper's convex polygon).
     pub convex_fallback: bool,
     pub traffic_signals: bool,
+    /// The legs with a pedestrian crossing mapped on or beside them (sorted by road, one each),
+    /// and how it is marked: the `walking` stage crosses them, even where it would not guess a
+    /// crossing (a junction of two legs).
+    pub tagged_crossings: Vec<(RoadId, crate::CrossingKind)>,
     /// The Intersection's one height (it is flat), when a DEM was given (`elevation` stage).
     pub height: Option<f64>,
     /// Every leg is a roundabout ring or enters one.
@@ -275,12 +279,33 @@ pub enum LaneKind {
     /// A verge at the carriageway's edge, level with it, where pedestrians walk along a road
     /// without a sidewalk; otherwise as a sidewalk.
     Verge,
+    /// A cycle lane painted on the carriageway at its edge, for bicycles only; it runs through
+    /// Intersections on I_Lanes like the carriageway's lanes.
+    CycleLane,
+    /// A cycle track behind the kerb, raised like the sidewalk beside it; otherwise as a cycle
+    /// lane.
+    CycleTrack,
 }
 
 impl LaneKind {
     /// A sidewalk or a verge: for pedestrians, beside the carriageway.
     pub fn is_walkway(self) -> bool {
         matches!(self, LaneKind::Sidewalk | LaneKind::Verge)
+    }
+
+    /// A cycle lane or track.
+    pub fn is_cycleway(self) -> bool {
+        matches!(self, LaneKind::CycleLane | LaneKind::CycleTrack)
+    }
+
+    /// Lanes vehicles (bicycles included) drive, which I_Lanes join through Intersections.
+    pub fn is_vehicle_way(self) -> bool {
+        self == LaneKind::Traffic || self.is_cycleway()
+    }
+
+    /// Raised above the carriageway by a kerb: sidewalks and cycle tracks.
+    pub fn is_raised(self) -> bool {
+        matches!(self, LaneKind::Sidewalk | LaneKind::CycleTrack)
     }
 }
 

@@ -7,7 +7,7 @@
 //! (walking areas at its corners, crossings at its legs' mouths); writers that draw the street
 //! carve them out of it.
 
-use crate::{ILaneId, Id, IntersectionId, LaneId, Point2, RoadId};
+use crate::{CrossingKind, ILaneId, Id, IntersectionId, LaneId, Point2, RoadId};
 use serde::Serialize;
 
 pub type WalkingAreaId = Id<WalkingArea>;
@@ -26,20 +26,6 @@ pub struct WalkingArea {
     /// The lanes pedestrians walk in that end or start here, in the Intersection's clockwise
     /// order of Links: sidewalks, and the kerb lanes of roads without one that admit them.
     pub lanes: Vec<LaneId>,
-}
-
-/// How pedestrians cross, and so who has right of way.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CrossingKind {
-    /// A marked crossing where vehicles give way to pedestrians (`crossing=zebra`, `marked`).
-    Zebra,
-    /// Pedestrians have their own signal phase (at a signalised Intersection).
-    Signals,
-    /// No marking or signal: pedestrians wait for a gap, but vehicles turning into the road they
-    /// cross give way to them (the common rule of the road, e.g. the UK's Highway Code rule 170
-    /// and Germany's StVO §9(3)).
-    Unmarked,
 }
 
 /// A crossing over one leg of an Intersection, at its mouth, from one walking area to another.

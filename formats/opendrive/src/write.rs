@@ -7,7 +7,7 @@ use crate::signals::Signal;
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
-use roadgen_ir::{LaneKind, Modes, Network};
+use roadgen_ir::{Modes, Network};
 use std::io::{self, Write};
 
 pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -286,11 +286,14 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
         (&r.right, (-id) as usize - 1)
     };
     // Each lane's mark is on its outer border: the road's edge, or between lanes of one
-    // direction; a carriageway lane's edge line where a sidewalk or verge is beyond it, and none
-    // at a walkway's back.
+    // direction; a carriageway lane's edge line where a sidewalk, verge or cycle lane is beyond
+    // it, and none at a walkway's back.
     let (kind, change) = if sidewalk(side.get(k)) {
         ("none", "none")
-    } else if outermost || sidewalk(side.get(k + 1)) {
+    } else if outermost
+        || sidewalk(side.get(k + 1))
+        || side.get(k + 1).is_some_and(|l| l.kind.is_cycleway())
+    {
         ("solid", "none")
     } else {
         ("broken", "both")
@@ -306,7 +309,7 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
         ],
     )?;
     access(w, lane.allowed, lane.destination_only)?;
-    if lane.kind == LaneKind::Sidewalk {
+    if lane.kind.is_raised() {
         // Raised by the kerb over the carriageway.
         let up = num(KERB_HEIGHT);
         empty(

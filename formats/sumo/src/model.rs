@@ -120,7 +120,7 @@ impl SumoNet<'_> {
         let vehicles = |e: &&Edge| {
             e.lanes
                 .iter()
-                .any(|l| self.net.lanes[*l].kind == roadgen_ir::LaneKind::Traffic)
+                .any(|l| self.net.lanes[*l].kind.is_vehicle_way())
         };
         self.edges
             .iter()

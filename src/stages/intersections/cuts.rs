@@ -2,7 +2,7 @@
 //! wants (the paper's steps 2 and 3), before the cuts of a road's two ends are reconciled.
 
 use super::legs::{Corner, Leg, Reach, corner, legs_of, overlap_extent, reach};
-use super::limits::{MAX_CUT, MIN_CUT};
+use super::limits::{CROSSING_ROOM, MAX_CUT, MIN_CUT};
 use rayon::prelude::*;
 use roadgen_ir::{IdVec, Road, RoadGraph, RoadId};
 
@@ -11,6 +11,8 @@ pub(super) struct Work {
     pub(super) junction: usize,
     pub(super) legs: Vec<Leg>,
     pub(super) corners: Vec<Option<Corner>>,
+    /// The legs with a crossing mapped on or beside them.
+    pub(super) crossings: Vec<(RoadId, roadgen_ir::CrossingKind)>,
 }
 
 /// What the Intersections will cut: the corners of every junction of two or more legs (in
@@ -50,6 +52,8 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
                 .map(|i| corner(&legs[i], &legs[(i + 1) % k], limit))
                 .collect();
             let reaches: Vec<Reach> = legs.iter().map(reach).collect();
+            let crossings = super::crossings::tagged(graph, &road_of_segment, j);
+            let crossed = |road: RoadId| crossings.iter().any(|(r, _)| *r == road);
             let wants = legs
                 .iter()
                 .enumerate()
@@ -69,10 +73,16 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
                             overlap_extent(&reaches[i], &reaches[o], start, up_to)
                         })
                         .fold(0.0, f64::max);
+                    let room = if crossed(leg.road) {
+                        CROSSING_ROOM
+                    } else {
+                        0.0
+                    };
                     let want = left
                         .max(right)
                         .max(overlap)
-                        .clamp(MIN_CUT, limit.max(leg.gore_max));
+                        .clamp(MIN_CUT, limit.max(leg.gore_max))
+                        .max(room);
                     (leg.road, leg.at_end, want)
                 })
                 .collect();
@@ -80,6 +90,7 @@ pub fn plan(graph: &RoadGraph, roads: &[Road]) -> Cuts {
                 junction: ji,
                 legs,
                 corners,
+                crossings,
             };
             (work, wants)
         })

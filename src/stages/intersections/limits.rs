@@ -19,3 +19,6 @@ pub const FAST_GORE_MAX: f64 = 150.0;
 pub const FAST_SPEED: f64 = 80.0;
 /// Every leg is cut at least this far from its node, so an Intersection always has an area.
 pub const MIN_CUT: f64 = 1.0;
+/// A leg with a crossing mapped on or beside it is cut at least this far out, so the crossing
+/// (just inside the Intersection's mouth) fits inside it with room to spare.
+pub const CROSSING_ROOM: f64 = crate::stages::walking::CROSSING_WIDTH + 1.0;

@@ -17,6 +17,7 @@
 //! cut-to-cut ring, then to the union of the Intersection's pieces, then to the paper's convex
 //! polygon, when the rounded one is not simple.
 
+mod crossings;
 pub mod cuts;
 mod legs;
 mod limits;
@@ -119,6 +120,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
             clamped_corners: clamped,
             convex_fallback: fallback,
             traffic_signals: j.traffic_signals,
+            tagged_crossings: w.crossings.clone(),
             height: None,
             roundabout,
             all_way_stop: false,
