@@ -190,11 +190,7 @@ mod tests {
     type Side = Option<(f64, bool)>;
 
     /// (left, right) in the segment's frame.
-    fn lanes_of(
-        tags: &[(&str, &str)],
-        oneway: bool,
-        reversed: bool,
-    ) -> (Side, Side) {
+    fn lanes_of(tags: &[(&str, &str)], oneway: bool, reversed: bool) -> (Side, Side) {
         let tags: Tags = tags
             .iter()
             .map(|(k, v)| (k.to_string(), v.to_string()))

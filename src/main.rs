@@ -201,6 +201,11 @@ struct GraphArgs {
     /// sidewalk, joined through junctions.
     #[arg(long)]
     cycleways: bool,
+    /// Bus and tram stops where OSM maps them (`highway=bus_stop`, `public_transport=platform`
+    /// or `stop_position`, `railway=tram_stop`), on the kerb lane of their side of the road:
+    /// SUMO `busStop`s in NAME.add.xml, OpenDRIVE stations, a GeoJSON layer.
+    #[arg(long)]
+    stops: bool,
 }
 
 /// `--driving-side`'s values.
@@ -271,6 +276,7 @@ impl GraphArgs {
             }),
             sidewalks: self.sidewalks,
             cycleways: self.cycleways,
+            stops: self.stops,
         })
     }
 }

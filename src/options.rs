@@ -49,6 +49,9 @@ pub struct BuildOptions {
     /// Cycle lanes and tracks where `cycleway=*` tags map them (as netconvert's
     /// `--osm.bike-access`), with their I_Lanes through Intersections.
     pub cycleways: bool,
+    /// Public transport stops (`highway=bus_stop`, platforms, stop positions, tram stops) on
+    /// the lanes their vehicles stop in.
+    pub stops: bool,
 }
 
 impl Default for BuildOptions {
@@ -68,6 +71,7 @@ impl Default for BuildOptions {
             imagery: None,
             sidewalks: false,
             cycleways: false,
+            stops: false,
             imagery_crs: None,
             dem_crs: None,
             driving_side: None,

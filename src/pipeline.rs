@@ -8,8 +8,8 @@ use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
     Built, Context, PassId, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
-    intersections, junctions, lanes, links, merge, outlines, roads, surfaces, topology, walking,
-    widths,
+    intersections, junctions, lanes, links, merge, outlines, roads, stops, surfaces, topology,
+    walking, widths,
 };
 use crate::summary::{SourceSummary, Summary};
 use crate::{BuildError, BuildOptions};
@@ -78,6 +78,7 @@ pub fn build(
     run.apply(PassId::ILanes, &mut b, ilanes::run)?;
     run.apply(PassId::Conflicts, &mut b, conflicts::run)?;
     run.apply(PassId::Walking, &mut b, walking::run)?;
+    run.apply(PassId::Stops, &mut b, stops::run)?;
     let dems = run.apply(PassId::Elevation, &mut b, elevation::run)?;
     if options.terrain_mesh {
         if let Some(dems) = &dems {
@@ -131,6 +132,7 @@ pub fn build_terrain(
         segments: Vec::new(),
         junctions: Vec::new(),
         restrictions: Vec::new(),
+        stops: Vec::new(),
     };
     let source = SourceSummary::of(first, "dem", &SourceData::default());
     Ok(run.finish(graph, ground.network, source))

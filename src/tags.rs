@@ -331,6 +331,35 @@ fn qualified(v: &str, country: Option<&str>) -> String {
     }
 }
 
+/// The public transport stop a node maps, if any: `highway=bus_stop`, `railway=tram_stop`, or
+/// `public_transport=platform|stop_position` with `bus=yes` / `tram=yes` (a bus stop where
+/// neither says; `train`, `subway` and `ferry` stops are not on roads).
+pub fn stop_kind(tags: &roadgen_ir::Tags) -> Option<roadgen_ir::StopKind> {
+    use roadgen_ir::StopKind::{Bus, Tram};
+    let is = |k: &str, v: &str| tags.get(k).is_some_and(|x| x == v);
+    if is("highway", "bus_stop") {
+        return Some(Bus);
+    }
+    if is("railway", "tram_stop") {
+        return Some(Tram);
+    }
+    let pt = tags.get("public_transport").map(String::as_str);
+    if !matches!(pt, Some("platform" | "stop_position")) {
+        return None;
+    }
+    if is("tram", "yes") && !is("bus", "yes") {
+        Some(Tram)
+    } else if is("bus", "yes")
+        || !["train", "subway", "ferry", "light_rail", "monorail"]
+            .iter()
+            .any(|m| is(m, "yes"))
+    {
+        Some(Bus)
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

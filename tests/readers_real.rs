@@ -32,8 +32,29 @@ fn pbf_matches_the_sources_counts() {
     assert_eq!(s.nodes_referenced_n_times, expected);
     assert_eq!(s.highway_ways_by_class["residential"], 743);
     assert_eq!(s.highway_ways_by_class["primary"], 515);
-    // Only the nodes road ways use are kept, each once.
-    assert_eq!(data.nodes.len() as u64, s.highway_nodes);
+    // Only the nodes road ways use are kept, each once, and public transport stops (platforms
+    // and poles beside the roads, for `--stops`).
+    let used: std::collections::HashSet<i64> = data
+        .ways
+        .iter()
+        .flat_map(|w| w.nodes.iter().copied())
+        .collect();
+    let beside: Vec<_> = data
+        .nodes
+        .iter()
+        .filter(|n| !used.contains(&n.id))
+        .collect();
+    assert!(
+        beside.iter().all(|n| {
+            let t = |k: &str, v: &str| n.tags.get(k).is_some_and(|x| x == v);
+            t("highway", "bus_stop")
+                || t("railway", "tram_stop")
+                || t("public_transport", "platform")
+                || t("public_transport", "stop_position")
+        }),
+        "{beside:?}"
+    );
+    assert_eq!((data.nodes.len() - beside.len()) as u64, s.highway_nodes);
     // SOURCES.md's tag counts: oneway 790 (the one-way values yes and -1; 224 more say oneway=no),
     // lanes 747, layer 358, bridge 343, tunnel 44.
     let tagged = |k: &str| {

@@ -198,6 +198,9 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
     if after >= PassId::Walking {
         v.merge(super::walking::check(net));
     }
+    if after >= PassId::Stops {
+        v.merge(super::walking::check_stops(net));
+    }
     if after >= PassId::GroundMesh {
         v.merge(super::meshes::check(net));
     }

@@ -73,3 +73,25 @@ pub fn check(net: &Network) -> Violations {
     }
     v
 }
+
+/// Stops (`stops` stage on): each on a lane for vehicles that admits its vehicles, within it.
+pub fn check_stops(net: &Network) -> Violations {
+    let mut v = Violations::default();
+    for (i, s) in net.stops.iter().enumerate() {
+        let Some(lane) = net.lanes.get(s.lane.index()) else {
+            v.add(|| format!("stop {i}: no lane {}", s.lane.index()));
+            continue;
+        };
+        let length = crate::geometry::polyline::length(&lane.centre);
+        let ok = s.id.index() == i
+            && lane.kind.is_vehicle_way()
+            && lane.allowed.contains(Mode::Bus)
+            && 0.0 <= s.start
+            && s.start < s.end
+            && s.end <= length + 1e-6;
+        if !ok {
+            v.add(|| format!("stop {i}: bad id, lane or stretch"));
+        }
+    }
+    v
+}

@@ -14,6 +14,7 @@
 //! | [`outlines`] | Link and Intersection polygons | the same, cleaned of centimetre zigzags and spikes |
 //! | [`lanes`], [`ilanes`], [`conflicts`] | Links | L_Lanes; I_Lanes and Connectors; right of way |
 //! | [`walking`] | sidewalks, I_Lanes | walking areas and crossings, who gives way at them |
+//! | [`stops`] | the graph's stop points, the lanes | public transport stops on their lanes |
 //! | [`elevation`] | the network, the DEMs | profiles and heights; the [`crate::dems::Dems`] it read |
 //! | [`ground_mesh`] | the network, the DEMs | the terrain with the roads cut in |
 //! | [`surfaces`] | the network and its ground | decks, portals, markings |
@@ -41,6 +42,7 @@ mod pass;
 pub mod restrictions;
 pub mod roads;
 mod state;
+pub mod stops;
 pub mod surfaces;
 pub mod topology;
 pub mod walking;

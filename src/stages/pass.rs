@@ -30,6 +30,8 @@ pub enum PassId {
     Conflicts,
     /// Walking areas and crossings where sidewalks meet an Intersection.
     Walking,
+    /// Public transport stops on their lanes.
+    Stops,
     /// Heights: flat Intersections, smooth grade-limited profiles (with a DEM).
     Elevation,
     /// The terrain over the extent of DEMs and imagery, for `roadgen terrain` (no roads).
@@ -57,6 +59,7 @@ impl PassId {
             PassId::ILanes => "ilanes",
             PassId::Conflicts => "conflicts",
             PassId::Walking => "walking areas",
+            PassId::Stops => "stops",
             PassId::Elevation => "elevation",
             PassId::TerrainExtent => "terrain extent",
             PassId::GroundMesh => "terrain",

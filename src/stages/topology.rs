@@ -70,6 +70,10 @@ pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildErro
         });
     }
     graph.restrictions = super::restrictions::read(&b.source.relations, &mut diag);
+    if b.options.stops {
+        let projection = (&positions.to_lonlat, &positions.target, graph.georef.origin);
+        graph.stops = stop_points(b, &ways, projection)?;
+    }
     cx.diagnostics.merge(diag);
     grouping::regroup(&mut graph, None);
     Ok(graph)
@@ -160,6 +164,39 @@ fn no_roads(b: &Input) -> BuildError {
 struct Positions {
     local: HashMap<i64, Point2>,
     georef: roadgen_ir::Georef,
+    /// The source's CRS to lon/lat, and lon/lat to the local CRS, for points off the ways.
+    to_lonlat: ToLonLat,
+    target: LocalProjection,
+}
+
+/// The public transport stops of the source in local coordinates, those on a road way marked.
+fn stop_points(
+    b: &Input,
+    ways: &[Chosen],
+    (to_lonlat, target, origin): (&ToLonLat, &LocalProjection, Point2),
+) -> Result<Vec<roadgen_ir::StopPoint>, BuildError> {
+    let on_road: std::collections::HashSet<i64> =
+        ways.iter().flat_map(|w| w.nodes.iter().copied()).collect();
+    let mut out = Vec::new();
+    for n in &b.source.nodes {
+        let Some(kind) = tags::stop_kind(&n.tags) else {
+            continue;
+        };
+        let fail = |e| BuildError::Projection {
+            file: b.input.to_owned(),
+            source: e,
+        };
+        let (lon, lat) = to_lonlat.apply(n.x, n.y).map_err(fail)?;
+        let q = target.forward(lon, lat).map_err(fail)?;
+        out.push(roadgen_ir::StopPoint {
+            node: n.id,
+            pos: Point2::new(q.x - origin.x, q.y - origin.y),
+            name: n.tags.get("name").cloned(),
+            kind,
+            on_road: on_road.contains(&n.id),
+        });
+    }
+    Ok(out)
 }
 
 /// Local coordinates of every node the chosen ways use.
@@ -239,7 +276,12 @@ fn project(b: &Input, ways: &[Chosen]) -> Result<Positions, BuildError> {
         .into_iter()
         .map(|(id, q)| (id, Point2::new(q.x - origin.x, q.y - origin.y)))
         .collect();
-    Ok(Positions { local, georef })
+    Ok(Positions {
+        local,
+        georef,
+        to_lonlat,
+        target,
+    })
 }
 
 /// Splits the chosen ways into segments at shared nodes.
@@ -486,6 +528,7 @@ fn split(
         segments,
         junctions: Vec::new(),
         restrictions: Vec::new(),
+        stops: Vec::new(),
     })
 }
 

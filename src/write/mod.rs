@@ -32,6 +32,9 @@ pub struct OutputFile {
     /// Appended to the output name: `NAME.report.json`.
     pub extension: &'static str,
     pub write: fn(&Prepared, &mut dyn Write) -> io::Result<()>,
+    /// Written only when the network has something for it (the stops' additional file); every
+    /// run writes the others.
+    pub only_if: Option<fn(&Outcome) -> bool>,
 }
 
 /// What one run's files are written from: the build's outcome, the options, and what several
@@ -95,6 +98,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "report.json",
             write: write_report,
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -107,6 +111,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "geojson",
             write: write_geojson,
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -119,6 +124,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "preview.png",
             write: write_preview,
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -131,6 +137,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "profiles.png",
             write: write_profiles,
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -140,10 +147,18 @@ pub const OUTPUTS: &[OutputFormat] = &[
         needs_meshes: false,
         cost: 0.49,
         sumo_model: true,
-        files: &[OutputFile {
-            extension: "net.xml",
-            write: write_sumo,
-        }],
+        files: &[
+            OutputFile {
+                extension: "net.xml",
+                write: write_sumo,
+                only_if: None,
+            },
+            OutputFile {
+                extension: "add.xml",
+                write: |p, out| roadgen_sumo::write_additional(p.sumo()?, out),
+                only_if: Some(|o| !o.network().stops.is_empty()),
+            },
+        ],
     },
     OutputFormat {
         name: "opendrive",
@@ -155,6 +170,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "xodr",
             write: |p, out| roadgen_opendrive::write_xodr(p.outcome.network(), out),
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -167,6 +183,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "glb",
             write: |p, out| roadgen_gltf::write_glb(p.outcome.network(), out),
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -179,6 +196,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
         files: &[OutputFile {
             extension: "city.json",
             write: |p, out| roadgen_cityjson::write_city_json(p.outcome.network(), out),
+            only_if: None,
         }],
     },
     OutputFormat {
@@ -194,18 +212,21 @@ pub const OUTPUTS: &[OutputFormat] = &[
                 write: |p, out| {
                     roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Nodes, out)
                 },
+                only_if: None,
             },
             OutputFile {
                 extension: "edg.xml",
                 write: |p, out| {
                     roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Edges, out)
                 },
+                only_if: None,
             },
             OutputFile {
                 extension: "con.xml",
                 write: |p, out| {
                     roadgen_sumo::write_plain(p.sumo()?, roadgen_sumo::PlainFile::Connections, out)
                 },
+                only_if: None,
             },
             OutputFile {
                 extension: "tll.xml",
@@ -216,6 +237,7 @@ pub const OUTPUTS: &[OutputFormat] = &[
                         out,
                     )
                 },
+                only_if: None,
             },
         ],
     },
@@ -345,6 +367,7 @@ pub fn write_outputs(
     let mut files: Vec<(usize, &OutputFormat, &OutputFile)> = formats
         .iter()
         .flat_map(|f| f.files.iter().map(move |file| (f, file)))
+        .filter(|(_, file)| file.only_if.is_none_or(|wanted| wanted(outcome)))
         .enumerate()
         .map(|(i, (f, file))| (i, *f, file))
         .collect();

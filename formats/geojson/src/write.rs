@@ -1,6 +1,6 @@
 //! GeoJSON (RFC 7946, WGS84) of the semantic network: one FeatureCollection, each feature with a
 //! `layer` property (links, intersections, seg_axes, lanes, ilanes, connectors, and with sidewalks
-//! walking_areas and crossings), its id and its relations, for checking in QGIS or geojson.io.
+//! walking_areas and crossings, with stops stops), its id and its relations, for checking in QGIS or geojson.io.
 //! Written feature by feature.
 
 use roadgen_ir::{Network, Point2, Sign};
@@ -187,6 +187,16 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "layer": "crossings", "id": c.id.index(), "intersection": c.intersection.index(), "road": c.road.index(),
                 "from_area": c.from.index(), "to_area": c.to.index(), "kind": c.kind, "width": c.width,
                 "foes": c.foes.len(),
+            }),
+        )?;
+    }
+    for s in &net.stops {
+        feature(
+            out,
+            line(f, &s.line),
+            json!({
+                "layer": "stops", "id": s.id.index(), "osm_id": s.node, "name": s.name,
+                "kind": s.kind, "lane": s.lane.index(), "start": s.start, "end": s.end,
             }),
         )?;
     }

@@ -190,6 +190,8 @@ pub struct RoadGraph {
     pub junctions: Vec<Junction>,
     /// The turn restrictions for cars the input maps (the `topology` stage reads them).
     pub restrictions: Vec<crate::TurnRestriction>,
+    /// The public transport stops the input maps (with `--stops`).
+    pub stops: Vec<StopPoint>,
 }
 
 impl RoadGraph {
@@ -219,4 +221,24 @@ impl RoadGraph {
         };
         self.node(node).junction
     }
+}
+
+/// Who stops there.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopKind {
+    Bus,
+    Tram,
+}
+
+/// A stop as mapped: a node on a road way (a stop position), or beside it (a platform, a pole).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StopPoint {
+    /// The input's node id (OSM).
+    pub node: i64,
+    pub pos: Point2,
+    pub name: Option<String>,
+    pub kind: StopKind,
+    /// The node is a node of a road way (the vehicles stop on it, not beside it).
+    pub on_road: bool,
 }

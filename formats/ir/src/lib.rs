@@ -27,6 +27,7 @@ mod scene;
 mod semantic;
 mod sign;
 mod source;
+mod transit;
 mod walking;
 
 pub use access::{LaneUse, Mode, Modes};
@@ -37,7 +38,7 @@ pub use geom::{BBox, Point2, polyline_length, polyline_project, samples_to_keep}
 pub use georef::Georef;
 pub use graph::{
     CycleWay, End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph,
-    Segment, SegmentId,
+    Segment, SegmentId, StopKind, StopPoint,
 };
 pub use ground::{GroundMesh, Ortho, Surface};
 pub use id::{Id, IdVec, ids};
@@ -55,4 +56,5 @@ pub use source::{
     AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
     SourceWay, Tags,
 };
+pub use transit::{Stop, StopId};
 pub use walking::{Crossing, CrossingFoe, CrossingId, WalkingArea, WalkingAreaId};

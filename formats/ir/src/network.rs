@@ -24,6 +24,8 @@ pub struct Network {
     /// Where pedestrians go inside the Intersections (`walking` stage, with sidewalks).
     pub walking_areas: Vec<WalkingArea>,
     pub crossings: Vec<Crossing>,
+    /// Public transport stops on their lanes (`stops` stage, with `--stops`).
+    pub stops: Vec<crate::Stop>,
     /// The road surface on a grid (`elevation` stage, with a DEM): where the terrain gives way to the
     /// roads.
     pub road_mask: Option<crate::RoadMask>,
@@ -58,6 +60,7 @@ impl Network {
             links: Vec::new(),
             intersections: Vec::new(),
             lanes: Vec::new(),
+            stops: Vec::new(),
             ilanes: Vec::new(),
             connectors: Vec::new(),
             conflicts: Vec::new(),

@@ -54,6 +54,9 @@ pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         }
         close(&mut w, "junctionGroup")?;
     }
+    for s in &net.stops {
+        station(&mut w, net, s)?;
+    }
     close(&mut w, "OpenDRIVE")?;
     w.into_inner().write_all(b"\n")
 }
@@ -108,6 +111,35 @@ fn road_type(class: &str) -> &'static str {
         "track" => "lowSpeed",
         _ => "unknown",
     }
+}
+
+/// A public transport stop as a station with one platform: the stretch of the road's reference
+/// line beside the lane its vehicles stop in, on that lane's side.
+fn station<W: Write>(w: &mut Writer<W>, net: &Network, s: &roadgen_ir::Stop) -> io::Result<()> {
+    let lane = &net.lanes[s.lane.index()];
+    let road = &net.roads[lane.road.index()];
+    let along = |p: roadgen_ir::Point2| roadgen_ir::polyline_project(&road.seg_axis, p).0;
+    let (a, b) = (along(s.line[0]), along(*s.line.last().expect("a stretch")));
+    let id = s.id.index().to_string();
+    let name = s.name.clone().unwrap_or_else(|| format!("stop {}", s.node));
+    open(
+        w,
+        "station",
+        &[("id", &id), ("name", &name), ("type", "small")],
+    )?;
+    open(w, "platform", &[("id", &id), ("name", &name)])?;
+    empty(
+        w,
+        "segment",
+        &[
+            ("roadId", &road.id.index().to_string()),
+            ("sStart", &num(a.min(b))),
+            ("sEnd", &num(a.max(b))),
+            ("side", if lane.offset < 0.0 { "right" } else { "left" }),
+        ],
+    )?;
+    close(w, "platform")?;
+    close(w, "station")
 }
 
 /// A junction has at most one controller, so its number is the controller's (readers parse

@@ -99,8 +99,12 @@ pub fn read_pbf(path: &Path) -> Result<SourceData, ReadError> {
             let mut nodes = Vec::new();
             let mut keep =
                 |id: i64, lat: f64, lon: f64, tags: &mut dyn Iterator<Item = (&str, &str)>| {
-                    if used.contains(&id) {
-                        let tags = tags.map(|(k, v)| (k.to_owned(), v.to_owned())).collect();
+                    let tags: Vec<(&str, &str)> = tags.collect();
+                    if used.contains(&id) || crate::collect::is_stop(tags.iter().copied()) {
+                        let tags = tags
+                            .into_iter()
+                            .map(|(k, v)| (k.to_owned(), v.to_owned()))
+                            .collect();
                         nodes.push(SourceNode {
                             id,
                             x: lon,

@@ -1,0 +1,78 @@
+//! Stage `stops`: each mapped public transport stop ([`roadgen_ir::StopPoint`]) on the lane its
+//! vehicles stop in. A stop on a road way stands on that road, for its forward traffic (OSM's
+//! stop positions rarely say which way, and a pole mapped on the way is usually on the forward
+//! kerb); a platform or pole beside a road stands on the side it is on. The lane is the one of
+//! that side's direction nearest the kerb that admits the stop's vehicles (a bus lane where there
+//! is one), and the stop a stretch of [`STOP_LENGTH`] of it centred where the stop is.
+
+use super::{Built, Context};
+use crate::BuildError;
+use crate::geometry::polyline;
+use roadgen_ir::{DrivingSide, Lane, Mode, Stop, StopId, StopKind};
+
+/// How long a stop is along its lane (metres): a 12 m bus and room to pull in.
+pub const STOP_LENGTH: f64 = 20.0;
+/// Stops farther than this from every road (metres) are left out: they serve a road not in the
+/// network (a busway, a road of a class not asked for).
+pub const STOP_REACH: f64 = 25.0;
+
+pub const TRAM_STOP: &str = "tram stop (no tram lanes yet: left out)";
+
+pub const UNPLACED: &str = "public transport stop with no lane for it within reach (left out)";
+
+pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+    let net = &mut b.network;
+    let mut stops = Vec::new();
+    for p in &b.graph.stops {
+        let mode = match p.kind {
+            StopKind::Bus => Mode::Bus,
+            StopKind::Tram => {
+                cx.diagnostics
+                    .warn(TRAM_STOP, || format!("node {}", p.node));
+                continue;
+            }
+        };
+        // The nearest road with a lane for the stop's vehicles, and where the stop is off its
+        // Seg_Axis (left positive).
+        let mut best: Option<(f64, &Lane, f64)> = None;
+        for r in &net.roads {
+            let (s, d) = polyline::project(&r.seg_axis, p.pos);
+            if d > STOP_REACH || best.is_some_and(|(bd, _, _)| bd <= d) {
+                continue;
+            }
+            let tangent = polyline::tangent_at(&r.seg_axis, s);
+            let left = tangent.cross(p.pos - polyline::point_at(&r.seg_axis, s)) > 0.0;
+            // Forward traffic keeps to the right under right-hand traffic.
+            let forward = p.on_road || left != (net.driving_side == DrivingSide::Right);
+            let lane = net
+                .lanes
+                .iter()
+                .filter(|l| l.road == r.id && l.forward == forward && l.kind.is_vehicle_way())
+                .filter(|l| l.allowed.contains(mode))
+                .min_by_key(|l| l.index_from_kerb);
+            if let Some(lane) = lane {
+                best = Some((d, lane, s));
+            }
+        }
+        let Some((_, lane, _)) = best else {
+            cx.diagnostics.warn(UNPLACED, || format!("node {}", p.node));
+            continue;
+        };
+        let (at, _) = polyline::project(&lane.centre, p.pos);
+        let length = polyline::length(&lane.centre);
+        let half = (STOP_LENGTH / 2.0).min(length / 2.0);
+        let centre = at.clamp(half, length - half);
+        stops.push(Stop {
+            id: StopId::new(stops.len()),
+            node: p.node,
+            name: p.name.clone(),
+            kind: p.kind,
+            lane: lane.id,
+            start: centre - half,
+            end: centre + half,
+            line: polyline::slice(&lane.centre, centre - half, centre + half),
+        });
+    }
+    net.stops = stops;
+    Ok(())
+}
