@@ -253,11 +253,7 @@ fn left_hand_fixtures_are_pinned_in_every_writer() {
         for format in ["sumo", "opendrive", "geojson", "cityjson", "gltf"] {
             let file = write(&o, dir.path(), name, format);
             let text = if format == "gltf" {
-                // Its JSON chunk: every node, material, accessor count and bound.
-                let bytes = std::fs::read(&file).unwrap();
-                let len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-                let json: serde_json::Value = serde_json::from_slice(&bytes[20..20 + len]).unwrap();
-                serde_json::to_string_pretty(&json).unwrap()
+                common::glb_json(&file)
             } else {
                 std::fs::read_to_string(&file).unwrap()
             };

@@ -295,25 +295,15 @@ fn walking_areas_fill_the_corners_and_crossings_cross_every_leg() {
 /// The edges sumo walks each person of `persons` (a routes file's text) along on `net_file`, as
 /// its fcd output records them.
 fn walked_edges(
-    sumo: &std::path::Path,
     net_file: &std::path::Path,
     persons: &str,
 ) -> std::collections::BTreeMap<String, std::collections::BTreeSet<String>> {
     let dir = net_file.parent().unwrap();
-    let routes = dir.join("persons.xml");
-    std::fs::write(&routes, persons).unwrap();
-    let fcd = dir.join("fcd.xml");
-    let out = std::process::Command::new(sumo)
-        .args(["-n", net_file.to_str().unwrap(), "-r"])
-        .arg(&routes)
-        .arg("--fcd-output")
-        .arg(&fcd)
-        .args(["--end", "600", "--no-step-log"])
-        .output()
+    let [fcd]: [String; 1] = common::run_sumo(dir, net_file, persons, &[], &["--fcd-output"])
+        .try_into()
         .unwrap();
-    assert!(out.status.success(), "{out:?}");
     let mut walked = std::collections::BTreeMap::<_, std::collections::BTreeSet<_>>::new();
-    for line in std::fs::read_to_string(&fcd).unwrap().lines() {
+    for line in fcd.lines() {
         if line.trim_start().starts_with("<person ")
             && let (Some(id), Some(edge)) = (common::attr(line, "id"), common::attr(line, "edge"))
         {
@@ -344,8 +334,7 @@ fn crossing_over(net_file: &std::path::Path, edge: &str) -> String {
 /// leg to its northern one, and over the south leg to the east; at the signalised junction too.
 #[test]
 fn sumo_walks_people_over_the_crossings() {
-    let sumo = common::sumo_binary("sumo");
-    if common::shared_tool("check-sumo-net").is_none() || !sumo.exists() {
+    if !common::sumo_present() {
         return;
     }
     for signals in [false, true] {
@@ -355,7 +344,6 @@ fn sumo_walks_people_over_the_crossings() {
         write_outputs(dir.path(), "walk", &formats, &o, &OutputOptions::default()).unwrap();
         let net_file = dir.path().join("walk.net.xml");
         let walked = walked_edges(
-            &sumo,
             &net_file,
             r#"<routes>
 <person id="over_west" depart="0"><walk from="10#0" to="-10#0" arrivalPos="50"/></person>
@@ -413,8 +401,7 @@ fn mapped_zebra_and_signalised_crossings_are_walked_over() {
             .iter()
             .all(|c| c.kind == roadgen_ir::CrossingKind::Signals)
     );
-    let sumo = common::sumo_binary("sumo");
-    if common::shared_tool("check-sumo-net").is_none() || !sumo.exists() {
+    if !common::sumo_present() {
         return;
     }
     let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
@@ -430,7 +417,6 @@ fn mapped_zebra_and_signalised_crossings_are_walked_over() {
     // Both start on Main Street's south side walking east: one crosses at the zebra, at the end
     // of its first edge; the other 10 m before the junction, at the junction's west crossing.
     let walked = walked_edges(
-        &sumo,
         &net_file,
         r#"<routes>
 <person id="zebra" depart="0"><walk from="20#0" to="-20#0" arrivalPos="50"/></person>

@@ -10,44 +10,8 @@ mod common;
 use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
 use roadgen_ir::{LaneKind, Mode, Modes};
-use std::path::Path;
 
-/// Runs sumo on `net` with `routes` (a routes file's text) and the additional files `extra`, for
-/// `end` seconds, with `outputs` (sumo's option, file name in `dir`); the outputs' texts.
-fn sumo_run(
-    dir: &Path,
-    net: &Path,
-    routes: &str,
-    extra: &[&Path],
-    outputs: &[&str],
-) -> Vec<String> {
-    let sumo = common::sumo_binary("sumo");
-    let routes_file = dir.join("run.rou.xml");
-    std::fs::write(&routes_file, routes).unwrap();
-    let mut cmd = std::process::Command::new(&sumo);
-    cmd.args(["-n", net.to_str().unwrap(), "-r"])
-        .arg(&routes_file);
-    for a in extra {
-        cmd.arg("-a").arg(a);
-    }
-    for o in outputs {
-        cmd.arg(o).arg(dir.join(&o[2..]));
-    }
-    let out = cmd
-        .args(["--end", "300", "--no-step-log"])
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{out:?}");
-    outputs
-        .iter()
-        .map(|o| std::fs::read_to_string(dir.join(&o[2..])).unwrap())
-        .collect()
-}
-
-fn sumo_present() -> bool {
-    common::shared_tool("check-sumo-net").is_some() && common::sumo_binary("sumo").exists()
-}
-
+/// The street built with sidewalks, cycle lanes and stops, its file in `dir`.
 fn street(dir: &std::path::Path) -> roadgen::Outcome {
     let input = dir.join("street.osm");
     std::fs::write(&input, common::fixtures::street()).unwrap();
@@ -142,7 +106,7 @@ fn cycle_lanes_sit_inside_the_sidewalks_and_run_on_through_junctions() {
 /// the signalised one, and a car beside it on the carriageway.
 #[test]
 fn sumo_rides_the_cycle_lanes() {
-    if !sumo_present() {
+    if !common::sumo_present() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -157,7 +121,7 @@ fn sumo_rides_the_cycle_lanes() {
     )
     .unwrap();
     let net_file = dir.path().join("street.net.xml");
-    let [text]: [String; 1] = sumo_run(
+    let [text]: [String; 1] = common::run_sumo(
         dir.path(),
         &net_file,
         r#"<routes>
@@ -209,7 +173,7 @@ fn the_bus_stop_is_on_the_kerb_lane_and_a_bus_stops_at_it() {
         (stop_centre.x - node.x - 60.0).abs() < 0.5,
         "{stop_centre:?} {node:?}"
     );
-    if !sumo_present() {
+    if !common::sumo_present() {
         return;
     }
     let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
@@ -221,7 +185,7 @@ fn the_bus_stop_is_on_the_kerb_lane_and_a_bus_stops_at_it() {
         &OutputOptions::default(),
     )
     .unwrap();
-    let [stops]: [String; 1] = sumo_run(
+    let [stops]: [String; 1] = common::run_sumo(
         dir.path(),
         &dir.path().join("street.net.xml"),
         r#"<routes>
@@ -264,11 +228,7 @@ fn the_street_is_pinned_in_every_writer() {
         .unwrap();
         let file = dir.path().join(format!("street.{extension}"));
         let text = if format == "gltf" {
-            // Its JSON chunk: every node, material, accessor count and bound.
-            let bytes = std::fs::read(&file).unwrap();
-            let len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-            let json: serde_json::Value = serde_json::from_slice(&bytes[20..20 + len]).unwrap();
-            serde_json::to_string_pretty(&json).unwrap()
+            common::glb_json(&file)
         } else {
             std::fs::read_to_string(&file).unwrap()
         };

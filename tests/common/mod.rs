@@ -180,6 +180,52 @@ pub fn sumo_binary(name: &str) -> PathBuf {
     cache.join("roadgen-validators/venv/bin").join(name)
 }
 
+/// Whether sumo is there to run (installed by `check-sumo-net`).
+pub fn sumo_present() -> bool {
+    shared_tool("check-sumo-net").is_some() && sumo_binary("sumo").exists()
+}
+
+/// Runs sumo on `net` with `routes` (a routes file's text) and the additional files `extra` for
+/// 600 s, writing each of `outputs` (an option such as `--fcd-output`) into `dir`; their texts.
+pub fn run_sumo(
+    dir: &Path,
+    net: &Path,
+    routes: &str,
+    extra: &[&Path],
+    outputs: &[&str],
+) -> Vec<String> {
+    let routes_file = dir.join("run.rou.xml");
+    std::fs::write(&routes_file, routes).unwrap();
+    let mut cmd = Command::new(sumo_binary("sumo"));
+    cmd.args(["-n", net.to_str().unwrap(), "-r"])
+        .arg(&routes_file);
+    for a in extra {
+        cmd.arg("-a").arg(a);
+    }
+    let file = |o: &str| dir.join(format!("{}.xml", o.trim_start_matches('-')));
+    for o in outputs {
+        cmd.arg(o).arg(file(o));
+    }
+    let out = cmd
+        .args(["--end", "600", "--no-step-log"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{out:?}");
+    outputs
+        .iter()
+        .map(|o| std::fs::read_to_string(file(o)).unwrap())
+        .collect()
+}
+
+/// A `.glb`'s JSON chunk, pretty-printed: every node, material, accessor count and bound (what
+/// the snapshot tests pin of it).
+pub fn glb_json(file: &Path) -> String {
+    let bytes = std::fs::read(file).unwrap();
+    let len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    let json: serde_json::Value = serde_json::from_slice(&bytes[20..20 + len]).unwrap();
+    serde_json::to_string_pretty(&json).unwrap()
+}
+
 /// How far the road triangles of the ground mesh are from their own surface: at every vertex of
 /// a Link's triangles its road's profile across the Seg_Axis, of an Intersection's its one height.
 /// The worst vertex, and how many are more than 1 cm off (where two surfaces overlap at different
