@@ -184,42 +184,28 @@ fn sides(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use roadgen_ir::Tags;
 
     /// A side's cycleway as (width, track).
     type Side = Option<(f64, bool)>;
 
     /// (left, right) in the segment's frame.
     fn lanes_of(tags: &[(&str, &str)], oneway: bool, reversed: bool) -> (Side, Side) {
-        let tags: Tags = tags
-            .iter()
-            .map(|(k, v)| (k.to_string(), v.to_string()))
-            .collect();
-        let spec = crate::typemap::Typemap::built_in()
-            .class("residential")
-            .unwrap()
-            .clone();
-        let way = Way {
-            id: 1,
-            tags: &tags,
-            class: "residential",
-            spec: &spec,
-            reversed,
-            country: None,
-        };
-        let mut attrs = crate::tags::road_attrs(
-            &way,
-            &crate::typemap::Typemap::built_in(),
-            DrivingSide::Right,
-            &mut Diagnostics::default(),
-        );
-        attrs.oneway = oneway;
-        add(
-            &mut attrs,
-            &way,
-            DrivingSide::Right,
-            &mut Diagnostics::default(),
-        );
+        let attrs = crate::tags::with_residential_way(tags, reversed, |way| {
+            let mut attrs = crate::tags::road_attrs(
+                way,
+                &crate::typemap::Typemap::built_in(),
+                DrivingSide::Right,
+                &mut Diagnostics::default(),
+            );
+            attrs.oneway = oneway;
+            add(
+                &mut attrs,
+                way,
+                DrivingSide::Right,
+                &mut Diagnostics::default(),
+            );
+            attrs
+        });
         let pair = |c: Option<CycleWay>| c.map(|c| (c.width, c.track));
         (pair(attrs.cycle_left), pair(attrs.cycle_right))
     }

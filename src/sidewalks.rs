@@ -128,26 +128,11 @@ fn sides(way: &Way, speed: f64, diag: &mut Diagnostics) -> (bool, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use roadgen_ir::Tags;
 
     fn sides_of(tags: &[(&str, &str)], speed: f64) -> (bool, bool) {
-        let tags: Tags = tags
-            .iter()
-            .map(|(k, v)| (k.to_string(), v.to_string()))
-            .collect();
-        let spec = crate::typemap::Typemap::built_in()
-            .class("residential")
-            .unwrap()
-            .clone();
-        let way = Way {
-            id: 1,
-            tags: &tags,
-            class: "residential",
-            spec: &spec,
-            reversed: false,
-            country: None,
-        };
-        sides(&way, speed, &mut Diagnostics::default())
+        crate::tags::with_residential_way(tags, false, |way| {
+            sides(way, speed, &mut Diagnostics::default())
+        })
     }
 
     #[test]

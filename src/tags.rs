@@ -51,6 +51,32 @@ pub struct Way<'a> {
     pub country: Option<&'a str>,
 }
 
+/// For unit tests that read a way's tags: `f` on a residential way (id 1) with `tags`, drawn in
+/// its forward direction or `reversed`.
+#[cfg(test)]
+pub(crate) fn with_residential_way<R>(
+    tags: &[(&str, &str)],
+    reversed: bool,
+    f: impl FnOnce(&Way) -> R,
+) -> R {
+    let tags: Tags = tags
+        .iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect();
+    let spec = crate::typemap::Typemap::built_in()
+        .class("residential")
+        .expect("the built-in typemap has residential roads")
+        .clone();
+    f(&Way {
+        id: 1,
+        tags: &tags,
+        class: "residential",
+        spec: &spec,
+        reversed,
+        country: None,
+    })
+}
+
 /// Road attributes for a way whose node order is already the forward direction (`oneway=-1` ways
 /// reversed), under the network's rule of the road (which kerb a bus lane is at).
 pub fn road_attrs(

@@ -7,7 +7,6 @@ mod common;
 
 use common::fixtures::named;
 use common::{run_checker, shared_data, shared_tool};
-use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, Outcome, build, pipeline::Silent};
 use roadgen_ir::{DrivingSide, Point2, Turn};
 use std::path::{Path, PathBuf};
@@ -20,10 +19,7 @@ fn build_fixture(dir: &Path, name: &str) -> Outcome {
 
 /// Writes `o` in one format into `dir` as `NAME.*`; the first file written.
 fn write(o: &Outcome, dir: &Path, name: &str, format: &str) -> PathBuf {
-    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == format).collect();
-    write_outputs(dir, name, &formats, o, &OutputOptions::default())
-        .unwrap()
-        .remove(0)
+    common::write_format(o, dir, name, format).remove(0)
 }
 
 /// The total signed turning along a polyline (radians, counter-clockwise positive).

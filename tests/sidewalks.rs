@@ -404,15 +404,7 @@ fn mapped_zebra_and_signalised_crossings_are_walked_over() {
     if !common::sumo_present() {
         return;
     }
-    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
-    write_outputs(
-        dir.path(),
-        "street",
-        &formats,
-        &o,
-        &OutputOptions::default(),
-    )
-    .unwrap();
+    common::write_format(&o, dir.path(), "street", "sumo");
     let net_file = dir.path().join("street.net.xml");
     // Both start on Main Street's south side walking east: one crosses at the zebra, at the end
     // of its first edge; the other 10 m before the junction, at the junction's west crossing.

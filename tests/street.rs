@@ -7,7 +7,6 @@
 
 mod common;
 
-use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
 use roadgen::{BuildOptions, build, pipeline::Silent};
 use roadgen_ir::{LaneKind, Mode, Modes};
 
@@ -111,15 +110,7 @@ fn sumo_rides_the_cycle_lanes() {
     }
     let dir = tempfile::tempdir().unwrap();
     let o = street(dir.path());
-    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
-    write_outputs(
-        dir.path(),
-        "street",
-        &formats,
-        &o,
-        &OutputOptions::default(),
-    )
-    .unwrap();
+    common::write_format(&o, dir.path(), "street", "sumo");
     let net_file = dir.path().join("street.net.xml");
     let [text]: [String; 1] = common::run_sumo(
         dir.path(),
@@ -176,15 +167,7 @@ fn the_bus_stop_is_on_the_kerb_lane_and_a_bus_stops_at_it() {
     if !common::sumo_present() {
         return;
     }
-    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "sumo").collect();
-    write_outputs(
-        dir.path(),
-        "street",
-        &formats,
-        &o,
-        &OutputOptions::default(),
-    )
-    .unwrap();
+    common::write_format(&o, dir.path(), "street", "sumo");
     let [stops]: [String; 1] = common::run_sumo(
         dir.path(),
         &dir.path().join("street.net.xml"),
@@ -209,28 +192,18 @@ fn the_bus_stop_is_on_the_kerb_lane_and_a_bus_stops_at_it() {
 fn the_street_is_pinned_in_every_writer() {
     let dir = tempfile::tempdir().unwrap();
     let o = street(dir.path());
-    for (format, extension) in [
-        ("sumo", "net.xml"),
-        ("sumo", "add.xml"),
-        ("opendrive", "xodr"),
-        ("geojson", "geojson"),
-        ("cityjson", "city.json"),
-        ("gltf", "glb"),
-    ] {
-        let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == format).collect();
-        write_outputs(
-            dir.path(),
-            "street",
-            &formats,
-            &o,
-            &OutputOptions::default(),
-        )
-        .unwrap();
-        let file = dir.path().join(format!("street.{extension}"));
-        let text = if format == "gltf" {
-            common::glb_json(&file)
+    let files: Vec<std::path::PathBuf> = ["sumo", "opendrive", "geojson", "cityjson", "gltf"]
+        .iter()
+        .flat_map(|format| common::write_format(&o, dir.path(), "street", format))
+        .collect();
+    // The SUMO net and its bus stops, the .xodr, .geojson, .city.json and the .glb.
+    assert_eq!(files.len(), 6, "{files:?}");
+    for file in &files {
+        let extension = &file.file_name().unwrap().to_str().unwrap()["street.".len()..];
+        let text = if extension == "glb" {
+            common::glb_json(file)
         } else {
-            std::fs::read_to_string(&file).unwrap()
+            std::fs::read_to_string(file).unwrap()
         };
         let name = format!("street_{}", extension.replace('.', "_"));
         insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false}, {

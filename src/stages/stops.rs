@@ -7,8 +7,10 @@
 
 use super::{Built, Context};
 use crate::BuildError;
-use crate::geometry::polyline;
+use crate::geometry::{overlay, polyline};
 use roadgen_ir::{DrivingSide, Lane, Mode, Stop, StopId, StopKind};
+use rstar::primitives::{GeomWithData, Rectangle};
+use rstar::{AABB, RTree};
 
 /// How long a stop is along its lane (metres): a 12 m bus and room to pull in.
 pub const STOP_LENGTH: f64 = 20.0;
@@ -22,6 +24,20 @@ pub const UNPLACED: &str = "public transport stop with no lane for it within rea
 
 pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let net = &mut b.network;
+    if b.graph.stops.is_empty() {
+        return Ok(());
+    }
+    // The roads' Seg_Axes by their boxes: the roads a stop may be on are those whose box is
+    // within reach of it.
+    let boxes: RTree<GeomWithData<Rectangle<[f64; 2]>, usize>> = RTree::bulk_load(
+        net.roads
+            .iter()
+            .map(|r| {
+                let b = overlay::envelope(&r.seg_axis);
+                GeomWithData::new(Rectangle::from_aabb(b), r.id.index())
+            })
+            .collect(),
+    );
     let mut stops = Vec::new();
     for p in &b.graph.stops {
         let mode = match p.kind {
@@ -34,27 +50,39 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         };
         // The nearest road with a lane for the stop's vehicles, and where the stop is off its
         // Seg_Axis (left positive).
-        let mut best: Option<(f64, &Lane, f64)> = None;
-        for r in &net.roads {
+        let reach = AABB::from_corners(
+            [p.pos.x - STOP_REACH, p.pos.y - STOP_REACH],
+            [p.pos.x + STOP_REACH, p.pos.y + STOP_REACH],
+        );
+        let mut near: Vec<usize> = boxes
+            .locate_in_envelope_intersecting(reach)
+            .map(|g| g.data)
+            .collect();
+        // In road order: of two roads equally near, the lower-numbered one is taken, whatever
+        // order the tree gives them in.
+        near.sort_unstable();
+        let mut best: Option<(f64, &Lane)> = None;
+        for r in near.into_iter().map(|i| &net.roads[i]) {
             let (s, d) = polyline::project(&r.seg_axis, p.pos);
-            if d > STOP_REACH || best.is_some_and(|(bd, _, _)| bd <= d) {
+            if d > STOP_REACH || best.is_some_and(|(bd, _)| bd <= d) {
                 continue;
             }
             let tangent = polyline::tangent_at(&r.seg_axis, s);
             let left = tangent.cross(p.pos - polyline::point_at(&r.seg_axis, s)) > 0.0;
             // Forward traffic keeps to the right under right-hand traffic.
             let forward = p.on_road || left != (net.driving_side == DrivingSide::Right);
-            let lane = net
-                .lanes
+            let lane = [r.left_link, r.right_link]
                 .iter()
-                .filter(|l| l.road == r.id && l.forward == forward && l.kind.is_vehicle_way())
+                .flat_map(|k| &net.links[*k].lanes)
+                .map(|l| &net.lanes[*l])
+                .filter(|l| l.forward == forward && l.kind.is_vehicle_way())
                 .filter(|l| l.allowed.contains(mode))
                 .min_by_key(|l| l.index_from_kerb);
             if let Some(lane) = lane {
-                best = Some((d, lane, s));
+                best = Some((d, lane));
             }
         }
-        let Some((_, lane, _)) = best else {
+        let Some((_, lane)) = best else {
             cx.diagnostics.warn(UNPLACED, || format!("node {}", p.node));
             continue;
         };

@@ -370,16 +370,16 @@ fn split(
             .source
             .node(sid)
             .expect("positions exist only for present nodes");
+        let crossing = crossing_kind(&source.tags).filter(|_| b.options.sidewalks);
         nodes.push(Node {
             id: *nid,
             source_id: sid,
             pos: pos[&sid],
             // A crossing with its own lights, mapped apart from any junction's signals.
             traffic_signals: is_signal(&source.tags)
-                || (b.options.sidewalks
-                    && crossing_kind(&source.tags) == Some(roadgen_ir::CrossingKind::Signals)),
+                || crossing == Some(roadgen_ir::CrossingKind::Signals),
             sign: priority_sign(&source.tags, sid),
-            crossing: crossing_kind(&source.tags).filter(|_| b.options.sidewalks),
+            crossing,
             junction: roadgen_ir::JunctionId::new(0),
         });
     }

@@ -180,6 +180,14 @@ pub fn sumo_binary(name: &str) -> PathBuf {
     cache.join("roadgen-validators/venv/bin").join(name)
 }
 
+/// Writes `o` in one output format into `dir` as `NAME.*`; the files written, in the format's
+/// order.
+pub fn write_format(o: &roadgen::Outcome, dir: &Path, name: &str, format: &str) -> Vec<PathBuf> {
+    use roadgen::write::{OUTPUTS, OutputOptions, write_outputs};
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == format).collect();
+    write_outputs(dir, name, &formats, o, &OutputOptions::default()).unwrap()
+}
+
 /// Whether sumo is there to run (installed by `check-sumo-net`).
 pub fn sumo_present() -> bool {
     shared_tool("check-sumo-net").is_some() && sumo_binary("sumo").exists()
