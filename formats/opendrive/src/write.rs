@@ -7,7 +7,7 @@ use crate::signals::Signal;
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
-use roadgen_ir::{Modes, Network};
+use roadgen_ir::{Crossing, CrossingKind, Modes, Network, Point2};
 use std::io::{self, Write};
 
 pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -20,8 +20,12 @@ pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
     for s in &m.signals {
         lights[s.road].push(s);
     }
-    for (r, lights) in m.roads.iter().zip(&lights) {
-        road(&mut w, r, lights)?;
+    let mut crossings: Vec<Vec<&Crossing>> = vec![Vec::new(); m.roads.len()];
+    for c in &net.crossings {
+        crossings[c.road.index()].push(c);
+    }
+    for ((r, lights), crossings) in m.roads.iter().zip(&lights).zip(&crossings) {
+        road(&mut w, r, lights, crossings)?;
     }
     for c in &m.connecting {
         connecting(&mut w, &m, c)?;
@@ -148,7 +152,12 @@ fn controller_id(junction: usize) -> String {
     junction.to_string()
 }
 
-fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Result<()> {
+fn road<W: Write>(
+    w: &mut Writer<W>,
+    r: &OdrRoad,
+    lights: &[&Signal],
+    crossings: &[&Crossing],
+) -> io::Result<()> {
     let a = &r.road.attrs;
     let id = r.road.id.index().to_string();
     let len = num(r.line.length);
@@ -198,7 +207,7 @@ fn road<W: Write>(w: &mut Writer<W>, r: &OdrRoad, lights: &[&Signal]) -> io::Res
     }
     close(w, "laneSection")?;
     close(w, "lanes")?;
-    structures(w, r)?;
+    objects(w, r, crossings)?;
     signals(w, lights)?;
     close(w, "road")
 }
@@ -263,17 +272,21 @@ fn road_type_element<W: Write>(w: &mut Writer<W>, class: &str, speed: f64) -> io
     close(w, "type")
 }
 
-/// A bridge or tunnel object over the whole road (our roads are split where a way's `bridge` or
-/// `tunnel` tag changes). OSM rarely says what a bridge is made of; `concrete` is the common case.
-fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
+/// The road's objects: the crosswalks over it, and a bridge or tunnel over the whole road (our
+/// roads are split where a way's `bridge` or `tunnel` tag changes). OSM rarely says what a
+/// bridge is made of; `concrete` is the common case.
+fn objects<W: Write>(w: &mut Writer<W>, r: &OdrRoad, crossings: &[&Crossing]) -> io::Result<()> {
     let a = &r.road.attrs;
-    if !a.bridge && !a.tunnel {
+    if !a.bridge && !a.tunnel && crossings.is_empty() {
         return Ok(());
     }
-    let len = num(r.line.length);
-    // One object per road at most, so the road's number is the object's.
-    let id = r.road.id.index().to_string();
     open(w, "objects", &[])?;
+    for c in crossings {
+        crosswalk(w, r, c)?;
+    }
+    let len = num(r.line.length);
+    // One structure per road at most, so the road's number is the structure's.
+    let id = r.road.id.index().to_string();
     if a.bridge {
         empty(
             w,
@@ -285,7 +298,7 @@ fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
                 ("type", "concrete"),
             ],
         )?;
-    } else {
+    } else if a.tunnel {
         empty(
             w,
             "tunnel",
@@ -298,6 +311,91 @@ fn structures<W: Write>(w: &mut Writer<W>, r: &OdrRoad) -> io::Result<()> {
         )?;
     }
     close(w, "objects")
+}
+
+/// A pedestrian crossing as a `crosswalk` object with its outline, the rectangle its centre
+/// line sweeps at its width (simulators such as CARLA walk their pedestrians over these). The
+/// crossing lies at the road's end, often a little inside the junction: the object's origin is
+/// the point of the reference line nearest to it (s within the road), and the corners are given
+/// in the object's frame (`cornerLocal`), so they are exact wherever that origin falls. Its
+/// name says the kind (`zebra`, `signals`, `unmarked`).
+fn crosswalk<W: Write>(w: &mut Writer<W>, r: &OdrRoad, c: &Crossing) -> io::Result<()> {
+    let (a, b) = (
+        c.centre[0],
+        *c.centre.last().expect("a crossing's centre line"),
+    );
+    let mid = a.lerp(b, 0.5);
+    let (u, _) = r.line.project_near(mid, 0, f64::INFINITY);
+    let s = r.line.s_at(u);
+    let (p, h) = r.line.pose(s);
+    let (cos, sin) = (h.cos(), h.sin());
+    let local = |q: Point2| {
+        let d = q - p;
+        (d.x * cos + d.y * sin, -d.x * sin + d.y * cos)
+    };
+    let t = local(mid).1;
+    let across = (b - a).unit().left() * (c.width / 2.0);
+    let corners = [a + across, b + across, b - across, a - across];
+    let kind = match c.kind {
+        CrossingKind::Zebra => "zebra",
+        CrossingKind::Signals => "signals",
+        CrossingKind::Unmarked => "unmarked",
+    };
+    let id = format!("crossing{}", c.id.index());
+    let length = num(a.distance(b));
+    let width = num(c.width);
+    // The object's u axis runs along the crossing (its length), v across it (its width).
+    let (du, dv) = local(b);
+    let (au, av) = local(a);
+    let hdg = (dv - av).atan2(du - au);
+    let (hc, hs) = (hdg.cos(), hdg.sin());
+    open(
+        w,
+        "object",
+        &[
+            ("id", &id),
+            ("name", kind),
+            ("s", &num(s)),
+            ("t", &num(t)),
+            ("zOffset", "0"),
+            ("type", "crosswalk"),
+            ("orientation", "none"),
+            ("length", &length),
+            ("width", &width),
+            ("hdg", &num(hdg)),
+            ("pitch", "0"),
+            ("roll", "0"),
+        ],
+    )?;
+    open(w, "outlines", &[])?;
+    open(
+        w,
+        "outline",
+        &[
+            ("id", "0"),
+            ("fillType", "paint"),
+            ("outer", "true"),
+            ("closed", "true"),
+        ],
+    )?;
+    for (k, q) in corners.iter().enumerate() {
+        let (x, y) = local(*q);
+        let (x, y) = (x, y - t);
+        empty(
+            w,
+            "cornerLocal",
+            &[
+                ("u", &num(x * hc + y * hs)),
+                ("v", &num(-x * hs + y * hc)),
+                ("z", "0"),
+                ("height", "0"),
+                ("id", &k.to_string()),
+            ],
+        )?;
+    }
+    close(w, "outline")?;
+    close(w, "outlines")?;
+    close(w, "object")
 }
 
 fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool) -> io::Result<()> {
