@@ -30,6 +30,9 @@ fn keys(mode: Mode) -> &'static [&'static str] {
         Mode::Bicycle => &["bicycle", "vehicle", "access"],
         Mode::Pedestrian => &["foot", "access"],
         Mode::Emergency => &["emergency", "motor_vehicle", "vehicle", "access"],
+        // Rails decide, not access tags: the class (a `railway=tram` way) or the road's
+        // embedded tracks.
+        Mode::Tram => &[],
     }
 }
 

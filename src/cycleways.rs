@@ -1,7 +1,10 @@
 //! Cycle lanes and tracks beside a road's carriageway (`--cycleways`), from OSM's `cycleway=*`,
 //! `cycleway:both|left|right=*`, `cycleway[:side]:oneway` and `cycleway[:side]:width` tags, as
-//! the OSM wiki's Bicycle page describes them. Only mapped ones: no guess, since a cycle lane
-//! that is not there would take road space from the cars that are.
+//! the OSM wiki's Bicycle page describes them; and with `--cycleways guess`, painted lanes on
+//! roads with none mapped of the typemap's `cycle_lanes` classes in netconvert's `--bikelanes.guess`
+//! speed range. That guess widens roads that have no such lane, so it is asked for, not a
+//! default: it is for simulations where bicycles would otherwise hold up the cars behind them
+//! (a simulator without sublanes cannot overtake them within a lane).
 //!
 //! The lane model has every lane of a side run with that side's traffic; so does a cycle lane,
 //! at the kerb of its direction, inside the sidewalk. On a one-way road, a lane with the traffic
@@ -13,12 +16,18 @@
 
 use crate::tag_values::parse_width;
 use crate::tags::Way;
-use roadgen_ir::{CycleWay, Diagnostics, DrivingSide, RoadAttrs};
+use roadgen_ir::{CycleWay, Diagnostics, DrivingSide, Mode, RoadAttrs};
 
 /// Widths where none is tagged (metres): a painted lane as guidance recommends (1.5 m, e.g.
 /// the UK's LTN 1/20 and Germany's ERA), a one-way track a little wider.
 const LANE_WIDTH: f64 = 1.5;
 const TRACK_WIDTH: f64 = 2.0;
+
+/// Guessed lanes only on roads faster than this and up to `GUESS_MAX_SPEED` (km/h):
+/// netconvert's `--bikelanes.guess` range (5.8 and 22.22 m/s). Slower streets are shared,
+/// faster ones are roads cyclists keep off.
+const GUESS_MIN_SPEED: f64 = 20.0;
+const GUESS_MAX_SPEED: f64 = 80.0;
 
 /// What a side's tags say.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,13 +39,31 @@ struct Tagged {
 }
 
 /// Adds the cycle lanes of `way` to `attrs` (its road, already in its forward direction),
-/// widening it by them.
-pub fn add(attrs: &mut RoadAttrs, way: &Way, side: DrivingSide, diag: &mut Diagnostics) {
+/// widening it by them; `guess`: also where none is mapped and the class has them.
+pub fn add(
+    attrs: &mut RoadAttrs,
+    way: &Way,
+    side: DrivingSide,
+    guess: bool,
+    diag: &mut Diagnostics,
+) {
     // One-way as drawn: oneway=yes (or implied) unreversed, oneway=-1 reversed.
     let oneway = attrs.oneway;
     let traffic_along_drawing = !way.reversed;
     let [left, right] = sides(way, oneway, traffic_along_drawing, side, diag);
     if left.is_none() && right.is_none() {
+        if guess && guessed(attrs, way) {
+            let lane = Some(CycleWay {
+                width: LANE_WIDTH,
+                track: false,
+            });
+            // Forward lanes keep to the right under right-hand traffic; a one-way road has
+            // only those, so its one cycle lane is at that kerb.
+            let right_forward = side == DrivingSide::Right;
+            attrs.cycle_left = if oneway && right_forward { None } else { lane };
+            attrs.cycle_right = if oneway && !right_forward { None } else { lane };
+            attrs.width += attrs.cycle_width();
+        }
         return;
     }
     // In the segment's frame (its forward direction): a reversed way's drawn left is its right.
@@ -71,6 +98,34 @@ pub fn add(attrs: &mut RoadAttrs, way: &Way, side: DrivingSide, diag: &mut Diagn
     attrs.cycle_left = cw(l);
     attrs.cycle_right = cw(r);
     attrs.width += attrs.cycle_width();
+}
+
+/// Whether a road with no cycle lane mapped gets guessed ones: its class has them, bicycles may
+/// ride it, it is in the speed range, and no tag says bicycles ride elsewhere or share the lane
+/// on purpose (`shared_lane`, `share_busway`, `separate`, `bicycle=use_sidepath`). `cycleway=no`
+/// does not stop the guess: it says no lane is painted, which is what the guess is for (as
+/// netconvert's `--bikelanes.guess`, which goes by speed alone).
+fn guessed(attrs: &RoadAttrs, way: &Way) -> bool {
+    let ridden = attrs
+        .lane_use_forward
+        .iter()
+        .chain(&attrs.lane_use_backward)
+        .any(|u| u.allowed.contains(Mode::Bicycle));
+    let elsewhere = [
+        "cycleway",
+        "cycleway:both",
+        "cycleway:left",
+        "cycleway:right",
+    ]
+    .iter()
+    .filter_map(|k| way.tags.get(*k))
+    .any(|v| matches!(v.trim(), "shared_lane" | "share_busway" | "separate"))
+        || way.tags.get("bicycle").map(|v| v.trim()) == Some("use_sidepath");
+    way.spec.cycle_lanes
+        && ridden
+        && !elsewhere
+        && attrs.speed_kmh > GUESS_MIN_SPEED
+        && attrs.speed_kmh <= GUESS_MAX_SPEED
 }
 
 /// The cycleways the tags put on the way's left and right as drawn.
@@ -190,6 +245,16 @@ mod tests {
 
     /// (left, right) in the segment's frame.
     fn lanes_of(tags: &[(&str, &str)], oneway: bool, reversed: bool) -> (Side, Side) {
+        lanes_guessed(tags, oneway, reversed, false)
+    }
+
+    /// As `lanes_of`, with `--cycleways guess` when `guess`.
+    fn lanes_guessed(
+        tags: &[(&str, &str)],
+        oneway: bool,
+        reversed: bool,
+        guess: bool,
+    ) -> (Side, Side) {
         let attrs = crate::tags::with_residential_way(tags, reversed, |way| {
             let mut attrs = crate::tags::road_attrs(
                 way,
@@ -202,6 +267,7 @@ mod tests {
                 &mut attrs,
                 way,
                 DrivingSide::Right,
+                guess,
                 &mut Diagnostics::default(),
             );
             attrs
@@ -254,6 +320,47 @@ mod tests {
         assert_eq!(
             lanes_of(&[("cycleway", "shared_lane")], false, false),
             (None, None)
+        );
+    }
+
+    #[test]
+    fn guessed_lanes_go_where_no_tag_says_and_bicycles_ride() {
+        let lane = Some((1.5, false));
+        // The residential test way is 50 km/h: in the range.
+        assert_eq!(lanes_guessed(&[], false, false, true), (lane, lane));
+        assert_eq!(lanes_guessed(&[], false, false, false), (None, None));
+        // One-way: one lane, at the traffic's kerb.
+        assert_eq!(lanes_guessed(&[], true, false, true), (None, lane));
+        // A tag that says bicycles share the lane or ride elsewhere wins over the guess; one
+        // that says no lane is painted does not.
+        for said in [
+            ("cycleway", "separate"),
+            ("cycleway:right", "shared_lane"),
+            ("bicycle", "use_sidepath"),
+        ] {
+            assert_eq!(lanes_guessed(&[said], false, false, true), (None, None));
+        }
+        assert_eq!(
+            lanes_guessed(&[("cycleway", "no")], false, false, true),
+            (lane, lane)
+        );
+        // Where bicycles may not ride, or outside the speed range: none.
+        assert_eq!(
+            lanes_guessed(&[("bicycle", "no")], false, false, true),
+            (None, None)
+        );
+        assert_eq!(
+            lanes_guessed(&[("maxspeed", "20")], false, false, true),
+            (None, None)
+        );
+        assert_eq!(
+            lanes_guessed(&[("maxspeed", "90")], false, false, true),
+            (None, None)
+        );
+        // Tagged lanes stay as tagged.
+        assert_eq!(
+            lanes_guessed(&[("cycleway:left", "lane")], false, false, true),
+            (lane, None)
         );
     }
 }

@@ -32,6 +32,7 @@ pub mod stages;
 pub mod summary;
 pub mod tag_values;
 pub mod tags;
+pub mod trams;
 pub mod typemap;
 pub mod write;
 

@@ -198,14 +198,25 @@ struct GraphArgs {
     sidewalks: bool,
     /// Cycle lanes and tracks where `cycleway=*` tags map them (`lane`, `track`,
     /// `opposite_lane`, per side with `cycleway:left|right`), between the carriageway and the
-    /// sidewalk, joined through junctions.
-    #[arg(long)]
-    cycleways: bool,
+    /// sidewalk, joined through junctions. `--cycleways guess` also paints 1.5 m lanes at the
+    /// kerbs of roads with none mapped, of more than 20 and up to 80 km/h, that bicycles ride (the
+    /// typemap's `cycle_lanes`; as netconvert's `--bikelanes.guess`)
+    #[arg(long, value_name = "WHICH", num_args = 0..=1, default_missing_value = "mapped")]
+    cycleways: Option<CyclewaysArg>,
     /// Bus and tram stops where OSM maps them (`highway=bus_stop`, `public_transport=platform`
     /// or `stop_position`, `railway=tram_stop`), on the kerb lane of their side of the road:
     /// SUMO `busStop`s in NAME.add.xml, OpenDRIVE stations, a GeoJSON layer.
     #[arg(long)]
     stops: bool,
+}
+
+/// `--cycleways`' values.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum CyclewaysArg {
+    /// Only those OSM maps.
+    Mapped,
+    /// Those OSM maps, and guessed ones where the typemap's class has them.
+    Guess,
 }
 
 /// `--driving-side`'s values.
@@ -275,7 +286,11 @@ impl GraphArgs {
                 SideArg::Right => roadgen_ir::DrivingSide::Right,
             }),
             sidewalks: self.sidewalks,
-            cycleways: self.cycleways,
+            cycleways: match self.cycleways {
+                None => roadgen::options::Cycleways::None,
+                Some(CyclewaysArg::Mapped) => roadgen::options::Cycleways::Mapped,
+                Some(CyclewaysArg::Guess) => roadgen::options::Cycleways::Guessed,
+            },
             stops: self.stops,
         })
     }

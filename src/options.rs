@@ -47,11 +47,32 @@ pub struct BuildOptions {
     /// are on, which a network for motor traffic alone does not want.
     pub sidewalks: bool,
     /// Cycle lanes and tracks where `cycleway=*` tags map them (as netconvert's
-    /// `--osm.bike-access`), with their I_Lanes through Intersections.
-    pub cycleways: bool,
+    /// `--osm.bike-access`), and, when guessed, where the typemap's class has them; with their
+    /// I_Lanes through Intersections.
+    pub cycleways: Cycleways,
     /// Public transport stops (`highway=bus_stop`, platforms, stop positions, tram stops) on
     /// the lanes their vehicles stop in.
     pub stops: bool,
+}
+
+/// Which cycle lanes a build has.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Cycleways {
+    /// None: bicycles share the carriageway.
+    #[default]
+    None,
+    /// Those OSM maps.
+    Mapped,
+    /// Those OSM maps, and guessed ones on roads with none mapped of the typemap's `cycle_lanes`
+    /// classes (as netconvert's `--bikelanes.guess`): a painted lane at each kerb, so bicycles
+    /// do not hold up the cars behind them.
+    Guessed,
+}
+
+impl Cycleways {
+    pub fn any(self) -> bool {
+        self != Cycleways::None
+    }
 }
 
 impl Default for BuildOptions {
@@ -70,7 +91,7 @@ impl Default for BuildOptions {
             texture_size: 2048,
             imagery: None,
             sidewalks: false,
-            cycleways: false,
+            cycleways: Cycleways::None,
             stops: false,
             imagery_crs: None,
             dem_crs: None,

@@ -67,11 +67,11 @@ impl SourceSummary {
         let mut refs_per_node: HashMap<i64, u32> = HashMap::new();
         let mut highway_ways = 0;
         for w in &s.ways {
-            let Some(class) = w.tags.get("highway") else {
+            let Some(class) = roadgen_ir::road_class(&w.tags) else {
                 continue;
             };
             highway_ways += 1;
-            *by_class.entry(class.clone()).or_default() += 1;
+            *by_class.entry(class.to_owned()).or_default() += 1;
             for &id in &w.nodes {
                 *refs_per_node.entry(id).or_default() += 1;
             }

@@ -1,7 +1,7 @@
 //! Road attributes from OSM tags, with the typemap filling what the tags leave out.
 
 use crate::typemap::{ClassSpec, Typemap};
-use roadgen_ir::{Diagnostics, DrivingSide, RoadAttrs, Tags};
+use roadgen_ir::{Diagnostics, DrivingSide, Mode, Modes, RoadAttrs, Tags};
 
 pub use crate::tag_values::{parse_lanes, parse_maxspeed, parse_width};
 
@@ -15,6 +15,16 @@ pub enum Direction {
 }
 
 pub fn direction(tags: &Tags, spec: &ClassSpec) -> Direction {
+    // A track's trams run the way it says (OSM's railway key for it), else the way it is drawn
+    // as the class says, as netconvert's `--osm.railway.oneway-default`.
+    if !tags.contains_key("oneway") && !tags.contains_key("highway") {
+        match tags.get("railway:preferred_direction").map(String::as_str) {
+            Some("forward") => return Direction::Forward,
+            Some("backward") => return Direction::Backward,
+            Some("both") => return Direction::Both,
+            _ => {}
+        }
+    }
     match tags.get("oneway").map(String::as_str) {
         Some("yes" | "true" | "1") => Direction::Forward,
         Some("-1" | "reverse") => Direction::Backward,
@@ -76,6 +86,10 @@ pub(crate) fn with_residential_way<R>(
         country: None,
     })
 }
+
+/// The narrowest sidewalk, verge or footway (metres): two of SUMO's 0.64 m walking stripes, so
+/// people walking both ways pass each other (on one stripe they jam).
+pub const MIN_WALKWAY_WIDTH: f64 = 1.3;
 
 /// Road attributes for a way whose node order is already the forward direction (`oneway=-1` ways
 /// reversed), under the network's rule of the road (which kerb a bus lane is at).
@@ -145,6 +159,19 @@ pub fn road_attrs(
         },
         diag,
     );
+    let mut uses = uses;
+    // A way only pedestrians use has no directions: people walk it both ways side by side, so
+    // it is one walkway of its whole width (a simulator's pedestrians walk a lane either way),
+    // not two half-width lanes each too narrow for two people to pass.
+    let walkers_only = uses
+        .forward
+        .iter()
+        .chain(&uses.backward)
+        .all(|u| u.allowed == Modes::of(Mode::Pedestrian));
+    if walkers_only && !uses.backward.is_empty() {
+        uses.forward.truncate(1);
+        uses.backward.clear();
+    }
     let (lanes_forward, lanes_backward) = (uses.forward.len() as u8, uses.backward.len() as u8);
     let lane_speed_forward = speeds.lanes(true, lanes_forward, way_id, diag);
     let lane_speed_backward = speeds.lanes(false, lanes_backward, way_id, diag);
@@ -159,6 +186,13 @@ pub fn road_attrs(
             lanes_total * spec.lane_width
         }),
         None => lanes_total * spec.lane_width,
+    };
+    // Two walking stripes at least, as for sidewalks: a narrower footway is one where people
+    // step aside to pass, which a simulator's pedestrians cannot.
+    let width = if walkers_only {
+        width.max(MIN_WALKWAY_WIDTH)
+    } else {
+        width
     };
     let speed_kmh = speeds.road;
     let layer = match tags.get("layer") {
@@ -412,6 +446,18 @@ mod tests {
             country: None,
         };
         (road_attrs(&way, &t, DrivingSide::Right, &mut d), d)
+    }
+
+    #[test]
+    fn a_way_for_walkers_alone_is_one_walkway_two_stripes_wide_at_least() {
+        let (a, _) = attrs(&[("highway", "footway"), ("width", "1")]);
+        assert_eq!((a.lanes_forward, a.lanes_backward), (1, 0));
+        assert_eq!(a.width, MIN_WALKWAY_WIDTH);
+        let (a, _) = attrs(&[("highway", "footway"), ("width", "3")]);
+        assert_eq!((a.lanes_forward, a.lanes_backward, a.width), (1, 0, 3.0));
+        // Bicycles on it too: a lane each way, as mapped.
+        let (a, _) = attrs(&[("highway", "path"), ("width", "1")]);
+        assert_eq!((a.lanes_forward, a.lanes_backward, a.width), (1, 1, 1.0));
     }
 
     #[test]

@@ -35,6 +35,9 @@ pub struct ClassSpec {
     /// With `--sidewalks`, the width of the verges pedestrians walk on along its roads that have
     /// no sidewalk (metres; 0: they share the carriageway, as on service roads).
     pub verge_width: f64,
+    /// Whether its roads get painted cycle lanes where no `cycleway` tag says (with
+    /// `--cycleways guess`, on roads of more than 20 and up to 80 km/h that bicycles may use).
+    pub cycle_lanes: bool,
 }
 
 #[derive(Clone, Debug, Default, Deserialize)]
@@ -56,6 +59,7 @@ struct PartialClass {
     sidewalks: Option<bool>,
     sidewalk_width: Option<f64>,
     verge_width: Option<f64>,
+    cycle_lanes: Option<bool>,
 }
 
 impl PartialClass {
@@ -78,6 +82,7 @@ impl PartialClass {
             sidewalks: self.sidewalks.or(base.sidewalks),
             sidewalk_width: self.sidewalk_width.or(base.sidewalk_width),
             verge_width: self.verge_width.or(base.verge_width),
+            cycle_lanes: self.cycle_lanes.or(base.cycle_lanes),
         }
     }
 
@@ -104,6 +109,7 @@ impl PartialClass {
                 .sidewalk_width
                 .ok_or_else(|| missing("sidewalk_width"))?,
             verge_width: self.verge_width.ok_or_else(|| missing("verge_width"))?,
+            cycle_lanes: self.cycle_lanes.ok_or_else(|| missing("cycle_lanes"))?,
             allow: match &self.allow {
                 None => Modes::ALL,
                 Some(names) => names

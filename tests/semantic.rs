@@ -188,16 +188,16 @@ fn roads_crossing_on_different_layers_form_no_intersection() {
     );
 }
 
-#[test]
-fn carriageways_drawn_closer_than_their_width_are_narrowed() {
-    // Two two-lane one-way primaries (7 m each by the typemap) drawn 6 m apart for 400 m between
-    // two cross streets: both are narrowed so their Links do not overlap, and that is counted.
+/// Two two-lane one-way primaries drawn `apart` metres apart for 400 m between two cross
+/// streets.
+fn dual_carriageway(apart: f64) -> String {
+    let h = apart / 2.0;
     let mut text = String::from("<osm version=\"0.6\">\n");
     for (id, x, y) in [
-        (1, -200.0, 3.0),
-        (2, 200.0, 3.0),
-        (3, 200.0, -3.0),
-        (4, -200.0, -3.0),
+        (1, -200.0, h),
+        (2, 200.0, h),
+        (3, 200.0, -h),
+        (4, -200.0, -h),
         (5, -200.0, 60.0),
         (6, -200.0, -60.0),
         (7, 200.0, 60.0),
@@ -212,9 +212,16 @@ fn carriageways_drawn_closer_than_their_width_are_narrowed() {
     text += &osm_way(3, &[5, 1, 4, 6], &[("highway", "secondary")]);
     text += &osm_way(4, &[7, 2, 3, 8], &[("highway", "secondary")]);
     text += "</osm>\n";
+    text
+}
+
+#[test]
+fn carriageways_drawn_closer_than_their_width_are_narrowed() {
+    // 7 m each by the typemap, drawn 6 m apart: both are narrowed so their Links do not
+    // overlap, and that is counted.
     let dir = tempfile::tempdir().unwrap();
     let input = dir.path().join("dual.osm");
-    std::fs::write(&input, text).unwrap();
+    std::fs::write(&input, dual_carriageway(6.0)).unwrap();
     let o = build(&input, &BuildOptions::default(), &Silent).unwrap();
     let n = o.network();
     let widths: Vec<f64> = n
@@ -246,4 +253,34 @@ fn carriageways_drawn_closer_than_their_width_are_narrowed() {
         .find(|l| n.roads[l.road].way_id == 1)
         .unwrap();
     assert!((lane.width - widths[0] / 2.0).abs() < 1e-9);
+}
+
+#[test]
+fn a_dual_carriageway_gives_up_its_median_walkways_and_keeps_the_outer_ones() {
+    // With --sidewalks each half is 7 m of lanes and a 1.5 m verge each side (80 km/h: no
+    // guessed sidewalk). 9 m apart, the verges between them do not fit; those outside do, and
+    // pedestrians walk along the road on them.
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("dual.osm");
+    std::fs::write(&input, dual_carriageway(9.0)).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let n = o.network();
+    for r in n.roads.iter().filter(|r| r.way_id <= 2) {
+        let a = &r.attrs;
+        // Both halves run with the other on their right: the outer verge is the left one.
+        assert_eq!(
+            (a.sidewalk_left, a.sidewalk_right),
+            (1.5, 0.0),
+            "way {}",
+            r.way_id
+        );
+        assert!((a.lane_width - 3.5).abs() < 1e-9, "{}", a.lane_width);
+        assert!((a.width - 8.5).abs() < 1e-9, "{}", a.width);
+    }
+    let q = &o.summary().network.quality;
+    assert_eq!(q.overlapping_links, 0, "{q:?}");
 }

@@ -16,7 +16,7 @@ fn street(dir: &std::path::Path) -> roadgen::Outcome {
     std::fs::write(&input, common::fixtures::street()).unwrap();
     let options = BuildOptions {
         sidewalks: true,
-        cycleways: true,
+        cycleways: roadgen::options::Cycleways::Mapped,
         stops: true,
         ..BuildOptions::default()
     };

@@ -91,7 +91,7 @@ fn select_ways<'a>(b: &'a Input, diag: &mut Diagnostics) -> Vec<Chosen<'a>> {
     let typemap = &b.options.typemap;
     let mut chosen = Vec::new();
     for way in &b.source.ways {
-        let Some(class) = way.tags.get("highway") else {
+        let Some(class) = roadgen_ir::road_class(&way.tags) else {
             continue;
         };
         let Some(spec) = typemap.class(class) else {
@@ -139,7 +139,7 @@ fn select_ways<'a>(b: &'a Input, diag: &mut Diagnostics) -> Vec<Chosen<'a>> {
 fn no_roads(b: &Input) -> BuildError {
     let mut classes: BTreeMap<&str, u64> = BTreeMap::new();
     for w in &b.source.ways {
-        if let Some(c) = w.tags.get("highway") {
+        if let Some(c) = roadgen_ir::road_class(&w.tags) {
             *classes.entry(c).or_default() += 1;
         }
     }
@@ -407,8 +407,12 @@ fn split(
                 if b.options.sidewalks {
                     crate::sidewalks::add(&mut attrs, &way, diag);
                 }
-                if b.options.cycleways {
-                    crate::cycleways::add(&mut attrs, &way, side, diag);
+                if b.options.is_included("tram") {
+                    crate::trams::embed(&mut attrs, &way, side);
+                }
+                if b.options.cycleways.any() {
+                    let guess = b.options.cycleways == crate::options::Cycleways::Guessed;
+                    crate::cycleways::add(&mut attrs, &way, side, guess, diag);
                 }
                 attrs
             })

@@ -9,7 +9,8 @@ use super::intersections::MAX_CUT;
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::{self, intersect, polyline};
-use roadgen_ir::Point2;
+use crate::tags::MIN_WALKWAY_WIDTH;
+use roadgen_ir::{CycleWay, Point2, RoadAttrs};
 use rstar::primitives::{GeomWithData, Line};
 use rstar::{AABB, RTree};
 
@@ -17,8 +18,6 @@ use rstar::{AABB, RTree};
 pub const MIN_LANE_WIDTH: f64 = 2.5;
 /// Road pieces meeting at less than this angle (radians) count as running alongside each other.
 const ALONGSIDE: f64 = 0.5;
-/// The narrowest sidewalk or verge kept (metres): two of SUMO's 0.64 m walking stripes.
-const MIN_WALKWAY_WIDTH: f64 = 1.3;
 /// The narrowest cycle lane kept (metres): a bicycle's width with a little room.
 const MIN_CYCLE_WIDTH: f64 = 1.0;
 
@@ -78,6 +77,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let lengths: Vec<f64> = roads.iter().map(|r| polyline::length(&r.axis)).collect();
     // Per road, the widest it may be.
     let mut limit: Vec<f64> = roads.iter().map(|r| r.attrs.width).collect();
+    // Per road, whether what narrows it is on its left, on its right.
+    let mut beside: Vec<[bool; 2]> = vec![[false; 2]; roads.len()];
     for piece in &pieces {
         let (i, s0, s1) = piece.data;
         let r = &roads[i];
@@ -128,6 +129,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             if d < need - GAP {
                 let k = ((2.0 * d - 2.0 * GAP) / (2.0 * need)).max(0.0);
                 limit[i] = limit[i].min(r.attrs.width * k);
+                let (pm, qm) = (p0.lerp(p1, 0.5), q0.lerp(q1, 0.5));
+                beside[i][usize::from((p1 - p0).cross(qm - pm) < 0.0)] = true;
             }
         }
     }
@@ -136,53 +139,86 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         let narrowed = limit[i].max(lanes * MIN_LANE_WIDTH);
         if narrowed < r.attrs.width - 1e-6 {
             let before = r.attrs.width;
-            // The whole cross-section shrinks in proportion, the lanes no narrower than their
-            // minimum (the sidewalks and cycle lanes give up the rest).
-            let walks = r.attrs.sidewalk_left + r.attrs.sidewalk_right + r.attrs.cycle_width();
-            let carriageway = ((before - walks) * narrowed / before)
-                .max(lanes * MIN_LANE_WIDTH)
-                .min(narrowed);
-            let walks_k = if walks > 0.0 {
-                (narrowed - carriageway) / walks
-            } else {
-                0.0
-            };
-            // A walkway squeezed below two walking stripes is dropped: people walking both ways
-            // could not pass on it (a dual carriageway mapped as two close one-way roads); so
-            // is a cycle lane below a bicycle's width.
-            let keep = |w: f64, min: f64| {
-                if w * walks_k < min { 0.0 } else { w * walks_k }
-            };
-            let (left, right) = (
-                keep(r.attrs.sidewalk_left, MIN_WALKWAY_WIDTH),
-                keep(r.attrs.sidewalk_right, MIN_WALKWAY_WIDTH),
-            );
-            let cycle = |c: Option<roadgen_ir::CycleWay>| {
-                c.and_then(|c| {
-                    let width = keep(c.width, MIN_CYCLE_WIDTH);
-                    (width > 0.0).then_some(roadgen_ir::CycleWay { width, ..c })
-                })
-            };
-            let (cycle_left, cycle_right) = (cycle(r.attrs.cycle_left), cycle(r.attrs.cycle_right));
-            let cycles: f64 = [cycle_left, cycle_right]
-                .iter()
-                .flatten()
-                .map(|c| c.width)
-                .sum();
-            let carriageway = narrowed - left - right - cycles;
-            for attrs in [&mut r.attrs, &mut graph.segments[r.segment].attrs] {
-                attrs.width = narrowed;
-                attrs.lane_width = carriageway / lanes;
-                attrs.sidewalk_left = left;
-                attrs.sidewalk_right = right;
-                attrs.cycle_left = cycle_left;
-                attrs.cycle_right = cycle_right;
+            let mut attrs = r.attrs.clone();
+            // A neighbour on one side only (a dual carriageway's other half) takes the walkway
+            // and cycle lane on that side first: they would be in the median, while the outer
+            // ones are the street's, and pedestrians need them to go along it.
+            if let [true, false] | [false, true] = beside[i] {
+                give_up_side(&mut attrs, beside[i][0], before - narrowed);
+            }
+            if narrowed < attrs.width - 1e-6 {
+                shrink_in_proportion(&mut attrs, narrowed, lanes);
+            }
+            for a in [&mut r.attrs, &mut graph.segments[r.segment].attrs] {
+                a.width = attrs.width;
+                a.lane_width = attrs.lane_width;
+                a.sidewalk_left = attrs.sidewalk_left;
+                a.sidewalk_right = attrs.sidewalk_right;
+                a.cycle_left = attrs.cycle_left;
+                a.cycle_right = attrs.cycle_right;
             }
             cx.diagnostics.warn(
                 "road narrowed to fit beside another (mapped closer than its width)",
-                || format!("way {}: {before:.1} m to {narrowed:.1} m", r.way_id),
+                || format!("way {}: {before:.1} m to {:.1} m", r.way_id, attrs.width),
             );
         }
     }
     Ok(())
+}
+
+/// Narrows the walkway and cycle lane on one side (`left`, else right) of `attrs` by `excess`
+/// metres in proportion, dropping those that end below their minimum; the carriageway keeps its
+/// width, so the road may end narrower than asked.
+fn give_up_side(attrs: &mut RoadAttrs, left: bool, excess: f64) {
+    let (walk, cycle) = if left {
+        (&mut attrs.sidewalk_left, &mut attrs.cycle_left)
+    } else {
+        (&mut attrs.sidewalk_right, &mut attrs.cycle_right)
+    };
+    let side = *walk + cycle.map_or(0.0, |c| c.width);
+    if side <= 0.0 {
+        return;
+    }
+    let k = ((side - excess) / side).max(0.0);
+    let kept = |w: f64, min: f64| if w * k < min { 0.0 } else { w * k };
+    *walk = kept(*walk, MIN_WALKWAY_WIDTH);
+    *cycle = cycle.and_then(|c| {
+        let width = kept(c.width, MIN_CYCLE_WIDTH);
+        (width > 0.0).then_some(CycleWay { width, ..c })
+    });
+    let after = *walk + cycle.map_or(0.0, |c| c.width);
+    attrs.width -= side - after;
+}
+
+/// Shrinks the whole cross-section of `attrs` to `narrowed` in proportion, the lanes no narrower
+/// than their minimum (the sidewalks and cycle lanes give up the rest).
+fn shrink_in_proportion(attrs: &mut RoadAttrs, narrowed: f64, lanes: f64) {
+    let before = attrs.width;
+    let walks = attrs.sidewalk_left + attrs.sidewalk_right + attrs.cycle_width();
+    let carriageway = ((before - walks) * narrowed / before)
+        .max(lanes * MIN_LANE_WIDTH)
+        .min(narrowed);
+    let walks_k = if walks > 0.0 {
+        (narrowed - carriageway) / walks
+    } else {
+        0.0
+    };
+    // A walkway squeezed below two walking stripes is dropped: people walking both ways could
+    // not pass on it; so is a cycle lane below a bicycle's width.
+    let keep = |w: f64, min: f64| {
+        if w * walks_k < min { 0.0 } else { w * walks_k }
+    };
+    attrs.sidewalk_left = keep(attrs.sidewalk_left, MIN_WALKWAY_WIDTH);
+    attrs.sidewalk_right = keep(attrs.sidewalk_right, MIN_WALKWAY_WIDTH);
+    let cycle = |c: Option<CycleWay>| {
+        c.and_then(|c| {
+            let width = keep(c.width, MIN_CYCLE_WIDTH);
+            (width > 0.0).then_some(CycleWay { width, ..c })
+        })
+    };
+    attrs.cycle_left = cycle(attrs.cycle_left);
+    attrs.cycle_right = cycle(attrs.cycle_right);
+    let carriageway = narrowed - attrs.sidewalk_left - attrs.sidewalk_right - attrs.cycle_width();
+    attrs.width = narrowed;
+    attrs.lane_width = carriageway / lanes;
 }

@@ -58,6 +58,7 @@ pub fn named(name: &str) -> String {
             (240.0, "residential"),
         ]),
         "roundabout" => roundabout(),
+        "trams" => trams(),
         "left-t" => left_t(),
         "left-roundabout" => left_roundabout(),
         "bridge" => bridge(),
@@ -86,6 +87,7 @@ pub const NAMES: &[&str] = &[
     "t-dead-ends",
     "thirty",
     "street",
+    "trams",
 ];
 
 /// A T: a secondary road east-west, a residential road from the south, a dead end on each leg.
@@ -159,6 +161,42 @@ pub fn street() -> String {
     let side = [("highway", "residential"), ("sidewalk", "both")];
     s += &way(22, &[3, 6], &side);
     s += &way(23, &[7, 3], &side);
+    s + "</osm>\n"
+}
+
+/// Trams, as OSM's tram mapping guide draws them: Tram Street carries its rails on the
+/// carriageway (`embedded_rails=tram`) from the west to a junction with a cross street, where the
+/// track leaves the street for an alignment of its own (`railway=tram`, one track used both
+/// ways) that crosses another street at a level crossing 200 m on and ends 200 m beyond it.
+pub fn trams() -> String {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    s += &node(1, -200.0, 0.0);
+    s += &node(2, 0.0, 0.0);
+    s += &node(3, 200.0, 0.0).replace(
+        "/>",
+        "><tag k=\"railway\" v=\"tram_level_crossing\"/></node>",
+    );
+    s += &node(4, 400.0, 0.0);
+    s += &node(5, 0.0, 120.0);
+    s += &node(6, 0.0, -120.0);
+    s += &node(7, 200.0, 120.0);
+    s += &node(8, 200.0, -120.0);
+    s += &way(
+        30,
+        &[1, 2],
+        &[
+            ("highway", "residential"),
+            ("name", "Tram Street"),
+            ("embedded_rails", "tram"),
+        ],
+    );
+    s += &way(31, &[5, 2, 6], &[("highway", "residential")]);
+    s += &way(
+        32,
+        &[2, 3, 4],
+        &[("railway", "tram"), ("railway:preferred_direction", "both")],
+    );
+    s += &way(33, &[7, 3, 8], &[("highway", "residential")]);
     s + "</osm>\n"
 }
 

@@ -241,7 +241,7 @@ fn section(
             PartKind::DeckUnderside => "OuterCeilingSurface",
             PartKind::DeckSide | PartKind::PortalWall => "WallSurface",
             PartKind::PortalMouth => "ClosureSurface",
-            PartKind::Carriageway | PartKind::Marking => continue,
+            PartKind::Carriageway | PartKind::Marking | PartKind::Rail => continue,
         };
         b.add(json!({ "type": kind }), mesh_triangles(&p.mesh));
     }

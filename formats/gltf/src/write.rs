@@ -15,6 +15,7 @@ const JUNCTION_COLOUR: [f32; 4] = [0.30, 0.30, 0.31, 1.0];
 const MARKING_COLOUR: [f32; 4] = [0.95, 0.95, 0.92, 1.0];
 const CONCRETE_COLOUR: [f32; 4] = [0.62, 0.61, 0.58, 1.0];
 const MOUTH_COLOUR: [f32; 4] = [0.03, 0.03, 0.03, 1.0];
+const RAIL_COLOUR: [f32; 4] = [0.48, 0.47, 0.46, 1.0];
 /// Terrain without a picture.
 const GROUND_COLOUR: [f32; 4] = [0.45, 0.52, 0.35, 1.0];
 
@@ -24,6 +25,7 @@ struct Materials {
     marking: json::Index<json::Material>,
     concrete: Option<json::Index<json::Material>>,
     mouth: Option<json::Index<json::Material>>,
+    rail: Option<json::Index<json::Material>>,
 }
 
 pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -55,6 +57,11 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             .iter()
             .any(|r| r.attrs.tunnel && r.profile.is_some())
             .then(|| root.push(material("tunnel mouth", MOUTH_COLOUR, true))),
+        rail: net
+            .lanes
+            .iter()
+            .any(|l| l.allowed.contains(roadgen_ir::Mode::Tram))
+            .then(|| root.push(material("tram rail", RAIL_COLOUR, false))),
     };
     let mut bin: Vec<u8> = Vec::new();
     let mut nodes = Vec::new();
@@ -180,6 +187,7 @@ enum Kind {
     Marking,
     Concrete,
     Mouth,
+    Rail,
 }
 
 fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
@@ -188,6 +196,7 @@ fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
         Kind::Marking => &m.marking,
         Kind::Concrete => m.concrete.as_ref().expect("pushed when a road needs it"),
         Kind::Mouth => m.mouth.as_ref().expect("pushed when a road needs it"),
+        Kind::Rail => m.rail.as_ref().expect("pushed when a lane has trams"),
     }
 }
 
@@ -215,6 +224,7 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
             PartKind::Carriageway if r.attrs.tunnel => continue,
             PartKind::Carriageway => Kind::Road,
             PartKind::Marking => Kind::Marking,
+            PartKind::Rail => Kind::Rail,
             PartKind::DeckUnderside | PartKind::DeckSide | PartKind::PortalWall => Kind::Concrete,
             PartKind::PortalMouth => Kind::Mouth,
         };

@@ -23,11 +23,14 @@ pub enum Mode {
     /// Pedestrians (`foot`).
     Pedestrian,
     Emergency,
+    /// Trams, on rails: only lanes with tracks admit them (`railway=tram`), never a road's
+    /// lanes by default.
+    Tram,
 }
 
 impl Mode {
     /// Every mode, in the order the sets list them.
-    pub const ALL: [Mode; 9] = [
+    pub const ALL: [Mode; 10] = [
         Mode::Car,
         Mode::Taxi,
         Mode::Bus,
@@ -37,6 +40,7 @@ impl Mode {
         Mode::Bicycle,
         Mode::Pedestrian,
         Mode::Emergency,
+        Mode::Tram,
     ];
 
     /// The name the IR's serialisation, the GeoJSON and CityJSON attributes and the typemap use.
@@ -51,6 +55,7 @@ impl Mode {
             Mode::Bicycle => "bicycle",
             Mode::Pedestrian => "pedestrian",
             Mode::Emergency => "emergency",
+            Mode::Tram => "tram",
         }
     }
 
@@ -65,8 +70,10 @@ pub struct Modes(u16);
 
 impl Modes {
     pub const NONE: Modes = Modes(0);
-    /// Every road user.
-    pub const ALL: Modes = Modes((1 << Mode::ALL.len()) - 1);
+    /// Every road user: every mode but trams, which need rails.
+    pub const ALL: Modes = Modes(((1 << Mode::ALL.len()) - 1) & !(1 << Mode::Tram as u8));
+    /// Trams alone: what a tram track admits.
+    pub const TRAM: Modes = Modes::of(Mode::Tram);
     /// Motor vehicles only: what motorways admit.
     pub const MOTOR: Modes =
         Modes(Self::ALL.0 & !(1 << Mode::Bicycle as u8) & !(1 << Mode::Pedestrian as u8));
@@ -109,7 +116,7 @@ impl Modes {
         Mode::ALL.into_iter().filter(move |m| self.contains(*m))
     }
 
-    /// The modes not in the set.
+    /// The road users not in the set (trams are never in it).
     pub fn complement(self) -> Modes {
         Modes(Self::ALL.0 & !self.0)
     }
@@ -170,11 +177,14 @@ mod tests {
         assert_eq!(bus.names(), "bus emergency");
         assert!(Modes::MOTOR.contains(Mode::Hgv) && !Modes::MOTOR.contains(Mode::Bicycle));
         assert_eq!(Modes::MOTOR.complement().names(), "bicycle pedestrian");
-        assert_eq!(Modes::ALL.iter().count(), Mode::ALL.len());
         assert_eq!(
             serde_json::to_string(&bus).unwrap(),
             r#"["bus","emergency"]"#
         );
         assert_eq!(Mode::from_name("hgv"), Some(Mode::Hgv));
+        // Trams are a mode, but no road user: a road admits them only where it has rails.
+        assert_eq!(Modes::ALL.iter().count(), Mode::ALL.len() - 1);
+        assert!(!Modes::ALL.contains(Mode::Tram) && Modes::TRAM.contains(Mode::Tram));
+        assert!(!Modes::TRAM.complement().contains(Mode::Tram));
     }
 }

@@ -54,7 +54,7 @@ pub use semantic::{
 pub use sign::{ApproachSign, CrossingKind, PrioritySign, SegmentCrossing, SegmentSign};
 pub use source::{
     AttributeMapping, Member, MemberKind, SourceCrs, SourceData, SourceNode, SourceRelation,
-    SourceWay, Tags,
+    SourceWay, Tags, road_class,
 };
 pub use transit::{Stop, StopId};
 pub use walking::{Crossing, CrossingFoe, CrossingId, WalkingArea, WalkingAreaId};

@@ -23,6 +23,9 @@ pub enum PartKind {
     Carriageway,
     /// Painted lines, a little above the surface.
     Marking,
+    /// Tram rails along the lanes trams use, a little above the surface (the glTF draws them;
+    /// CityJSON's transportation surfaces have no kind for them).
+    Rail,
     /// A bridge deck's underside.
     DeckUnderside,
     /// A bridge deck's sides with their parapet (both faces).

@@ -5,6 +5,17 @@ use std::collections::BTreeMap;
 /// Tags in OSM's vocabulary (`highway`, `lanes`, `oneway`, ...). Ordered, so output is deterministic.
 pub type Tags = BTreeMap<String, String>;
 
+/// The road class of a way with these tags: its `highway` value; else `tram` for a tram track
+/// on its own (`railway=tram`), which the typemap describes like a road class. `None`: not a
+/// way roadgen builds.
+pub fn road_class(tags: &Tags) -> Option<&str> {
+    match (tags.get("highway"), tags.get("railway")) {
+        (Some(h), _) => Some(h),
+        (None, Some(r)) if r == "tram" => Some("tram"),
+        _ => None,
+    }
+}
+
 /// The CRS a reader found its coordinates in.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub enum SourceCrs {

@@ -16,6 +16,8 @@ pub fn lane_type(modes: Modes) -> &'static str {
     };
     if modes.contains(Mode::Car) {
         "driving"
+    } else if modes == Modes::TRAM {
+        "tram"
     } else if modes.is_empty() {
         "restricted"
     } else if modes.contains(Mode::Bus) && only(&[Mode::Bus, Mode::Taxi, Mode::Bicycle]) {
@@ -31,9 +33,10 @@ pub fn lane_type(modes: Modes) -> &'static str {
     }
 }
 
-/// OpenDRIVE's name of a road user (`e_accessRestrictionType`).
-fn restriction(m: Mode) -> &'static str {
-    match m {
+/// OpenDRIVE's name of a road user (`e_accessRestrictionType`); none for trams, which the
+/// list lacks (a lane's type `tram` says they use it).
+fn restriction(m: Mode) -> Option<&'static str> {
+    Some(match m {
         Mode::Car => "passengerCar",
         Mode::Taxi => "taxi",
         Mode::Bus => "bus",
@@ -43,22 +46,26 @@ fn restriction(m: Mode) -> &'static str {
         Mode::Bicycle => "bicycle",
         Mode::Pedestrian => "pedestrian",
         Mode::Emergency => "emergency",
-    }
+        Mode::Tram => return None,
+    })
 }
 
 /// The lane's access rule (`allow` or `deny`) and the road users it names; `None` for a lane
 /// anyone may use. A lane some may use only to reach a destination denies through traffic.
 pub fn rule(modes: Modes, destination_only: Modes) -> Option<(&'static str, Vec<&'static str>)> {
     if modes.contains(Mode::Car) {
-        let mut denied: Vec<_> = modes.complement().iter().map(restriction).collect();
+        let mut denied: Vec<_> = modes.complement().iter().filter_map(restriction).collect();
         if !destination_only.is_empty() {
             denied.push("throughTraffic");
         }
         (!denied.is_empty()).then_some(("deny", denied))
     } else if modes.is_empty() {
         Some(("allow", vec!["none"]))
+    } else if modes == Modes::TRAM {
+        // The lane type says it all.
+        None
     } else {
-        Some(("allow", modes.iter().map(restriction).collect()))
+        Some(("allow", modes.iter().filter_map(restriction).collect()))
     }
 }
 

@@ -4,7 +4,7 @@ use roadgen_ir::{Diagnostics, SourceData, SourceNode, SourceRelation, SourceWay}
 use std::collections::HashSet;
 
 pub(crate) fn is_road(tags: &roadgen_ir::Tags) -> bool {
-    tags.contains_key("highway")
+    roadgen_ir::road_class(tags).is_some()
 }
 
 /// A node that may map a public transport stop (the `topology` stage decides which kind, and

@@ -1,11 +1,11 @@
 //! Which SUMO vehicle classes may use a lane, from the road users the IR says it admits. SUMO's
 //! list of classes includes rail, water and air modes that no road carries; they are always
-//! disallowed. A lane cars may use is written with `disallow` (the classes it closes), another
+//! disallowed (trams only where the IR gives a lane rails). A lane cars may use is written with `disallow` (the classes it closes), another
 //! with `allow`, as netconvert writes whichever is shorter.
 
 use roadgen_ir::{Mode, Modes};
 
-const NOT_ON_ROADS: &str = "tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone";
+const NOT_ON_ROADS: &str = "rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone";
 
 /// SUMO's road vehicle classes in SUMO's own order, each with the road user it belongs to.
 const ROAD_CLASSES: &[(&str, Mode)] = &[
@@ -27,6 +27,7 @@ const ROAD_CLASSES: &[(&str, Mode)] = &[
     ("moped", Mode::Motorcycle),
     ("bicycle", Mode::Bicycle),
     ("evehicle", Mode::Car),
+    ("tram", Mode::Tram),
     ("custom1", Mode::Car),
     ("custom2", Mode::Car),
 ];
@@ -70,12 +71,18 @@ mod tests {
     fn written_as_netconvert_would() {
         assert_eq!(
             permission(Modes::ALL),
-            ("disallow", NOT_ON_ROADS.to_owned())
+            ("disallow", format!("tram {NOT_ON_ROADS}"))
         );
         assert_eq!(
             permission(Modes::MOTOR).1,
-            format!("pedestrian bicycle {NOT_ON_ROADS}")
+            format!("pedestrian bicycle tram {NOT_ON_ROADS}")
         );
+        // A street lane with rails in it admits trams too; a track only them.
+        assert_eq!(
+            permission(Modes::ALL.with(Mode::Tram, true)),
+            ("disallow", NOT_ON_ROADS.to_owned())
+        );
+        assert_eq!(permission(Modes::TRAM), ("allow", "tram".to_owned()));
         let bus = Modes::of(Mode::Bus).with(Mode::Emergency, true);
         assert_eq!(
             permission(bus),

@@ -1,7 +1,7 @@
 //! Road markings as thin strips a little above the surface: edge lines and the centre line
 //! solid, lines between lanes of one direction broken, but solid beside a lane for other road
-//! users (a bus lane). Along the Links only (not through
-//! Intersections), at the profile's heights.
+//! users (a bus lane); and tram rails, a pair along each lane trams use. Along the Links only
+//! (not through Intersections), at the profile's heights.
 
 use super::mesh::at;
 use roadgen_ir::{Network, Point2, Road, TriMesh};
@@ -17,6 +17,10 @@ const GAP: f64 = 6.0;
 /// profile's own station spacing, as the road surface is).
 const STEP: f64 = 5.0;
 const TOLERANCE: f64 = 0.01;
+/// Standard gauge between the rails' centres (1435 mm between their inner edges, plus a rail
+/// head), and a rail head's width (metres).
+const RAIL_CENTRES: f64 = 1.435 + 0.07;
+const RAIL_WIDTH: f64 = 0.07;
 /// Classes with edge lines, and those with a centre line; residential and service streets
 /// get only the lines between lanes of one direction (as they are usually painted).
 const EDGE_LINED: &[&str] = &["motorway", "trunk", "primary", "secondary", "tertiary"];
@@ -83,6 +87,36 @@ pub fn markings(net: &Network, road: &Road) -> TriMesh {
             for dash in dashes(&pts) {
                 ribbon(&mut m, &dash);
             }
+        }
+    }
+    m
+}
+
+/// The rails of the lanes of `road` that trams use: two strips each, a gauge apart, centred on
+/// the lane.
+pub fn rails(net: &Network, road: &Road) -> TriMesh {
+    let mut m = TriMesh::default();
+    let tracks: Vec<f64> = net
+        .lanes
+        .iter()
+        .filter(|l| l.road == road.id && l.allowed.contains(roadgen_ir::Mode::Tram))
+        .map(|l| l.offset)
+        .collect();
+    if tracks.is_empty() || road.seg_axis.len() < 2 {
+        return m;
+    }
+    let height = |s: f64| {
+        road.profile
+            .as_ref()
+            .map_or(0.0, |p| p.height_at(road.cut_start + s))
+            + LIFT
+    };
+    let axis = sample_axis(&road.seg_axis, &height);
+    for centre in tracks {
+        for side in [-0.5, 0.5] {
+            let line = offset_line(&axis, centre + side * RAIL_CENTRES);
+            let pts: Vec<(Point2, f64)> = line.iter().map(|&(p, s)| (p, height(s))).collect();
+            strip(&mut m, &pts, RAIL_WIDTH);
         }
     }
     m
@@ -175,8 +209,13 @@ fn dashes(pts: &[(Point2, f64)]) -> Vec<Vec<(Point2, f64)>> {
     out
 }
 
-/// A strip `WIDTH` wide along the points, facing up: two vertices per point (miter normals).
+/// A marking line: a strip `WIDTH` wide along the points.
 fn ribbon(m: &mut TriMesh, pts: &[(Point2, f64)]) {
+    strip(m, pts, WIDTH);
+}
+
+/// A strip `width` wide along the points, facing up: two vertices per point (miter normals).
+fn strip(m: &mut TriMesh, pts: &[(Point2, f64)], width: f64) {
     let pts: Vec<(Point2, f64)> = pts
         .iter()
         .enumerate()
@@ -193,7 +232,7 @@ fn ribbon(m: &mut TriMesh, pts: &[(Point2, f64)]) {
             pts[(i + 1).min(pts.len() - 1)].0,
         );
         let t = Point2::new(b.x - a.x, b.y - a.y).unit();
-        let n = Point2::new(-t.y * WIDTH / 2.0, t.x * WIDTH / 2.0);
+        let n = Point2::new(-t.y * width / 2.0, t.x * width / 2.0);
         let (p, h) = pts[i];
         m.positions.push(at(Point2::new(p.x - n.x, p.y - n.y), h));
         m.positions.push(at(Point2::new(p.x + n.x, p.y + n.y), h));

@@ -1,7 +1,7 @@
 //! Stage `surfaces`: the 3D model beside the ground mesh, as triangles in the IR ([`Scene`]), so the
 //! mesh writers (glTF, CityJSON) draw the same decks, portals and markings: bridge decks with
 //! their underside and sides, tunnel portals, the road surfaces the ground mesh does not carry,
-//! and the lane markings. Runs after the ground mesh, when an output needs meshes.
+//! and the lane markings and tram rails. Runs after the ground mesh, when an output needs meshes.
 
 mod markings;
 mod mesh;
@@ -73,6 +73,7 @@ fn road_parts(net: &Network, r: &Road, in_ground: &BTreeSet<Surface>) -> Vec<Par
         }
     }
     push(PartKind::Marking, markings::markings(net, r));
+    push(PartKind::Rail, markings::rails(net, r));
     parts
 }
 
