@@ -204,8 +204,9 @@ struct GraphArgs {
     #[arg(long, value_name = "WHICH", num_args = 0..=1, default_missing_value = "mapped")]
     cycleways: Option<CyclewaysArg>,
     /// Bus and tram stops where OSM maps them (`highway=bus_stop`, `public_transport=platform`
-    /// or `stop_position`, `railway=tram_stop`), on the kerb lane of their side of the road:
-    /// SUMO `busStop`s in NAME.add.xml, OpenDRIVE stations, a GeoJSON layer.
+    /// or `stop_position`, `railway=tram_stop`), on the kerb lane of their side of the road
+    /// (a tram stop on the lane with rails, with `--classes tram`): SUMO `busStop`s in
+    /// NAME.add.xml, OpenDRIVE stations, a GeoJSON layer.
     #[arg(long)]
     stops: bool,
 }

@@ -1,8 +1,9 @@
 //! Trams (issue 22), on the fixture `common::fixtures::trams`: rails in a street's innermost
 //! lanes (`embedded_rails=tram`), a track of its own leaving the street at a junction, and a
 //! level crossing with another street. The tram lanes are joined to each other through the
-//! junctions and to nothing else; they conflict with the street traffic they cross; sumo runs a
-//! tram along the line and back; every writer's output is pinned.
+//! junctions and to nothing else; they conflict with the street traffic they cross; the tram
+//! stop is on the track; sumo runs a tram along the line, stopping there, and back; every
+//! writer's output is pinned.
 
 mod common;
 
@@ -14,6 +15,7 @@ fn trams(dir: &std::path::Path) -> roadgen::Outcome {
     std::fs::write(&input, common::fixtures::trams()).unwrap();
     let options = BuildOptions {
         extra_classes: vec!["tram".into()],
+        stops: true,
         ..BuildOptions::default()
     };
     build(&input, &options, &Silent).unwrap()
@@ -87,6 +89,13 @@ fn tram_lanes_are_in_the_street_and_on_their_own_track_and_join_only_each_other(
         })
         .count();
     assert!(street_foes >= 4, "{street_foes}");
+    // The tram stop stands on the track's eastbound lane, 40 m long round its node.
+    assert_eq!(net.stops.len(), 1);
+    let stop = &net.stops[0];
+    let lane = &net.lanes[stop.lane.index()];
+    assert_eq!((stop.node, stop.name.as_deref()), (9, Some("Depot")));
+    assert!(lane.forward && lane.allowed == Modes::TRAM, "{lane:?}");
+    assert!((stop.end - stop.start - 40.0).abs() < 1e-9);
 }
 
 /// sumo drives a tram from the west end of Tram Street along the track to its end and back.
@@ -115,10 +124,10 @@ fn sumo_runs_a_tram_along_the_line_and_back() {
         &net_file,
         r#"<routes>
 <vType id="tram" vClass="tram"/>
-<vehicle id="out" type="tram" depart="0"><route edges="30#0 32#0 32#1"/></vehicle>
+<vehicle id="out" type="tram" depart="0"><route edges="30#0 32#0 32#1"/><stop busStop="stop_9" duration="20"/></vehicle>
 <vehicle id="back" type="tram" depart="0"><route edges="-32#1 -32#0 -30#0"/></vehicle>
 </routes>"#,
-        &[],
+        &[&dir.path().join("trams.add.xml")],
         &["--tripinfo-output"],
     )
     .try_into()
@@ -130,6 +139,9 @@ fn sumo_runs_a_tram_along_the_line_and_back() {
             .unwrap_or_else(|| panic!("tram {id} did not arrive: {trips}"));
         let length: f64 = common::attr(line, "routeLength").unwrap().parse().unwrap();
         assert!(length > 550.0, "{line}");
+        // The tram out stops 20 s at the stop; the one back passes it.
+        let stopped: f64 = common::attr(line, "stopTime").unwrap().parse().unwrap();
+        assert_eq!(stopped > 0.0, id == "out", "{line}");
     }
 }
 

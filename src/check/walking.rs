@@ -85,7 +85,10 @@ pub fn check_stops(net: &Network) -> Violations {
         let length = crate::geometry::polyline::length(&lane.centre);
         let ok = s.id.index() == i
             && lane.kind.is_vehicle_way()
-            && lane.allowed.contains(Mode::Bus)
+            && lane.allowed.contains(match s.kind {
+                roadgen_ir::StopKind::Bus => Mode::Bus,
+                roadgen_ir::StopKind::Tram => Mode::Tram,
+            })
             && 0.0 <= s.start
             && s.start < s.end
             && s.end <= length + 1e-6;

@@ -3,7 +3,9 @@
 //! stop positions rarely say which way, and a pole mapped on the way is usually on the forward
 //! kerb); a platform or pole beside a road stands on the side it is on. The lane is the one of
 //! that side's direction nearest the kerb that admits the stop's vehicles (a bus lane where there
-//! is one), and the stop a stretch of [`STOP_LENGTH`] of it centred where the stop is.
+//! is one; for a tram stop, the lane with rails), and the stop a stretch of its kind's length
+//! ([`STOP_LENGTH`], [`TRAM_STOP_LENGTH`]) of it centred where the stop is. A platform beside a
+//! one-way track (or road) serves the direction there is.
 
 use super::{Built, Context};
 use crate::BuildError;
@@ -14,11 +16,14 @@ use rstar::{AABB, RTree};
 
 /// How long a stop is along its lane (metres): a 12 m bus and room to pull in.
 pub const STOP_LENGTH: f64 = 20.0;
+/// A tram stop's length (metres): a 30 m tram with room.
+pub const TRAM_STOP_LENGTH: f64 = 40.0;
 /// Stops farther than this from every road (metres) are left out: they serve a road not in the
 /// network (a busway, a road of a class not asked for).
 pub const STOP_REACH: f64 = 25.0;
 
-pub const TRAM_STOP: &str = "tram stop (no tram lanes yet: left out)";
+pub const TRAM_STOP: &str =
+    "tram stop with no tram lanes built (left out; --classes tram builds them)";
 
 pub const UNPLACED: &str = "public transport stop with no lane for it within reach (left out)";
 
@@ -38,10 +43,12 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             })
             .collect(),
     );
+    let trams = net.lanes.iter().any(|l| l.allowed.contains(Mode::Tram));
     let mut stops = Vec::new();
     for p in &b.graph.stops {
-        let mode = match p.kind {
-            StopKind::Bus => Mode::Bus,
+        let (mode, stop_length) = match p.kind {
+            StopKind::Bus => (Mode::Bus, STOP_LENGTH),
+            StopKind::Tram if trams => (Mode::Tram, TRAM_STOP_LENGTH),
             StopKind::Tram => {
                 cx.diagnostics
                     .warn(TRAM_STOP, || format!("node {}", p.node));
@@ -71,13 +78,16 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
             let left = tangent.cross(p.pos - polyline::point_at(&r.seg_axis, s)) > 0.0;
             // Forward traffic keeps to the right under right-hand traffic.
             let forward = p.on_road || left != (net.driving_side == DrivingSide::Right);
-            let lane = [r.left_link, r.right_link]
-                .iter()
-                .flat_map(|k| &net.links[*k].lanes)
-                .map(|l| &net.lanes[*l])
-                .filter(|l| l.forward == forward && l.kind.is_vehicle_way())
-                .filter(|l| l.allowed.contains(mode))
-                .min_by_key(|l| l.index_from_kerb);
+            let serving = |forward: bool| {
+                [r.left_link, r.right_link]
+                    .iter()
+                    .flat_map(|k| &net.links[*k].lanes)
+                    .map(|l| &net.lanes[*l])
+                    .filter(|l| l.forward == forward && l.kind.is_vehicle_way())
+                    .filter(|l| l.allowed.contains(mode))
+                    .min_by_key(|l| l.index_from_kerb)
+            };
+            let lane = serving(forward).or_else(|| serving(!forward).filter(|_| r.attrs.oneway));
             if let Some(lane) = lane {
                 best = Some((d, lane));
             }
@@ -88,7 +98,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         };
         let (at, _) = polyline::project(&lane.centre, p.pos);
         let length = polyline::length(&lane.centre);
-        let half = (STOP_LENGTH / 2.0).min(length / 2.0);
+        let half = (stop_length / 2.0).min(length / 2.0);
         let centre = at.clamp(half, length - half);
         stops.push(Stop {
             id: StopId::new(stops.len()),

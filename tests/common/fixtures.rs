@@ -167,7 +167,8 @@ pub fn street() -> String {
 /// Trams, as OSM's tram mapping guide draws them: Tram Street carries its rails on the
 /// carriageway (`embedded_rails=tram`) from the west to a junction with a cross street, where the
 /// track leaves the street for an alignment of its own (`railway=tram`, one track used both
-/// ways) that crosses another street at a level crossing 200 m on and ends 200 m beyond it.
+/// ways) that crosses another street at a level crossing 200 m on and ends 200 m beyond it, with
+/// a tram stop on it 100 m after the crossing.
 pub fn trams() -> String {
     let mut s = String::from("<osm version=\"0.6\">\n");
     s += &node(1, -200.0, 0.0);
@@ -181,6 +182,10 @@ pub fn trams() -> String {
     s += &node(6, 0.0, -120.0);
     s += &node(7, 200.0, 120.0);
     s += &node(8, 200.0, -120.0);
+    s += &node(9, 300.0, 0.0).replace(
+        "/>",
+        "><tag k=\"railway\" v=\"tram_stop\"/><tag k=\"name\" v=\"Depot\"/></node>",
+    );
     s += &way(
         30,
         &[1, 2],
@@ -193,7 +198,7 @@ pub fn trams() -> String {
     s += &way(31, &[5, 2, 6], &[("highway", "residential")]);
     s += &way(
         32,
-        &[2, 3, 4],
+        &[2, 3, 9, 4],
         &[("railway", "tram"), ("railway:preferred_direction", "both")],
     );
     s += &way(33, &[7, 3, 8], &[("highway", "residential")]);
