@@ -33,7 +33,9 @@ enum Command {
   roadgen build andorra.osm.pbf --dem andorra_dem.tif --formats opendrive -o out
   roadgen build roads.shp --crs 25831 --formats report -o out
   roadgen build city.osm --typemap my-types.toml --classes track --name city -o out
-  roadgen build oakham.osm --driving-side left --formats sumo,opendrive -o out")]
+  roadgen build oakham.osm --driving-side left --formats sumo,opendrive -o out
+  roadgen build city.osm.pbf --sidewalks --cycleways guess --stops \\
+      --classes footway,pedestrian,steps,cycleway,tram --formats sumo -o out   # every mode")]
     Build {
         /// Road axes: .osm, .osm.gz, .osm.pbf, .shp (with .dbf and .prj), .geojson.
         input: PathBuf,
