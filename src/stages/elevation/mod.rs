@@ -505,13 +505,11 @@ fn needed(line: &[Point2], heights: &[f64]) -> Vec<usize> {
         return (0..n).collect();
     }
     let along = polyline::stations(line);
-    // Runs between bends: the points where the direction changes stay.
+    // Runs between bends: the points where the direction changes stay, and so do those beside a
+    // segment of no length (no direction to compare: a bend right after a repeated point read as
+    // straight, was dropped, and cut its corner off the lane, which then ended short of a stop).
     let bends: Vec<usize> = (0..n)
-        .filter(|&k| {
-            k == 0
-                || k == n - 1
-                || (line[k] - line[k - 1]).cross(line[k + 1] - line[k]).abs() > 1e-9
-        })
+        .filter(|&k| k == 0 || k == n - 1 || turns(line[k - 1], line[k], line[k + 1]))
         .collect();
     let mut out = Vec::with_capacity(bends.len());
     for w in bends.windows(2) {
@@ -525,6 +523,14 @@ fn needed(line: &[Point2], heights: &[f64]) -> Vec<usize> {
         }
     }
     out
+}
+
+/// Whether a line through `a`, `b`, `c` changes direction at `b` (by more than a nanoradian), or
+/// has no direction on one side of it.
+fn turns(a: Point2, b: Point2, c: Point2) -> bool {
+    let (u, w) = (b - a, c - b);
+    let scale = u.norm() * w.norm();
+    scale < 1e-18 || u.cross(w).abs() > 1e-9 * scale || u.dot(w) < 0.0
 }
 
 /// Lane points are found on the axis by their nearest point, which sticks at the axis' vertices
@@ -594,5 +600,28 @@ fn ease_ends(line: &[Point2], heights: &mut [f64], first: f64, last: f64) {
     heights[0] = first;
     if n > 1 {
         heights[n - 1] = last;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bend_after_a_repeated_point_is_kept() {
+        let p = |x, y| Point2::new(x, y);
+        let line = [p(0.0, 0.0), p(1.0, 0.0), p(1.0, 0.0), p(1.0, 1.0)];
+        // Heights on one straight grade: only the shape needs points.
+        let heights = [0.0, 1.0, 1.0, 2.0];
+        let keep = needed(&line, &heights);
+        let kept: Vec<Point2> = keep.iter().map(|&k| line[k]).collect();
+        assert!((polyline::length(&kept) - 2.0).abs() < 1e-12, "{kept:?}");
+    }
+
+    #[test]
+    fn straight_runs_lose_the_points_their_heights_do_not_need() {
+        let line: Vec<Point2> = (0..=10).map(|k| Point2::new(k as f64, 0.0)).collect();
+        let heights: Vec<f64> = (0..=10).map(|k| 0.05 * k as f64).collect();
+        assert_eq!(needed(&line, &heights), vec![0, 10]);
     }
 }
