@@ -4,16 +4,18 @@
 //! [`Outcome`], so a writer that takes one only ever sees a checked network.
 
 use crate::check::Checked;
+use crate::geometry::overlay::OVERLAP_TOLERANCE;
 use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
-    Built, Context, PassId, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
+    Built, Context, PassId, Stats, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
     intersections, junctions, lanes, links, merge, outlines, roads, stops, surfaces, topology,
     walking, widths,
 };
 use crate::summary::{SourceSummary, Summary};
 use crate::{BuildError, BuildOptions};
-use roadgen_ir::{Diagnostics, Network, RoadGraph, SourceData};
+use roadgen_ir::{Diagnostics, Network, RoadGraph, SegmentId, Side, SourceData};
+use std::collections::BTreeSet;
 use std::path::Path;
 
 /// Told when each step starts and ends, so a front end can show progress. The library prints nothing.
@@ -68,11 +70,7 @@ pub fn build(
     let mut b = run.make(PassId::Roads, |cx| roads::run(cx, graph))?;
     run.apply(PassId::Widths, &mut b, widths::run)?;
     let cuts = run.merge_short_roads(&mut b)?;
-    run.apply(PassId::Intersections, &mut b, |cx, b| {
-        intersections::run(cx, b, cuts)
-    })?;
-    run.apply(PassId::Links, &mut b, links::run)?;
-    run.apply(PassId::Clearance, &mut b, clearance::run)?;
+    let mut b = run.make_room(b, cuts)?;
     run.apply(PassId::Outlines, &mut b, outlines::run)?;
     run.apply(PassId::Lanes, &mut b, lanes::run)?;
     run.apply(PassId::ILanes, &mut b, ilanes::run)?;
@@ -243,6 +241,54 @@ impl<'a> Run<'a> {
         Ok(cuts)
     }
 
+    /// Stages `intersections`, `links` and `clearance`, and a fixed point the pipeline drives
+    /// around them: where surfaces still overlap after the cuts (a slip road mapped past a
+    /// junction's corner, a service road beside a mid-block crossing), the walkways and cycle
+    /// lanes on the crowded sides are given up and the three stages run again from the roads as
+    /// they were, with cuts planned anew; at most [`MAKE_ROOM_ROUNDS`] times. Narrower roads need
+    /// shorter cuts, so the junctions merged for short roads stay as they are.
+    fn make_room(&mut self, b: Built, cuts: Cuts) -> Result<Built, BuildError> {
+        let saved = (
+            b.clone(),
+            self.cx.diagnostics.clone(),
+            self.cx.stats.clone(),
+        );
+        let mut given_up = BTreeSet::new();
+        // The last round's result and its overlap left: a round that leaves no less is undone
+        // (walkways given up for nothing).
+        let mut last: Option<(f64, (Built, Diagnostics, Stats))> = None;
+        let (mut b, mut cuts) = (b, cuts);
+        for round in 0.. {
+            self.apply(PassId::Intersections, &mut b, |cx, b| {
+                intersections::run(cx, b, cuts)
+            })?;
+            self.apply(PassId::Links, &mut b, links::run)?;
+            self.apply(PassId::Clearance, &mut b, clearance::run)?;
+            let (left, crowded) = clearance::crowding(&b.network);
+            if let Some((before, state)) = last.take()
+                && left >= before - OVERLAP_TOLERANCE
+            {
+                (b, self.cx.diagnostics, self.cx.stats) = state;
+                break;
+            }
+            let crowded: Vec<_> = crowded
+                .into_iter()
+                .filter(|&(s, side)| has_side_ways(&b.graph.segment(s).attrs, side))
+                .filter(|k| !given_up.contains(k))
+                .collect();
+            if round == MAKE_ROOM_ROUNDS || crowded.is_empty() {
+                break;
+            }
+            let state = (b, self.cx.diagnostics.clone(), self.cx.stats.clone());
+            last = Some((left, state));
+            given_up.extend(crowded);
+            (b, self.cx.diagnostics, self.cx.stats) = saved.clone();
+            give_up(&mut b, &given_up, &mut self.cx.diagnostics);
+            cuts = cuts::plan(&b.graph, &b.network.roads);
+        }
+        Ok(b)
+    }
+
     /// Measures the checked network and summarises the build.
     fn finish(self, graph: RoadGraph, network: Network, source: SourceSummary) -> Outcome {
         self.progress.start("measuring");
@@ -258,6 +304,45 @@ impl<'a> Run<'a> {
             diagnostics,
             summary,
         }
+    }
+}
+
+/// Rounds of giving up walkways where surfaces overlap (each round is the Intersections, Links
+/// and cuts again); two take what Andorra and Porto need.
+const MAKE_ROOM_ROUNDS: usize = 2;
+
+/// The warning for a walkway or cycle lane given up to make room.
+pub const MADE_ROOM: &str =
+    "walkway or cycle lane given up where the road surfaces still overlapped (mapped too close)";
+
+/// Whether `attrs` has a walkway or a cycle lane on `side`.
+fn has_side_ways(attrs: &roadgen_ir::RoadAttrs, side: Side) -> bool {
+    match side {
+        Side::Left => attrs.sidewalk_left > 0.0 || attrs.cycle_left.is_some(),
+        Side::Right => attrs.sidewalk_right > 0.0 || attrs.cycle_right.is_some(),
+    }
+}
+
+/// Takes the walkways and cycle lanes off the `sides` of their segments, in the graph and in the
+/// roads made of them, each a warning.
+fn give_up(b: &mut Built, sides: &BTreeSet<(SegmentId, Side)>, diagnostics: &mut Diagnostics) {
+    for &(s, side) in sides {
+        let attrs = &mut b.graph.segments[s.index()].attrs;
+        if !has_side_ways(attrs, side) {
+            continue;
+        }
+        widths::give_up_side(attrs, side == Side::Left, f64::INFINITY);
+        let attrs = attrs.clone();
+        let way = b.graph.segments[s.index()].way_id;
+        for r in b.network.roads.iter_mut().filter(|r| r.segment == s) {
+            r.attrs = attrs.clone();
+        }
+        diagnostics.warn(MADE_ROOM, || {
+            format!(
+                "way {way}, {} side",
+                if side == Side::Left { "left" } else { "right" }
+            )
+        });
     }
 }
 

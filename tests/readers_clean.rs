@@ -168,6 +168,16 @@ fn andorra_clip_polygons_are_valid_as_written() {
         (q.invalid_link_polygons, q.invalid_intersection_polygons),
         (0, 0)
     );
+    // Surfaces on one level apart, the walkways given up where junctions crowd each other.
+    assert_eq!(
+        (
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections,
+            q.overlapping_intersections
+        ),
+        (0, 0, 0),
+        "{q:?}"
+    );
     assert!(
         o.network().walking_areas.len() > 1000,
         "{}",

@@ -479,3 +479,64 @@ fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
     };
     assert!(walks(21) && walks(22) && !walks(23));
 }
+
+/// A T-junction of two residential streets with sidewalks (way 10 along x, way 11 north from
+/// it) and a service road (12) drawn 9 m beside way 11, its dead end 2 m from way 10's axis: the
+/// junction's north-east corner and way 10's north walkway reach over it. The build gives up way
+/// 10's walkway on that side east of the junction (its left), keeps the others, and leaves no same-level overlap.
+#[test]
+fn a_walkway_under_a_road_mapped_past_the_corner_gives_way() {
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, -100.0, 0.0),
+        (2, 0.0, 0.0),
+        (3, 100.0, 0.0),
+        (4, 0.0, 100.0),
+        (5, 9.0, 100.0),
+        (6, 9.0, 2.0),
+    ] {
+        s += &osm_node(id, x, y);
+    }
+    let street = [("highway", "residential"), ("sidewalk", "both")];
+    s += &osm_way(10, &[1, 2, 3], &street);
+    s += &osm_way(11, &[2, 4], &street);
+    s += &osm_way(12, &[5, 6], &[("highway", "service")]);
+    s += "</osm>\n";
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("corner.osm");
+    std::fs::write(&input, s).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let warnings = &o.summary().warnings;
+    let made_room = warnings
+        .get(roadgen::pipeline::MADE_ROOM)
+        .unwrap_or_else(|| panic!("{warnings:?}"));
+    assert_eq!(made_room.count, 1, "{made_room:?}");
+    let net = o.network();
+    let walkways = |from: i64, to: i64| {
+        let r = net
+            .roads
+            .iter()
+            .find(|r| (r.start_node, r.end_node) == (from, to));
+        let a = &r.unwrap().attrs;
+        (a.sidewalk_left > 0.0, a.sidewalk_right > 0.0)
+    };
+    // Way 10 east of the junction gives up its north (left) walkway; west of it and way 11 keep
+    // both.
+    assert_eq!(walkways(2, 3), (false, true));
+    assert_eq!(walkways(1, 2), (true, true));
+    assert_eq!(walkways(2, 4), (true, true));
+    let q = &o.summary().network.quality;
+    assert_eq!(
+        (
+            q.overlapping_links,
+            q.links_overlapping_foreign_intersections,
+            q.overlapping_intersections
+        ),
+        (0, 0, 0),
+        "{q:?}"
+    );
+}

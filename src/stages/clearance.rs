@@ -19,7 +19,7 @@ use crate::geometry::overlay::OVERLAP_TOLERANCE;
 use crate::geometry::overlay::{SNAP_DISTANCE, envelope, outer_ring, to_geo};
 use crate::geometry::{polygon, polyline};
 use geo::{Area, BooleanOps};
-use roadgen_ir::{Network, Point2, Road, RoadGraph, Side};
+use roadgen_ir::{Network, Point2, Road, RoadGraph, SegmentId, Side};
 use rstar::primitives::{GeomWithData, Rectangle};
 
 /// The warning for a Link cut back.
@@ -39,44 +39,8 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         network: net,
         ..
     } = b;
-    // Cuts only shrink polygons, so boxes taken now stay supersets.
-    let tree = rstar::RTree::bulk_load(
-        net.intersections
-            .iter()
-            .enumerate()
-            .map(|(i, x)| (Surface::Intersection(i), &x.polygon))
-            .chain(
-                net.links
-                    .iter()
-                    .enumerate()
-                    .map(|(i, l)| (Surface::Link(i), &l.polygon)),
-            )
-            .map(|(s, ring)| GeomWithData::new(Rectangle::from_aabb(envelope(ring)), s))
-            .collect(),
-    );
-    // The overlapping pairs, each once (Intersections against later Intersections, Links against
-    // every Intersection and later Links), in input order: the R-tree's order is not the input's,
-    // and the cuts' order must be (same input, same bytes).
-    let surfaces = (0..net.intersections.len())
-        .map(Surface::Intersection)
-        .chain((0..net.links.len()).map(Surface::Link));
-    let mut pairs = Vec::new();
-    for me in surfaces {
-        let mut others: Vec<Surface> = tree
-            .locate_in_envelope_intersecting(envelope(ring(net, me)))
-            .map(|h| h.data)
-            .filter(|&o| {
-                let once = match (me, o) {
-                    (Surface::Intersection(_), Surface::Link(_)) => false,
-                    (Surface::Link(_), Surface::Intersection(_)) => true,
-                    _ => o > me,
-                };
-                once && apart(net, me, o) && overlap(net, me, o) > OVERLAP_TOLERANCE
-            })
-            .collect();
-        others.sort();
-        pairs.extend(others.into_iter().map(|o| (me, o)));
-    }
+    // Cuts only shrink polygons, so they make no new pairs: those found now are all there are.
+    let pairs = overlapping_pairs(net);
     let mut clipped_intersections = std::collections::BTreeSet::new();
     // A cut changes what a later pair sees, and cuts only shrink surfaces (no new pairs): a
     // second sweep takes what the first left.
@@ -119,6 +83,91 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     }
     cx.stats.clipped_intersections = clipped_intersections.len() as u64;
     Ok(())
+}
+
+/// The pairs of surfaces that overlap although they should be apart, each once (Intersections
+/// against later Intersections, Links against every Intersection and later Links), in input
+/// order: the R-tree's order is not the input's, and the cuts' order must be (same input, same
+/// bytes).
+fn overlapping_pairs(net: &Network) -> Vec<(Surface, Surface)> {
+    let tree = rstar::RTree::bulk_load(
+        net.intersections
+            .iter()
+            .enumerate()
+            .map(|(i, x)| (Surface::Intersection(i), &x.polygon))
+            .chain(
+                net.links
+                    .iter()
+                    .enumerate()
+                    .map(|(i, l)| (Surface::Link(i), &l.polygon)),
+            )
+            .map(|(s, ring)| GeomWithData::new(Rectangle::from_aabb(envelope(ring)), s))
+            .collect(),
+    );
+    let surfaces = (0..net.intersections.len())
+        .map(Surface::Intersection)
+        .chain((0..net.links.len()).map(Surface::Link));
+    let mut pairs = Vec::new();
+    for me in surfaces {
+        let mut others: Vec<Surface> = tree
+            .locate_in_envelope_intersecting(envelope(ring(net, me)))
+            .map(|h| h.data)
+            .filter(|&o| {
+                let once = match (me, o) {
+                    (Surface::Intersection(_), Surface::Link(_)) => false,
+                    (Surface::Link(_), Surface::Intersection(_)) => true,
+                    _ => o > me,
+                };
+                once && apart(net, me, o) && overlap(net, me, o) > OVERLAP_TOLERANCE
+            })
+            .collect();
+        others.sort();
+        pairs.extend(others.into_iter().map(|o| (me, o)));
+    }
+    pairs
+}
+
+/// Where surfaces still overlap after the cuts: the overlaps' total area (m²), and the sides of
+/// roads whose walkway and cycle lane should make room there, by the road's segment (sorted, each
+/// once): each Link's own side, and of an Intersection the leg side whose outer corner lies
+/// nearest the overlap (its kerb corner is what reached over).
+pub fn crowding(net: &Network) -> (f64, Vec<(SegmentId, Side)>) {
+    let (mut area, mut sides) = (0.0, std::collections::BTreeSet::new());
+    for (a, b) in overlapping_pairs(net) {
+        let common = surface_against(net, a, b).intersection(&surface_against(net, b, a));
+        area += common.unsigned_area();
+        let Some(at) = geo::Centroid::centroid(&common) else {
+            continue;
+        };
+        let at = Point2::new(at.x(), at.y());
+        for s in [a, b] {
+            let side = match s {
+                Surface::Link(l) => Some((road_of(net, l).segment, net.links[l].side)),
+                Surface::Intersection(i) => nearest_corner(net, i, at),
+            };
+            sides.extend(side);
+        }
+    }
+    (area, sides.into_iter().collect())
+}
+
+/// The leg of Intersection `i` and its side whose cut point (the outer corner of its cut line)
+/// lies nearest `at`.
+fn nearest_corner(net: &Network, i: usize, at: Point2) -> Option<(SegmentId, Side)> {
+    let x = &net.intersections[i];
+    x.links
+        .iter()
+        .flat_map(|(m, _)| {
+            let r = road_of(net, m.index());
+            let at_end = r.end == Some(x.id) && r.start != Some(x.id);
+            let hw = r.attrs.width / 2.0;
+            [(hw, Side::Left), (-hw, Side::Right)].map(|(d, side)| {
+                let corner = super::ends::seg_end_point(r, at_end, d);
+                (corner.distance(at), (r.segment, side))
+            })
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+        .map(|(_, side)| side)
 }
 
 fn overlap(net: &Network, a: Surface, b: Surface) -> f64 {

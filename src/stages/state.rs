@@ -18,6 +18,7 @@ pub struct Context<'a> {
 }
 
 /// The state from the `roads` stage on: the graph, each segment's smoothed axis, the network.
+#[derive(Clone)]
 pub struct Built {
     pub graph: RoadGraph,
     pub axes: Axes,
@@ -60,6 +61,7 @@ pub struct Stats {
 
 /// Every segment's smoothed axis, by segment (those inside a joined junction too: its
 /// Intersection's outline covers them): the `roads` stage's, for the Intersections.
+#[derive(Clone)]
 pub struct Axes(Vec<Vec<Point2>>);
 
 impl Axes {

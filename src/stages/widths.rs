@@ -169,7 +169,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
 /// Narrows the walkway and cycle lane on one side (`left`, else right) of `attrs` by `excess`
 /// metres in proportion, dropping those that end below their minimum; the carriageway keeps its
 /// width, so the road may end narrower than asked.
-fn give_up_side(attrs: &mut RoadAttrs, left: bool, excess: f64) {
+pub fn give_up_side(attrs: &mut RoadAttrs, left: bool, excess: f64) {
     let (walk, cycle) = if left {
         (&mut attrs.sidewalk_left, &mut attrs.cycle_left)
     } else {

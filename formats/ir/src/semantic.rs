@@ -14,7 +14,7 @@ pub type LaneId = Id<Lane>;
 pub type ILaneId = Id<ILane>;
 
 /// Which half of a road, looking along its axis (start to end).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 pub enum Side {
     Left,
     Right,
