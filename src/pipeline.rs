@@ -263,8 +263,8 @@ impl<'a> Run<'a> {
                 intersections::run(cx, b, cuts)
             })?;
             self.apply(PassId::Links, &mut b, links::run)?;
-            self.apply(PassId::Clearance, &mut b, clearance::run)?;
-            let (left, crowded) = clearance::crowding(&b.network);
+            let overlaps = self.apply(PassId::Clearance, &mut b, clearance::run)?;
+            let (left, crowded) = overlaps.crowding(&b.network);
             if let Some((before, state)) = last.take()
                 && left >= before - OVERLAP_TOLERANCE
             {

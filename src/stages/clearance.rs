@@ -33,7 +33,10 @@ enum Surface {
     Link(usize),
 }
 
-pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
+/// The pairs of surfaces that overlapped before the cuts: the only ones that can overlap after.
+pub struct Overlaps(Vec<(Surface, Surface)>);
+
+pub fn run(cx: &mut Context, b: &mut Built) -> Result<Overlaps, BuildError> {
     let Built {
         graph,
         network: net,
@@ -82,7 +85,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         }
     }
     cx.stats.clipped_intersections = clipped_intersections.len() as u64;
-    Ok(())
+    Ok(Overlaps(pairs))
 }
 
 /// The pairs of surfaces that overlap although they should be apart, each once (Intersections
@@ -127,28 +130,34 @@ fn overlapping_pairs(net: &Network) -> Vec<(Surface, Surface)> {
     pairs
 }
 
-/// Where surfaces still overlap after the cuts: the overlaps' total area (m²), and the sides of
-/// roads whose walkway and cycle lane should make room there, by the road's segment (sorted, each
-/// once): each Link's own side, and of an Intersection the leg side whose outer corner lies
-/// nearest the overlap (its kerb corner is what reached over).
-pub fn crowding(net: &Network) -> (f64, Vec<(SegmentId, Side)>) {
-    let (mut area, mut sides) = (0.0, std::collections::BTreeSet::new());
-    for (a, b) in overlapping_pairs(net) {
-        let common = surface_against(net, a, b).intersection(&surface_against(net, b, a));
-        area += common.unsigned_area();
-        let Some(at) = geo::Centroid::centroid(&common) else {
-            continue;
-        };
-        let at = Point2::new(at.x(), at.y());
-        for s in [a, b] {
-            let side = match s {
-                Surface::Link(l) => Some((road_of(net, l).segment, net.links[l].side)),
-                Surface::Intersection(i) => nearest_corner(net, i, at),
+impl Overlaps {
+    /// Where surfaces still overlap after the cuts: the overlaps' total area (m²), and the sides
+    /// of roads whose walkway and cycle lane should make room there, by the road's segment
+    /// (sorted, each once): each Link's own side, and of an Intersection the leg side whose outer
+    /// corner lies nearest the overlap (its kerb corner is what reached over).
+    pub fn crowding(&self, net: &Network) -> (f64, Vec<(SegmentId, Side)>) {
+        let (mut area, mut sides) = (0.0, std::collections::BTreeSet::new());
+        for &(a, b) in &self.0 {
+            let common = surface_against(net, a, b).intersection(&surface_against(net, b, a));
+            let left = common.unsigned_area();
+            if left <= OVERLAP_TOLERANCE {
+                continue;
+            }
+            area += left;
+            let Some(at) = geo::Centroid::centroid(&common) else {
+                continue;
             };
-            sides.extend(side);
+            let at = Point2::new(at.x(), at.y());
+            for s in [a, b] {
+                let side = match s {
+                    Surface::Link(l) => Some((road_of(net, l).segment, net.links[l].side)),
+                    Surface::Intersection(i) => nearest_corner(net, i, at),
+                };
+                sides.extend(side);
+            }
         }
+        (area, sides.into_iter().collect())
     }
-    (area, sides.into_iter().collect())
 }
 
 /// The leg of Intersection `i` and its side whose cut point (the outer corner of its cut line)
