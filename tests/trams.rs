@@ -171,3 +171,35 @@ fn the_trams_are_pinned_in_every_writer() {
         });
     }
 }
+
+/// On a flat terrain the rails go on through both junctions the line crosses (nodes of their
+/// own, beside the junction's surface), and they stay off the ground sheet: check-gltf finds it
+/// closed (no hole edges, no non-manifold edge) with the rails drawn.
+#[test]
+fn rails_cross_the_junctions_over_a_closed_ground() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("trams.osm");
+    std::fs::write(&input, common::fixtures::trams()).unwrap();
+    let options = BuildOptions {
+        extra_classes: vec!["tram".into()],
+        flat_outside: Some(0.0),
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let scene = o.network().scene.as_ref().unwrap();
+    let crossed = scene
+        .intersection_rails
+        .iter()
+        .filter(|m| !m.triangles.is_empty())
+        .count();
+    assert_eq!(crossed, 2);
+    let glb = common::write_format(&o, dir.path(), "trams", "gltf");
+    let Some(checker) = common::shared_tool("check-gltf") else {
+        return;
+    };
+    let r = common::run_checker(&checker, &[glb[0].to_str().unwrap(), "--ground"]);
+    let text = &r["output"];
+    assert!(text.contains("validator_result: PASS"), "{text}");
+    assert!(text.contains("hole_edges: 0 in 0 holes"), "{text}");
+    assert!(text.contains("nonmanifold_edges: 0"), "{text}");
+}

@@ -24,7 +24,10 @@ pub fn check(net: &Network) -> Violations {
         }
     }
     if let Some(s) = &net.scene {
-        if s.roads.len() != net.roads.len() || s.intersections.len() != net.intersections.len() {
+        if s.roads.len() != net.roads.len()
+            || s.intersections.len() != net.intersections.len()
+            || s.intersection_rails.len() != net.intersections.len()
+        {
             v.add(|| "scene: not one entry per road and per Intersection".into());
         }
         for (r, parts) in s.roads.iter().enumerate() {
@@ -41,6 +44,14 @@ pub fn check(net: &Network) -> Violations {
             if let Some(m) = m {
                 mesh(&format!("intersection {i}"), &m.positions, &m.triangles, v);
             }
+        }
+        for (i, m) in s.intersection_rails.iter().enumerate() {
+            mesh(
+                &format!("intersection {i} rails"),
+                &m.positions,
+                &m.triangles,
+                v,
+            );
         }
     }
     violations

@@ -94,11 +94,12 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             && [r.left_link, r.right_link]
                 .iter()
                 .any(|l| faces.contains_key(&Surface::Link(*l)));
-        let parts: Vec<(&Mesh, _)> = parts
+        // Rails lie on the surface, not in it: a node of their own, off the ground sheet.
+        let (rails, parts): (Vec<_>, Vec<_>) = parts
             .iter()
             .filter(|(m, _)| !m.is_empty())
-            .map(|(m, k)| (m, *k_of(&mats, *k)))
-            .collect();
+            .partition(|(_, k)| *k == Kind::Rail);
+        let (rails, parts) = (with_material(&mats, rails), with_material(&mats, parts));
         let extras = serde_json::json!({
             "road": r.id.index(), "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
             "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel, "elevated": r.attrs.is_elevated(),
@@ -112,6 +113,9 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             format!("road {}", r.id.index()),
             extras,
         ));
+        let extras = serde_json::json!({ "road": r.id.index(), "ground": false });
+        let name = format!("road {} rails", r.id.index());
+        nodes.extend(node(&mut root, &mut bin, &rails, name, extras));
     }
     for i in &net.intersections {
         let Some(m) = intersection_surface(net, i, &faces) else {
@@ -120,6 +124,16 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         let on_ground = faces.contains_key(&Surface::Intersection(i.id));
         let extras = serde_json::json!({ "intersection": i.id.index(), "nodes": i.nodes, "ground": on_ground });
         let name = format!("intersection {}", i.id.index());
+        let rails = net
+            .scene
+            .as_ref()
+            .and_then(|s| s.intersection_rails.get(i.id.index()))
+            .filter(|r| !r.positions.is_empty())
+            .map(|r| {
+                let mut rails = Mesh::default();
+                rails.append(r);
+                rails
+            });
         nodes.extend(node(
             &mut root,
             &mut bin,
@@ -127,6 +141,12 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             name,
             extras,
         ));
+        if let Some(rails) = &rails {
+            let extras = serde_json::json!({ "intersection": i.id.index(), "ground": false });
+            let name = format!("intersection {} rails", i.id.index());
+            let parts = [(rails, *k_of(&mats, Kind::Rail))];
+            nodes.extend(node(&mut root, &mut bin, &parts, name, extras));
+        }
     }
     let buffer = root.push(json::Buffer {
         byte_length: USize64(bin.len() as u64),
@@ -188,6 +208,17 @@ enum Kind {
     Concrete,
     Mouth,
     Rail,
+}
+
+/// Meshes with the materials of their kinds.
+fn with_material<'a>(
+    mats: &Materials,
+    parts: Vec<&'a (Mesh, Kind)>,
+) -> Vec<(&'a Mesh, json::Index<json::Material>)> {
+    parts
+        .into_iter()
+        .map(|(m, k)| (m, *k_of(mats, *k)))
+        .collect()
 }
 
 fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {

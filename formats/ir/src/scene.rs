@@ -50,4 +50,7 @@ pub struct Scene {
     /// mesh does not carry it (no terrain, or an Intersection of bridges); `None` where the ground
     /// mesh has it, and under the mountain (every leg in a tunnel) when there is a terrain.
     pub intersections: Vec<Option<TriMesh>>,
+    /// One entry per Intersection (by index): the rails of its I_Lanes that admit trams, on its
+    /// surface; empty where none does.
+    pub intersection_rails: Vec<TriMesh>,
 }

@@ -122,6 +122,27 @@ pub fn rails(net: &Network, road: &Road) -> TriMesh {
     m
 }
 
+/// The rails of the I_Lanes that admit trams through Intersection `x`, flat at its height: the
+/// track goes on across the junction where its lanes' rails end at the cut lines.
+pub fn intersection_rails(net: &Network, x: &roadgen_ir::Intersection) -> TriMesh {
+    let mut m = TriMesh::default();
+    let h = x.height.unwrap_or(0.0) + LIFT;
+    for il in x.ilanes.iter().map(|id| &net.ilanes[id.index()]) {
+        if !il.allowed.contains(roadgen_ir::Mode::Tram) || il.centre.len() < 2 {
+            continue;
+        }
+        let centre: Vec<(Point2, f64)> = il.centre.iter().map(|&p| (p, h)).collect();
+        for side in [-0.5, 0.5] {
+            strip(
+                &mut m,
+                &offset_line(&centre, side * RAIL_CENTRES),
+                RAIL_WIDTH,
+            );
+        }
+    }
+    m
+}
+
 /// The axis with points added on pieces longer than `STEP` where the profile bends (the line
 /// stays within `TOLERANCE` of it), each with its station.
 fn sample_axis(axis: &[Point2], height: &dyn Fn(f64) -> f64) -> Vec<(Point2, f64)> {

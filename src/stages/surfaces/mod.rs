@@ -1,7 +1,7 @@
 //! Stage `surfaces`: the 3D model beside the ground mesh, as triangles in the IR ([`Scene`]), so the
 //! mesh writers (glTF, CityJSON) draw the same decks, portals and markings: bridge decks with
 //! their underside and sides, tunnel portals, the road surfaces the ground mesh does not carry,
-//! and the lane markings and tram rails. Runs after the ground mesh, when an output needs meshes.
+//! and the lane markings and tram rails (along the lanes and through the Intersections). Runs after the ground mesh, when an output needs meshes.
 
 mod markings;
 mod mesh;
@@ -32,9 +32,15 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
         .par_iter()
         .map(|i| intersection_surface(net, i, &in_ground))
         .collect();
+    let intersection_rails = net
+        .intersections
+        .par_iter()
+        .map(|i| markings::intersection_rails(net, i))
+        .collect();
     net.scene = Some(Scene {
         roads,
         intersections,
+        intersection_rails,
     });
     Ok(())
 }
