@@ -323,14 +323,11 @@ fn has_side_ways(attrs: &roadgen_ir::RoadAttrs, side: Side) -> bool {
     }
 }
 
-/// Takes the walkways and cycle lanes off the `sides` of their segments, in the graph and in the
-/// roads made of them, each a warning.
+/// Takes the walkways and cycle lanes off the `sides` of their segments (each has some), in the
+/// graph and in the roads made of them, each a warning.
 fn give_up(b: &mut Built, sides: &BTreeSet<(SegmentId, Side)>, diagnostics: &mut Diagnostics) {
     for &(s, side) in sides {
         let attrs = &mut b.graph.segments[s.index()].attrs;
-        if !has_side_ways(attrs, side) {
-            continue;
-        }
         widths::give_up_side(attrs, side == Side::Left, f64::INFINITY);
         let attrs = attrs.clone();
         let way = b.graph.segments[s.index()].way_id;

@@ -179,13 +179,7 @@ pub fn give_up_side(attrs: &mut RoadAttrs, left: bool, excess: f64) {
     if side <= 0.0 {
         return;
     }
-    let k = ((side - excess) / side).max(0.0);
-    let kept = |w: f64, min: f64| if w * k < min { 0.0 } else { w * k };
-    *walk = kept(*walk, MIN_WALKWAY_WIDTH);
-    *cycle = cycle.and_then(|c| {
-        let width = kept(c.width, MIN_CYCLE_WIDTH);
-        (width > 0.0).then_some(CycleWay { width, ..c })
-    });
+    (*walk, *cycle) = scaled(*walk, *cycle, ((side - excess) / side).max(0.0));
     let after = *walk + cycle.map_or(0.0, |c| c.width);
     attrs.width -= side - after;
 }
@@ -203,22 +197,23 @@ fn shrink_in_proportion(attrs: &mut RoadAttrs, narrowed: f64, lanes: f64) {
     } else {
         0.0
     };
-    // A walkway squeezed below two walking stripes is dropped: people walking both ways could
-    // not pass on it; so is a cycle lane below a bicycle's width.
-    let keep = |w: f64, min: f64| {
-        if w * walks_k < min { 0.0 } else { w * walks_k }
-    };
-    attrs.sidewalk_left = keep(attrs.sidewalk_left, MIN_WALKWAY_WIDTH);
-    attrs.sidewalk_right = keep(attrs.sidewalk_right, MIN_WALKWAY_WIDTH);
-    let cycle = |c: Option<CycleWay>| {
-        c.and_then(|c| {
-            let width = keep(c.width, MIN_CYCLE_WIDTH);
-            (width > 0.0).then_some(CycleWay { width, ..c })
-        })
-    };
-    attrs.cycle_left = cycle(attrs.cycle_left);
-    attrs.cycle_right = cycle(attrs.cycle_right);
+    (attrs.sidewalk_left, attrs.cycle_left) =
+        scaled(attrs.sidewalk_left, attrs.cycle_left, walks_k);
+    (attrs.sidewalk_right, attrs.cycle_right) =
+        scaled(attrs.sidewalk_right, attrs.cycle_right, walks_k);
     let carriageway = narrowed - attrs.sidewalk_left - attrs.sidewalk_right - attrs.cycle_width();
     attrs.width = narrowed;
     attrs.lane_width = carriageway / lanes;
+}
+
+/// A side's walkway and cycle lane `k` times as wide. A walkway squeezed below two walking
+/// stripes is dropped (people walking both ways could not pass on it), and so is a cycle lane
+/// below a bicycle's width.
+fn scaled(walk: f64, cycle: Option<CycleWay>, k: f64) -> (f64, Option<CycleWay>) {
+    let kept = |w: f64, min: f64| if w * k < min { 0.0 } else { w * k };
+    let cycle = cycle.and_then(|c| {
+        let width = kept(c.width, MIN_CYCLE_WIDTH);
+        (width > 0.0).then_some(CycleWay { width, ..c })
+    });
+    (kept(walk, MIN_WALKWAY_WIDTH), cycle)
 }

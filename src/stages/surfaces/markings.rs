@@ -39,12 +39,7 @@ pub fn markings(net: &Network, road: &Road) -> TriMesh {
     if lanes.is_empty() || road.seg_axis.len() < 2 {
         return m;
     }
-    let height = |s: f64| {
-        road.profile
-            .as_ref()
-            .map_or(0.0, |p| p.height_at(road.cut_start + s))
-            + LIFT
-    };
+    let height = lifted_height(road);
     let mut edges: Vec<f64> = lanes
         .iter()
         .flat_map(|l| [l.offset - l.width / 2.0, l.offset + l.width / 2.0])
@@ -105,12 +100,7 @@ pub fn rails(net: &Network, road: &Road) -> TriMesh {
     if tracks.is_empty() || road.seg_axis.len() < 2 {
         return m;
     }
-    let height = |s: f64| {
-        road.profile
-            .as_ref()
-            .map_or(0.0, |p| p.height_at(road.cut_start + s))
-            + LIFT
-    };
+    let height = lifted_height(road);
     let axis = sample_axis(&road.seg_axis, &height);
     for centre in tracks {
         for side in [-0.5, 0.5] {
@@ -141,6 +131,17 @@ pub fn intersection_rails(net: &Network, x: &roadgen_ir::Intersection) -> TriMes
         }
     }
     m
+}
+
+/// The height of a marking or rail at station `s` of the road's Seg_Axis: its profile there,
+/// lifted off the surface.
+fn lifted_height(road: &Road) -> impl Fn(f64) -> f64 + '_ {
+    move |s| {
+        road.profile
+            .as_ref()
+            .map_or(0.0, |p| p.height_at(road.cut_start + s))
+            + LIFT
+    }
 }
 
 /// The axis with points added on pieces longer than `STEP` where the profile bends (the line
