@@ -9,8 +9,8 @@ use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
     Built, Context, PassId, Stats, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
-    intersections, junctions, lanes, links, merge, outlines, roads, stops, surfaces, topology,
-    walking, widths,
+    intersections, junctions, kerbs, lanes, links, merge, outlines, roads, stops, surfaces,
+    topology, walking, widths,
 };
 use crate::summary::{SourceSummary, Summary};
 use crate::{BuildError, BuildOptions};
@@ -79,6 +79,7 @@ pub fn build(
     run.apply(PassId::Stops, &mut b, stops::run)?;
     let dems = run.apply(PassId::Elevation, &mut b, elevation::run)?;
     if options.terrain_mesh {
+        run.apply(PassId::Kerbs, &mut b, kerbs::run)?;
         if let Some(dems) = &dems {
             run.apply(PassId::GroundMesh, &mut b, |cx, b| {
                 ground_mesh::run(cx, b, dems)

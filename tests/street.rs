@@ -211,3 +211,95 @@ fn the_street_is_pinned_in_every_writer() {
         });
     }
 }
+
+/// On a terrain (flat here) the sidewalks and the walking areas joining them stand a kerb above
+/// the carriageway in the ground sheet, and the kerbs' faces close it: the Khronos validator and
+/// the ground check read one watertight sheet, and cjval reads the kerbs and sidewalks as
+/// auxiliary traffic areas.
+#[test]
+fn the_kerbs_step_the_ground_sheet_up_and_keep_it_closed() {
+    use roadgen_ir::{KERB_HEIGHT, Paving};
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("street.osm");
+    std::fs::write(&input, common::fixtures::street()).unwrap();
+    let options = BuildOptions {
+        sidewalks: true,
+        cycleways: roadgen::options::Cycleways::Mapped,
+        flat_outside: Some(0.0),
+        ..BuildOptions::default()
+    };
+    let o = build(&input, &options, &Silent).unwrap();
+    let net = o.network();
+    let g = net.ground_mesh.as_ref().unwrap();
+    let count = |p: Paving| g.pavings.iter().filter(|q| **q == p).count();
+    assert!(count(Paving::Raised) > 0 && count(Paving::Kerb) > 0);
+    // Every raised triangle is a kerb up, every kerb face spans both heights.
+    for (t, p) in g.triangles.iter().zip(&g.pavings) {
+        let z = t.map(|i| g.positions[i as usize][2]);
+        match p {
+            Paving::Raised => assert!(z.iter().any(|h| (h - KERB_HEIGHT).abs() < 1e-9), "{z:?}"),
+            Paving::Kerb => {
+                assert!(z.contains(&0.0) && z.iter().any(|h| (h - KERB_HEIGHT).abs() < 1e-9))
+            }
+            Paving::Flush => {}
+        }
+    }
+    // The kerb ramps down only where a sidewalk ends with no kerb to go on: at the four dead ends
+    // of the fixture's streets, one vertex per sidewalk.
+    let mut ramps: Vec<u32> = g
+        .triangles
+        .iter()
+        .zip(&g.pavings)
+        .filter(|(_, p)| **p == Paving::Raised)
+        .flat_map(|(t, _)| *t)
+        .filter(|&i| g.positions[i as usize][2] == 0.0)
+        .collect();
+    ramps.sort_unstable();
+    ramps.dedup();
+    assert_eq!(ramps.len(), 8, "{ramps:?}");
+    let (worst, off, _) = common::surface_height_errors(net);
+    assert_eq!(
+        off, 0,
+        "road triangles off their surface by up to {worst} m"
+    );
+    // Both sides of Main Street and the side streets, and the four corners of the signalised
+    // junction, are raised.
+    assert!(net.links.iter().filter(|l| !l.raised.is_empty()).count() >= 8);
+    assert!(
+        net.intersections
+            .iter()
+            .map(|i| i.raised.len())
+            .sum::<usize>()
+            >= 4
+    );
+    let files: Vec<_> = ["gltf", "cityjson"]
+        .iter()
+        .flat_map(|f| common::write_format(&o, dir.path(), "street", f))
+        .collect();
+    let Some(checker) = common::shared_tool("check-gltf") else {
+        return;
+    };
+    let r = common::run_checker(&checker, &[files[0].to_str().unwrap(), "--ground"]);
+    let text = &r["output"];
+    assert!(text.contains("validator_result: PASS"), "{text}");
+    // The sheet is closed. (Its degenerate count is not read: gltf_ground.py takes the
+    // triangles' corners from the unmerged positions by their merged numbers, which reads the
+    // wrong points once a road node has vertices the terrain node lacks, as the kerb tops are;
+    // the same count on the triangles' own float32 corners is 0 here.)
+    assert!(text.contains("hole_edges: 0 in 0 holes"), "{text}");
+    assert!(text.contains("nonmanifold_edges: 0"), "{text}");
+    assert_eq!(common::ground_degenerate_f32(net), 0);
+    assert!(
+        text.contains("kerb "),
+        "the kerbs are in the ground sheet: {text}"
+    );
+    let Some(checker) = common::shared_tool("check-cityjson") else {
+        return;
+    };
+    let r = common::run_checker(&checker, &[files[1].to_str().unwrap()]);
+    assert!(r["output"].contains("result: PASS"), "{}", r["output"]);
+    let city = std::fs::read_to_string(&files[1]).unwrap();
+    for function in ["\"sidewalk\"", "\"kerb\"", "\"walking area\""] {
+        assert!(city.contains(function), "no {function} in the CityJSON");
+    }
+}

@@ -188,9 +188,13 @@ fn rails_cross_the_junctions_over_a_closed_ground() {
     let o = build(&input, &options, &Silent).unwrap();
     let scene = o.network().scene.as_ref().unwrap();
     let crossed = scene
-        .intersection_rails
+        .intersections
         .iter()
-        .filter(|m| !m.triangles.is_empty())
+        .filter(|parts| {
+            parts
+                .iter()
+                .any(|p| p.kind == roadgen_ir::PartKind::Rail && !p.mesh.is_empty())
+        })
         .count();
     assert_eq!(crossed, 2);
     let glb = common::write_format(&o, dir.path(), "trams", "gltf");

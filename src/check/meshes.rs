@@ -19,40 +19,59 @@ pub fn check(net: &Network) -> Violations {
     }
     if let Some(g) = &net.ground_mesh {
         mesh("ground mesh", &g.positions, &g.triangles, v);
-        if g.surfaces.len() != g.triangles.len() {
-            v.add(|| "ground mesh: not one surface per triangle".into());
+        if g.surfaces.len() != g.triangles.len() || g.pavings.len() != g.triangles.len() {
+            v.add(|| "ground mesh: not one surface and paving per triangle".into());
         }
     }
     if let Some(s) = &net.scene {
-        if s.roads.len() != net.roads.len()
-            || s.intersections.len() != net.intersections.len()
-            || s.intersection_rails.len() != net.intersections.len()
-        {
+        if s.roads.len() != net.roads.len() || s.intersections.len() != net.intersections.len() {
             v.add(|| "scene: not one entry per road and per Intersection".into());
         }
-        for (r, parts) in s.roads.iter().enumerate() {
+        let roads = s.roads.iter().enumerate().map(|(k, p)| ("road", k, p));
+        let intersections = s
+            .intersections
+            .iter()
+            .enumerate()
+            .map(|(k, p)| ("intersection", k, p));
+        for (what, k, parts) in roads.chain(intersections) {
             for part in parts {
-                mesh(
-                    &format!("road {r} {:?}", part.kind),
-                    &part.mesh.positions,
-                    &part.mesh.triangles,
-                    v,
-                );
+                let name = format!("{what} {k} {:?}", part.kind);
+                mesh(&name, &part.mesh.positions, &part.mesh.triangles, v);
             }
-        }
-        for (i, m) in s.intersections.iter().enumerate() {
-            if let Some(m) = m {
-                mesh(&format!("intersection {i}"), &m.positions, &m.triangles, v);
-            }
-        }
-        for (i, m) in s.intersection_rails.iter().enumerate() {
-            mesh(
-                &format!("intersection {i} rails"),
-                &m.positions,
-                &m.triangles,
-                v,
-            );
         }
     }
     violations
+}
+
+/// The raised parts (`kerbs` stage on): simple counter-clockwise rings inside their surface, so
+/// the mesh stages can carve them out of it.
+pub fn check_raised(net: &Network) -> Violations {
+    use crate::geometry::polygon;
+    let mut v = Violations::default();
+    let links = net
+        .links
+        .iter()
+        .map(|l| (format!("link {}", l.id.index()), &l.polygon, &l.raised));
+    let intersections = net.intersections.iter().map(|i| {
+        (
+            format!("intersection {}", i.id.index()),
+            &i.polygon,
+            &i.raised,
+        )
+    });
+    for (name, owner, raised) in links.chain(intersections) {
+        let mut outline = owner.clone();
+        outline.extend(owner.first().copied());
+        for ring in raised {
+            let inside = ring.iter().all(|p| {
+                polygon::contains(owner, *p) || roadgen_ir::polyline_project(&outline, *p).1 <= 1e-3
+            });
+            if ring.len() < 3 || polygon::signed_area2(ring) <= 0.0 || !polygon::is_simple(ring) {
+                v.add(|| format!("{name}: a raised part is not a simple counter-clockwise ring"));
+            } else if !inside {
+                v.add(|| format!("{name}: a raised part reaches outside its surface"));
+            }
+        }
+    }
+    v
 }

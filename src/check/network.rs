@@ -201,6 +201,9 @@ pub fn check(net: &Network, g: &RoadGraph, after: PassId) -> Violations {
     if after >= PassId::Stops {
         v.merge(super::walking::check_stops(net));
     }
+    if after >= PassId::Kerbs {
+        v.merge(super::meshes::check_raised(net));
+    }
     if after >= PassId::GroundMesh {
         v.merge(super::meshes::check(net));
     }

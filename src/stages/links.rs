@@ -58,6 +58,7 @@ pub fn run(cx: &mut Context, b: &mut Built) -> Result<(), BuildError> {
                 boundary,
                 polygon: ring,
                 lanes: Vec::new(),
+                raised: Vec::new(),
             });
         }
     }
@@ -114,6 +115,13 @@ fn boundary(r: &Road, side: Side) -> Vec<Point2> {
     } else {
         -r.attrs.width / 2.0
     };
+    offset_line(r, d)
+}
+
+/// The line `d` left of the axis (negative: right) between the cuts, as the Link's boundary is
+/// drawn (exact cut points, straight along the straight end pieces, untangled at hairpins): the
+/// boundary itself, or a kerb inside it.
+pub fn offset_line(r: &Road, d: f64) -> Vec<Point2> {
     let end = straight_end(r.cut_end - r.cut_start);
     let (s0, s1) = (r.cut_start + end, r.cut_end - end);
     let mut out = vec![seg_end_point(r, false, d)];

@@ -16,6 +16,7 @@
 //! | [`walking`] | sidewalks, I_Lanes | walking areas and crossings, who gives way at them |
 //! | [`stops`] | the graph's stop points, the lanes | public transport stops on their lanes |
 //! | [`elevation`] | the network, the DEMs | profiles and heights; the [`crate::dems::Dems`] it read |
+//! | [`kerbs`] | sidewalks, walking areas | the raised parts of Links and Intersections |
 //! | [`ground_mesh`] | the network, the DEMs | the terrain with the roads cut in |
 //! | [`surfaces`] | the network and its ground | decks, portals, markings |
 //!
@@ -34,6 +35,7 @@ pub mod grouping;
 pub mod ilanes;
 pub mod intersections;
 pub mod junctions;
+pub mod kerbs;
 pub mod lanes;
 pub mod links;
 pub mod merge;

@@ -34,6 +34,8 @@ pub enum PassId {
     Stops,
     /// Heights: flat Intersections, smooth grade-limited profiles (with a DEM).
     Elevation,
+    /// Where the kerbs run: the raised parts of Links and Intersections (when meshes are wanted).
+    Kerbs,
     /// The terrain over the extent of DEMs and imagery, for `roadgen terrain` (no roads).
     TerrainExtent,
     /// The terrain as one triangulation with the ground-level roads cut in (with a DEM).
@@ -61,6 +63,7 @@ impl PassId {
             PassId::Walking => "walking areas",
             PassId::Stops => "stops",
             PassId::Elevation => "elevation",
+            PassId::Kerbs => "kerbs",
             PassId::TerrainExtent => "terrain extent",
             PassId::GroundMesh => "terrain",
             PassId::Surfaces => "surfaces",

@@ -51,6 +51,10 @@ pub struct Stats {
     pub clipped_intersections: u64,
     /// Outline points the `outlines` stage dropped (merged, spikes, back and forth).
     pub outline_points_dropped: u64,
+    /// Links with a sidewalk or cycle track behind a kerb, and the walking areas raised to
+    /// join them (`kerbs` stage, when meshes are wanted).
+    pub kerbed_links: u64,
+    pub raised_walking_areas: u64,
     /// The profiles' quality against the draped DEM (only with a DEM).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub elevation: Option<super::elevation::quality::ElevationStats>,

@@ -234,26 +234,61 @@ pub fn glb_json(file: &Path) -> String {
     serde_json::to_string_pretty(&json).unwrap()
 }
 
+/// Triangles of the ground mesh that a reader welding float32 positions sees as degenerate:
+/// corners that weld into one, or under 1 mm² (as gltf_ground.py means to count them).
+pub fn ground_degenerate_f32(net: &roadgen_ir::Network) -> usize {
+    let g = net.ground_mesh.as_ref().expect("a ground mesh");
+    g.triangles
+        .iter()
+        .filter(|t| {
+            let [a, b, c] = t.map(|i| g.positions[i as usize].map(|v| f64::from(v as f32)));
+            let (u, w) = (
+                [0, 1, 2].map(|k| b[k] - a[k]),
+                [0, 1, 2].map(|k| c[k] - a[k]),
+            );
+            let n = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            a == b || b == c || a == c || (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() < 2e-6
+        })
+        .count()
+}
+
 /// How far the road triangles of the ground mesh are from their own surface: at every vertex of
 /// a Link's triangles its road's profile across the Seg_Axis, of an Intersection's its one height.
+/// A raised triangle's (a sidewalk's) vertices lie a kerb higher, or on it where the kerb ends.
 /// The worst vertex, and how many are more than 1 cm off (where two surfaces overlap at different
 /// heights, the shared vertex can only have one).
 pub fn surface_height_errors(net: &roadgen_ir::Network) -> (f64, usize, usize) {
     use roadgen_ir::Surface;
     let g = net.ground_mesh.as_ref().expect("a ground mesh");
     let (mut worst, mut off, mut n) = (0.0f64, 0, 0);
-    for (t, s) in g.triangles.iter().zip(&g.surfaces) {
+    for ((t, s), paving) in g.triangles.iter().zip(&g.surfaces).zip(&g.pavings) {
+        let lift = match paving {
+            roadgen_ir::Paving::Flush => 0.0,
+            roadgen_ir::Paving::Raised => roadgen_ir::KERB_HEIGHT,
+            // Upright: both heights.
+            roadgen_ir::Paving::Kerb => continue,
+        };
+        // A raised triangle's vertex may be down at the surface where the kerb ends (a ramp).
+        let ramp = |d: f64| *paving == roadgen_ir::Paving::Raised && (d - lift).abs() <= 0.01;
         for &v in t {
             let [x, y, h] = g.positions[v as usize];
             let p = roadgen_ir::Point2::new(x, y);
-            let want = match s {
-                Surface::Terrain => continue,
-                Surface::Link(l) => net.roads[net.links[*l].road.index()]
-                    .surface_height(p)
-                    .unwrap(),
-                Surface::Intersection(i) => net.intersections[*i].height.unwrap(),
-            };
-            let d = (h - want).abs();
+            let want = lift
+                + match s {
+                    Surface::Terrain => continue,
+                    Surface::Link(l) => net.roads[net.links[*l].road.index()]
+                        .surface_height(p)
+                        .unwrap(),
+                    Surface::Intersection(i) => net.intersections[*i].height.unwrap(),
+                };
+            let mut d = (h - want).abs();
+            if ramp(d) {
+                d = 0.0;
+            }
             n += 1;
             worst = worst.max(d);
             if d > 0.01 {

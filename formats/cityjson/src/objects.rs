@@ -5,7 +5,7 @@ use crate::model::{
     Builder, CityJson, CityObject, Ordered, Transform, ground_triangles, mesh_triangles,
 };
 use crate::vertices::{SCALE, Vertices};
-use roadgen_ir::{GroundMesh, Intersection, Network, PartKind, Road, Surface};
+use roadgen_ir::{GroundMesh, Intersection, Network, PartKind, Paving, Road, Surface};
 use serde_json::{Value, json};
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{self, Write};
@@ -133,18 +133,48 @@ fn intersection(
         }),
     );
     let mut b = Builder::new(vertices);
-    let surface = json!({ "type": "TrafficArea", "function": "intersection" });
+    let surface = |p: Paving| match p {
+        Paving::Flush => json!({ "type": "TrafficArea", "function": "intersection" }),
+        Paving::Raised => json!({ "type": "AuxiliaryTrafficArea", "function": "walking area" }),
+        Paving::Kerb => kerb(),
+    };
     if let (Some(g), Some(f)) = (&net.ground_mesh, ground) {
-        b.add(surface, ground_triangles(g, f));
-    } else if let Some(Some(flat)) = net
+        add_ground(&mut b, g, f, surface);
+    }
+    let parts = net
         .scene
         .as_ref()
         .and_then(|s| s.intersections.get(i.id.index()))
-    {
-        b.add(surface, mesh_triangles(flat));
+        .map_or(&[][..], |p| p);
+    for p in parts {
+        let semantic = match p.kind {
+            PartKind::Carriageway => surface(Paving::Flush),
+            PartKind::Walkway => surface(Paving::Raised),
+            PartKind::Kerb => surface(Paving::Kerb),
+            PartKind::Marking => json!({ "type": "TransportationMarking", "function": "crossing" }),
+            _ => continue,
+        };
+        b.add(semantic, mesh_triangles(&p.mesh));
     }
     o.geometry.extend(b.finish("MultiSurface", false));
     o
+}
+
+/// A kerb's face: CityGML's auxiliary area between the traffic areas it divides.
+fn kerb() -> Value {
+    json!({ "type": "AuxiliaryTrafficArea", "function": "kerb" })
+}
+
+/// The ground mesh's triangles `faces`, each under the semantic surface of its paving.
+fn add_ground(b: &mut Builder, g: &GroundMesh, faces: &[usize], surface: impl Fn(Paving) -> Value) {
+    for p in [Paving::Flush, Paving::Raised, Paving::Kerb] {
+        let of: Vec<usize> = faces
+            .iter()
+            .copied()
+            .filter(|&f| g.pavings[f] == p)
+            .collect();
+        b.add(surface(p), ground_triangles(g, &of));
+    }
 }
 
 /// A road segment's section (its Links' surfaces and markings), and its Bridge or Tunnel.
@@ -206,30 +236,48 @@ fn section(
     let mut carriageways = parts.iter().filter(|p| p.kind == PartKind::Carriageway);
     let mut b = Builder::new(vertices);
     for (link, side) in links {
-        // CityGML's usage of a TrafficArea: the road users its lanes admit.
-        let usage = net.links[link]
-            .lanes
-            .iter()
-            .fold(roadgen_ir::Modes::NONE, |m, l| {
-                m.union(net.lanes[*l].allowed)
-            });
-        let surface = json!({
-            "type": "TrafficArea", "link": link.index(), "side": side, "usage": usage,
-        });
+        // CityGML's usage of a (auxiliary) traffic area: the road users its lanes admit, those
+        // on the carriageway and those behind the kerb.
+        let usage = |raised: bool| {
+            net.links[link]
+                .lanes
+                .iter()
+                .map(|l| &net.lanes[*l])
+                .filter(|l| l.kind.is_raised() == raised)
+                .fold(roadgen_ir::Modes::NONE, |m, l| m.union(l.allowed))
+        };
+        let surface = |p: Paving| match p {
+            Paving::Flush => json!({
+                "type": "TrafficArea", "link": link.index(), "side": side, "usage": usage(false),
+            }),
+            Paving::Raised => json!({
+                "type": "AuxiliaryTrafficArea", "function": "sidewalk", "link": link.index(),
+                "side": side, "usage": usage(true),
+            }),
+            Paving::Kerb => kerb(),
+        };
         let ground = faces.get(&Surface::Link(link));
         let deck = carriageways.next();
         match (&net.ground_mesh, ground, deck) {
             // The scene has a carriageway exactly where the ground mesh does not carry the Link.
-            (_, _, Some(d)) => b.add(surface, mesh_triangles(&d.mesh)),
-            (Some(g), Some(f), None) => b.add(surface, ground_triangles(g, f)),
+            (_, _, Some(d)) => b.add(surface(Paving::Flush), mesh_triangles(&d.mesh)),
+            (Some(g), Some(f), None) => add_ground(&mut b, g, f, surface),
             _ => {}
         }
     }
-    for p in parts.iter().filter(|p| p.kind == PartKind::Marking) {
-        b.add(
-            json!({ "type": "TransportationMarking" }),
-            mesh_triangles(&p.mesh),
-        );
+    for p in parts {
+        let semantic = match p.kind {
+            PartKind::Walkway => {
+                json!({ "type": "AuxiliaryTrafficArea", "function": "sidewalk", "usage": ["pedestrian"] })
+            }
+            PartKind::Kerb => kerb(),
+            PartKind::Marking => json!({ "type": "TransportationMarking" }),
+            PartKind::CycleLane => {
+                json!({ "type": "TrafficArea", "function": "cycle lane", "usage": ["bicycle"] })
+            }
+            _ => continue,
+        };
+        b.add(semantic, mesh_triangles(&p.mesh));
     }
     o.geometry.extend(b.finish("MultiSurface", false));
     let mut out = vec![(id.clone(), o)];
@@ -241,7 +289,12 @@ fn section(
             PartKind::DeckUnderside => "OuterCeilingSurface",
             PartKind::DeckSide | PartKind::PortalWall => "WallSurface",
             PartKind::PortalMouth => "ClosureSurface",
-            PartKind::Carriageway | PartKind::Marking | PartKind::Rail => continue,
+            PartKind::Carriageway
+            | PartKind::Walkway
+            | PartKind::Kerb
+            | PartKind::Marking
+            | PartKind::CycleLane
+            | PartKind::Rail => continue,
         };
         b.add(json!({ "type": kind }), mesh_triangles(&p.mesh));
     }

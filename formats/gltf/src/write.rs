@@ -5,7 +5,7 @@
 use crate::mesh::Mesh;
 use gltf_json as json;
 use json::validation::{Checked::Valid, USize64};
-use roadgen_ir::{GroundMesh, Intersection, Network, Part, PartKind, Road, Surface};
+use roadgen_ir::{GroundMesh, Intersection, Network, Part, PartKind, Paving, Road, Surface};
 use std::collections::BTreeMap;
 use std::io::{self, Write};
 
@@ -16,6 +16,11 @@ const MARKING_COLOUR: [f32; 4] = [0.95, 0.95, 0.92, 1.0];
 const CONCRETE_COLOUR: [f32; 4] = [0.62, 0.61, 0.58, 1.0];
 const MOUTH_COLOUR: [f32; 4] = [0.03, 0.03, 0.03, 1.0];
 const RAIL_COLOUR: [f32; 4] = [0.48, 0.47, 0.46, 1.0];
+/// Paving slabs for sidewalks, a lighter concrete for the kerb's face, and the red of painted
+/// cycle lanes.
+const WALKWAY_COLOUR: [f32; 4] = [0.66, 0.64, 0.60, 1.0];
+const KERB_COLOUR: [f32; 4] = [0.78, 0.77, 0.74, 1.0];
+const CYCLE_LANE_COLOUR: [f32; 4] = [0.62, 0.24, 0.20, 1.0];
 /// Terrain without a picture.
 const GROUND_COLOUR: [f32; 4] = [0.45, 0.52, 0.35, 1.0];
 
@@ -26,6 +31,9 @@ struct Materials {
     concrete: Option<json::Index<json::Material>>,
     mouth: Option<json::Index<json::Material>>,
     rail: Option<json::Index<json::Material>>,
+    walkway: Option<json::Index<json::Material>>,
+    kerb: Option<json::Index<json::Material>>,
+    cycle_lane: Option<json::Index<json::Material>>,
 }
 
 pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -42,6 +50,9 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
         },
         ..Default::default()
     };
+    // Kerbs and walkways wherever a surface is raised (in the ground mesh or the scene).
+    let raised = net.links.iter().any(|l| !l.raised.is_empty())
+        || net.intersections.iter().any(|i| !i.raised.is_empty());
     let mats = Materials {
         road: root.push(material("asphalt", ROAD_COLOUR, false)),
         junction: root.push(material("junction asphalt", JUNCTION_COLOUR, false)),
@@ -62,6 +73,10 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             .iter()
             .any(|l| l.allowed.contains(roadgen_ir::Mode::Tram))
             .then(|| root.push(material("tram rail", RAIL_COLOUR, false))),
+        walkway: raised.then(|| root.push(material("sidewalk", WALKWAY_COLOUR, false))),
+        kerb: raised.then(|| root.push(material("kerb", KERB_COLOUR, false))),
+        cycle_lane: scene_has(net, PartKind::CycleLane)
+            .then(|| root.push(material("cycle lane", CYCLE_LANE_COLOUR, false))),
     };
     let mut bin: Vec<u8> = Vec::new();
     let mut nodes = Vec::new();
@@ -94,12 +109,7 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             && [r.left_link, r.right_link]
                 .iter()
                 .any(|l| faces.contains_key(&Surface::Link(*l)));
-        // Rails lie on the surface, not in it: a node of their own, off the ground sheet.
-        let (rails, parts): (Vec<_>, Vec<_>) = parts
-            .iter()
-            .filter(|(m, _)| !m.is_empty())
-            .partition(|(_, k)| *k == Kind::Rail);
-        let (rails, parts) = (with_material(&mats, rails), with_material(&mats, parts));
+        let (overlays, parts) = split_overlays(&mats, &parts);
         let extras = serde_json::json!({
             "road": r.id.index(), "way": r.way_id, "class": r.attrs.class, "layer": r.attrs.layer,
             "bridge": r.attrs.bridge, "tunnel": r.attrs.tunnel, "elevated": r.attrs.is_elevated(),
@@ -114,39 +124,19 @@ pub fn write_glb(net: &Network, out: &mut dyn Write) -> io::Result<()> {
             extras,
         ));
         let extras = serde_json::json!({ "road": r.id.index(), "ground": false });
-        let name = format!("road {} rails", r.id.index());
-        nodes.extend(node(&mut root, &mut bin, &rails, name, extras));
+        let name = format!("road {} overlay", r.id.index());
+        nodes.extend(node(&mut root, &mut bin, &overlays, name, extras));
     }
     for i in &net.intersections {
-        let Some(m) = intersection_surface(net, i, &faces) else {
-            continue;
-        };
+        let parts = intersection_parts(net, i, &faces);
         let on_ground = faces.contains_key(&Surface::Intersection(i.id));
         let extras = serde_json::json!({ "intersection": i.id.index(), "nodes": i.nodes, "ground": on_ground });
         let name = format!("intersection {}", i.id.index());
-        let rails = net
-            .scene
-            .as_ref()
-            .and_then(|s| s.intersection_rails.get(i.id.index()))
-            .filter(|r| !r.positions.is_empty())
-            .map(|r| {
-                let mut rails = Mesh::default();
-                rails.append(r);
-                rails
-            });
-        nodes.extend(node(
-            &mut root,
-            &mut bin,
-            &[(&m, mats.junction)],
-            name,
-            extras,
-        ));
-        if let Some(rails) = &rails {
-            let extras = serde_json::json!({ "intersection": i.id.index(), "ground": false });
-            let name = format!("intersection {} rails", i.id.index());
-            let parts = [(rails, *k_of(&mats, Kind::Rail))];
-            nodes.extend(node(&mut root, &mut bin, &parts, name, extras));
-        }
+        let (overlays, parts) = split_overlays(&mats, &parts);
+        nodes.extend(node(&mut root, &mut bin, &parts, name, extras));
+        let extras = serde_json::json!({ "intersection": i.id.index(), "ground": false });
+        let name = format!("intersection {} overlay", i.id.index());
+        nodes.extend(node(&mut root, &mut bin, &overlays, name, extras));
     }
     let buffer = root.push(json::Buffer {
         byte_length: USize64(bin.len() as u64),
@@ -204,30 +194,115 @@ fn material(name: &str, colour: [f32; 4], double_sided: bool) -> json::Material 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Kind {
     Road,
+    Junction,
+    Walkway,
+    Kerb,
     Marking,
+    CycleLane,
     Concrete,
     Mouth,
     Rail,
 }
 
-/// Meshes with the materials of their kinds.
-fn with_material<'a>(
-    mats: &Materials,
-    parts: Vec<&'a (Mesh, Kind)>,
-) -> Vec<(&'a Mesh, json::Index<json::Material>)> {
-    parts
-        .into_iter()
-        .map(|(m, k)| (m, *k_of(mats, *k)))
-        .collect()
+impl Kind {
+    /// Lies on the surface rather than being part of it: drawn in a node of its own, off the
+    /// ground sheet (markings stay with their surface; readers know their material).
+    fn is_overlay(self) -> bool {
+        matches!(self, Kind::Rail | Kind::CycleLane)
+    }
+}
+
+/// The non-empty parts with their materials: those lying on the surface, and the rest.
+type Drawn<'a> = Vec<(&'a Mesh, json::Index<json::Material>)>;
+fn split_overlays<'a>(mats: &Materials, parts: &'a [(Mesh, Kind)]) -> (Drawn<'a>, Drawn<'a>) {
+    let (overlays, rest): (Vec<_>, Vec<_>) = parts
+        .iter()
+        .filter(|(m, _)| !m.is_empty())
+        .partition(|(_, k)| k.is_overlay());
+    let with =
+        |v: Vec<&'a (Mesh, Kind)>| v.into_iter().map(|(m, k)| (m, *k_of(mats, *k))).collect();
+    (with(overlays), with(rest))
 }
 
 fn k_of(m: &Materials, k: Kind) -> &json::Index<json::Material> {
     match k {
         Kind::Road => &m.road,
+        Kind::Junction => &m.junction,
         Kind::Marking => &m.marking,
+        Kind::Walkway => m.walkway.as_ref().expect("pushed when a surface is raised"),
+        Kind::Kerb => m.kerb.as_ref().expect("pushed when a surface is raised"),
+        Kind::CycleLane => m
+            .cycle_lane
+            .as_ref()
+            .expect("pushed when the scene has one"),
         Kind::Concrete => m.concrete.as_ref().expect("pushed when a road needs it"),
         Kind::Mouth => m.mouth.as_ref().expect("pushed when a road needs it"),
         Kind::Rail => m.rail.as_ref().expect("pushed when a lane has trams"),
+    }
+}
+
+/// Whether any road or Intersection of the scene has a part of `kind`.
+fn scene_has(net: &Network, kind: PartKind) -> bool {
+    net.scene.as_ref().is_some_and(|s| {
+        s.roads
+            .iter()
+            .chain(&s.intersections)
+            .flatten()
+            .any(|p| p.kind == kind && !p.mesh.is_empty())
+    })
+}
+
+/// The ground mesh's triangles `faces`, one mesh per paving, carriageway first: in `flush`'s
+/// material, the walkways', the kerbs'.
+fn ground_parts(g: &GroundMesh, faces: &[usize], flush: Kind) -> Vec<(Mesh, Kind)> {
+    let mut by: BTreeMap<Paving, Vec<usize>> = BTreeMap::new();
+    for &f in faces {
+        by.entry(g.pavings[f]).or_default().push(f);
+    }
+    by.into_iter()
+        .map(|(p, f)| {
+            let kind = match p {
+                Paving::Flush => flush,
+                Paving::Raised => Kind::Walkway,
+                Paving::Kerb => Kind::Kerb,
+            };
+            (Mesh::from_ground(g, &f, None), kind)
+        })
+        .collect()
+}
+
+/// The scene's parts after `parts`, consecutive ones of one material merged.
+fn push_scene(
+    parts: &mut Vec<(Mesh, Kind)>,
+    scene: &[Part],
+    kind_of: impl Fn(PartKind) -> Option<Kind>,
+) {
+    for part in scene {
+        let Some(kind) = kind_of(part.kind) else {
+            continue;
+        };
+        match parts.last_mut() {
+            Some((m, k)) if *k == kind => m.append(&part.mesh),
+            _ => {
+                let mut m = Mesh::default();
+                m.append(&part.mesh);
+                parts.push((m, kind));
+            }
+        }
+    }
+}
+
+/// The material of a scene part, the carriageway's being `carriageway`.
+fn kind_of(p: PartKind, carriageway: Kind) -> Kind {
+    match p {
+        PartKind::Carriageway => carriageway,
+        PartKind::Walkway => Kind::Walkway,
+        PartKind::Kerb => Kind::Kerb,
+        PartKind::Marking => Kind::Marking,
+        PartKind::CycleLane => Kind::CycleLane,
+        PartKind::Rail => Kind::Rail,
+        PartKind::DeckUnderside | PartKind::DeckSide | PartKind::PortalWall => Kind::Concrete,
+        PartKind::PortalMouth => Kind::Mouth,
     }
 }
 
@@ -243,52 +318,45 @@ fn road_parts(net: &Network, r: &Road, faces: &BTreeMap<Surface, Vec<usize>>) ->
         .collect();
     let on_ground = !(ground.is_empty() || r.attrs.is_elevated() || r.attrs.tunnel);
     if let Some(g) = net.ground_mesh.as_ref().filter(|_| on_ground) {
-        parts.push((Mesh::from_ground(g, &ground, None), Kind::Road));
+        parts.extend(ground_parts(g, &ground, Kind::Road));
     }
     let scene: &[Part] = net
         .scene
         .as_ref()
         .and_then(|s| s.roads.get(r.id.index()))
         .map_or(&[], |p| p);
-    for part in scene {
-        let kind = match part.kind {
-            PartKind::Carriageway if r.attrs.tunnel => continue,
-            PartKind::Carriageway => Kind::Road,
-            PartKind::Marking => Kind::Marking,
-            PartKind::Rail => Kind::Rail,
-            PartKind::DeckUnderside | PartKind::DeckSide | PartKind::PortalWall => Kind::Concrete,
-            PartKind::PortalMouth => Kind::Mouth,
-        };
-        match parts.last_mut() {
-            Some((m, k)) if *k == kind => m.append(&part.mesh),
-            _ => {
-                let mut m = Mesh::default();
-                m.append(&part.mesh);
-                parts.push((m, kind));
-            }
-        }
-    }
+    // A tunnel's surfaces are inside the mountain.
+    let inside = |k: PartKind| {
+        r.attrs.tunnel
+            && matches!(
+                k,
+                PartKind::Carriageway | PartKind::Walkway | PartKind::Kerb
+            )
+    };
+    push_scene(&mut parts, scene, |k| {
+        (!inside(k)).then(|| kind_of(k, Kind::Road))
+    });
     parts
 }
 
-/// An Intersection's surface: from the ground mesh, else the scene's flat one.
-fn intersection_surface(
+/// An Intersection's surfaces (from the ground mesh, else the scene's flat ones), its crossings'
+/// stripes and its rails.
+fn intersection_parts(
     net: &Network,
     i: &Intersection,
     faces: &BTreeMap<Surface, Vec<usize>>,
-) -> Option<Mesh> {
+) -> Vec<(Mesh, Kind)> {
+    let mut parts = Vec::new();
     if let (Some(g), Some(f)) = (&net.ground_mesh, faces.get(&Surface::Intersection(i.id))) {
-        return Some(Mesh::from_ground(g, f, None));
+        parts.extend(ground_parts(g, f, Kind::Junction));
     }
-    let flat = net
+    let scene: &[Part] = net
         .scene
-        .as_ref()?
-        .intersections
-        .get(i.id.index())?
-        .as_ref()?;
-    let mut m = Mesh::default();
-    m.append(flat);
-    Some(m)
+        .as_ref()
+        .and_then(|s| s.intersections.get(i.id.index()))
+        .map_or(&[], |p| p);
+    push_scene(&mut parts, scene, |k| Some(kind_of(k, Kind::Junction)));
+    parts
 }
 
 /// The terrain's material: its picture as a PNG in the buffer, or a plain colour.

@@ -12,6 +12,20 @@ pub enum Surface {
     Intersection(IntersectionId),
 }
 
+/// How a triangle of the [`GroundMesh`] lies on what it is part of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Paving {
+    /// The terrain, a carriageway, an Intersection's carriageway (its crossings included): at
+    /// the surface's own height.
+    Flush,
+    /// A sidewalk or cycle track behind the kerb, or a walking area joining them:
+    /// [`crate::KERB_HEIGHT`] above the surface it is part of.
+    Raised,
+    /// A kerb's face: the upright step from a raised triangle down to the carriageway beside
+    /// it, part of what the carriageway is part of.
+    Kerb,
+}
+
 /// Terrain and ground-level road surfaces as one mesh: every edge between a road triangle and a
 /// terrain triangle joins the same two vertices on both sides, so the surface is watertight.
 /// Roads on bridges are not in it (they pass over it) and tunnels run under it.
@@ -23,6 +37,9 @@ pub struct GroundMesh {
     pub triangles: Vec<[u32; 3]>,
     /// One per triangle.
     pub surfaces: Vec<Surface>,
+    /// One per triangle: the kerbs step the sheet up to the raised walkways and down again, so
+    /// it stays watertight.
+    pub pavings: Vec<Paving>,
     /// The rectangle the terrain covers (local).
     pub extent: BBox,
     /// The picture draped over the terrain, when there is one.

@@ -40,7 +40,7 @@ pub use graph::{
     CycleWay, End, Junction, JunctionId, JunctionKind, Leg, Node, NodeId, RoadAttrs, RoadGraph,
     Segment, SegmentId, StopKind, StopPoint,
 };
-pub use ground::{GroundMesh, Ortho, Surface};
+pub use ground::{GroundMesh, Ortho, Paving, Surface};
 pub use id::{Id, IdVec, ids};
 pub use network::Network;
 pub use raster::{RoadMask, SourceDem, SourceImage};
@@ -48,8 +48,8 @@ pub use restriction::{RestrictionKind, TurnRestriction, Via};
 pub use scene::{Part, PartKind, Scene, TriMesh};
 pub use semantic::{
     Conflict, ConflictKind, Connector, DrivingSide, ForbiddenMove, ILane, ILaneId, Intersection,
-    IntersectionId, Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES, Profile, Road,
-    RoadId, Side, Sign, Turn,
+    IntersectionId, KERB_HEIGHT, Lane, LaneId, LaneKind, Link, LinkId, MAX_REGULATED_ILANES,
+    Profile, Road, RoadId, Side, Sign, Turn,
 };
 pub use sign::{ApproachSign, CrossingKind, PrioritySign, SegmentCrossing, SegmentSign};
 pub use source::{

@@ -13,16 +13,32 @@ impl TriMesh {
     pub fn is_empty(&self) -> bool {
         self.triangles.is_empty()
     }
+
+    /// Adds `other`'s triangles (with their own vertices).
+    pub fn append(&mut self, other: TriMesh) {
+        let base = self.positions.len() as u32;
+        self.positions.extend(other.positions);
+        self.triangles
+            .extend(other.triangles.into_iter().map(|t| t.map(|i| base + i)));
+    }
 }
 
 /// What a [`Part`] is: writers give each kind its material (glTF) or semantic surface (CityJSON).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum PartKind {
     /// The road surface where the ground mesh does not carry it: bridge decks, tunnels, and every
-    /// road when there is no terrain. One part per Link (kept even when empty), the left one first.
+    /// road when there is no terrain; behind a kerb, the [`PartKind::Walkway`] beside it. In a
+    /// road's parts: one per Link (kept even when empty), the left one first.
     Carriageway,
-    /// Painted lines, a little above the surface.
+    /// A sidewalk, cycle track or walking area behind the kerb, [`crate::KERB_HEIGHT`] above
+    /// the carriageway, where the ground mesh does not carry it.
+    Walkway,
+    /// The kerb's upright face from a walkway down to the carriageway (facing the carriageway).
+    Kerb,
+    /// Painted lines and zebra crossings' stripes, a little above the surface.
     Marking,
+    /// A cycle lane's coloured surface on the carriageway, lifted like the markings.
+    CycleLane,
     /// Tram rails along the lanes trams use, a little above the surface (the glTF draws them;
     /// CityJSON's transportation surfaces have no kind for them).
     Rail,
@@ -46,11 +62,10 @@ pub struct Part {
 pub struct Scene {
     /// One entry per road (by index), its parts in drawing order; only carriageways may be empty.
     pub roads: Vec<Vec<Part>>,
-    /// One entry per Intersection (by index): its surface, flat at its height, where the ground
-    /// mesh does not carry it (no terrain, or an Intersection of bridges); `None` where the ground
-    /// mesh has it, and under the mountain (every leg in a tunnel) when there is a terrain.
-    pub intersections: Vec<Option<TriMesh>>,
-    /// One entry per Intersection (by index): the rails of its I_Lanes that admit trams, on its
-    /// surface; empty where none does.
-    pub intersection_rails: Vec<TriMesh>,
+    /// One entry per Intersection (by index), its parts in drawing order, none empty: its
+    /// carriageway and walkways (with their kerbs), flat at its height, where the ground mesh
+    /// does not carry it (no terrain, or an Intersection of bridges; none under the mountain,
+    /// every leg in a tunnel, when there is a terrain); its crossings' stripes; the rails of its
+    /// I_Lanes that admit trams.
+    pub intersections: Vec<Vec<Part>>,
 }

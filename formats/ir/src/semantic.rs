@@ -181,7 +181,15 @@ pub struct Link {
     pub polygon: Vec<Point2>,
     /// The lanes inside this Link.
     pub lanes: Vec<LaneId>,
+    /// The part of `polygon` behind the kerb (its sidewalk, and a cycle track beside it), as
+    /// simple counter-clockwise rings inside it, [`KERB_HEIGHT`] above the carriageway; empty
+    /// without one (`kerbs` stage, when an output needs meshes).
+    pub raised: Vec<Vec<Point2>>,
 }
+
+/// How far sidewalks, cycle tracks and the walking areas joining them stand above the
+/// carriageway (metres): the kerb's step, in every writer that draws or states heights.
+pub const KERB_HEIGHT: f64 = 0.15;
 
 /// Where Links meet: one per junction of two or more legs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -211,6 +219,10 @@ pub struct Intersection {
     /// Every approach stops (`stop=all`, or a stop sign on each): first come, first go.
     pub all_way_stop: bool,
     pub ilanes: Vec<ILaneId>,
+    /// The walking areas behind the kerb (those joining only sidewalks and cycle tracks), as
+    /// simple counter-clockwise rings inside `polygon`, [`KERB_HEIGHT`] above its height; the
+    /// rest is carriageway, crossings included (`kerbs` stage, when an output needs meshes).
+    pub raised: Vec<Vec<Point2>>,
     /// Movements that turn restrictions forbid here, to whom: no I_Lane of the movement admits
     /// them (`ilanes` stage). Sorted by movement, one entry per movement.
     pub forbidden: Vec<ForbiddenMove>,

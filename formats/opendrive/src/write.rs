@@ -7,7 +7,7 @@ use crate::signals::Signal;
 use crate::types::{Connecting, OdrJunction, OdrRoad, Segment};
 use quick_xml::Writer;
 use quick_xml::events::{BytesCData, BytesDecl, BytesEnd, BytesStart, Event};
-use roadgen_ir::{Crossing, CrossingKind, Modes, Network, Point2};
+use roadgen_ir::{Crossing, CrossingKind, KERB_HEIGHT, Modes, Network, Point2};
 use std::io::{self, Write};
 
 pub fn write_xodr(net: &Network, out: &mut dyn Write) -> io::Result<()> {
@@ -450,9 +450,6 @@ fn road_lane<W: Write>(w: &mut Writer<W>, r: &OdrRoad, id: i32, outermost: bool)
     }
     close(w, "lane")
 }
-
-/// How far a sidewalk stands above the carriageway (metres).
-const KERB_HEIGHT: f64 = 0.15;
 
 /// The lane's `<access>` rule where it has one (after `speed`, as the schema orders): one
 /// element per road user, in the `restriction` attribute. OpenDRIVE 1.8 also allows

@@ -17,9 +17,12 @@ pub struct Area {
     pub ring: Vec<Point2>,
     pub surface: Surface,
     pub level: Level,
+    /// The part of a ground surface behind its kerb (its faces are raised after triangulation).
+    pub raised: bool,
     height: Height,
 }
 
+#[derive(Clone, Copy)]
 enum Height {
     /// Index into the network's roads: its profile across its Seg_Axis.
     Road(usize),
@@ -53,6 +56,7 @@ impl Areas {
                     ring: net.links[link].polygon.clone(),
                     surface: Surface::Link(link),
                     level,
+                    raised: false,
                     height: Height::Road(r.id.index()),
                 });
             }
@@ -77,9 +81,29 @@ impl Areas {
                 ring: i.polygon.clone(),
                 surface: Surface::Intersection(i.id),
                 level,
+                raised: false,
                 height: Height::Flat(i.height.unwrap_or(0.0)),
             });
         }
+        // The raised parts of ground surfaces first, so their faces are theirs (a face inside two
+        // areas goes to the first), at their surface's height (the kerbs lift them later).
+        let mut raised: Vec<Area> = Vec::new();
+        for a in list.iter().filter(|a| a.level == Level::Ground) {
+            let rings = match a.surface {
+                Surface::Link(l) => &net.links[l].raised,
+                Surface::Intersection(i) => &net.intersections[i].raised,
+                Surface::Terrain => continue,
+            };
+            raised.extend(rings.iter().map(|ring| Area {
+                ring: ring.clone(),
+                surface: a.surface,
+                level: Level::Ground,
+                raised: true,
+                height: a.height,
+            }));
+        }
+        raised.append(&mut list);
+        let list = raised;
         let boxes = list
             .iter()
             .enumerate()

@@ -19,6 +19,7 @@ mod areas;
 mod constrain;
 mod extent;
 mod flood;
+mod kerbs;
 mod samples;
 mod slopes;
 mod stats;
@@ -30,7 +31,7 @@ use crate::BuildError;
 use crate::dems::Dems;
 use crate::geometry::mesh_repair;
 use areas::{Areas, Level};
-use roadgen_ir::{BBox, GroundMesh, Network, Point2, Surface};
+use roadgen_ir::{BBox, GroundMesh, Network, Paving, Point2, Surface};
 use spade::Triangulation;
 pub use stats::TerrainStats;
 use vertex::{Cdt, Kind, Vertex};
@@ -158,12 +159,20 @@ fn build_mesh_over(
     stats.outline_pieces_skipped = skipped as u64;
     stats.fills_cut_by_polygon = leaks as u64;
     let mut mesh = to_mesh(&cdt, &labels, &areas, extent);
+    let mut labels: Vec<(Surface, Paving)> = mesh
+        .surfaces
+        .iter()
+        .copied()
+        .zip(mesh.pavings.iter().copied())
+        .collect();
     stats.repaired = mesh_repair::repair(
         &mut mesh.positions,
         &mut mesh.triangles,
-        &mut mesh.surfaces,
+        &mut labels,
         REPAIR_LIMITS,
     );
+    (mesh.surfaces, mesh.pavings) = labels.into_iter().unzip();
+    stats.kerb_faces = kerbs::step_up(&mut mesh) as u64;
     Ok((mesh, leaks + skipped))
 }
 
@@ -317,6 +326,7 @@ fn to_mesh(cdt: &Cdt, labels: &[Option<usize>], areas: &Areas, extent: BBox) -> 
     let mut positions = Vec::with_capacity(cdt.num_vertices());
     let mut triangles = Vec::with_capacity(cdt.num_inner_faces());
     let mut surfaces = Vec::with_capacity(cdt.num_inner_faces());
+    let mut pavings = Vec::with_capacity(cdt.num_inner_faces());
     for f in cdt.inner_faces() {
         let mut tri = [0u32; 3];
         for (slot, v) in tri.iter_mut().zip(f.vertices()) {
@@ -329,15 +339,18 @@ fn to_mesh(cdt: &Cdt, labels: &[Option<usize>], areas: &Areas, extent: BBox) -> 
             *slot = index[i];
         }
         triangles.push(tri);
-        surfaces.push(match labels[f.fix().index()] {
-            Some(k) => areas.list[k].surface,
-            None => Surface::Terrain,
+        let area = labels[f.fix().index()].map(|k| &areas.list[k]);
+        surfaces.push(area.map_or(Surface::Terrain, |a| a.surface));
+        pavings.push(match area {
+            Some(a) if a.raised => Paving::Raised,
+            _ => Paving::Flush,
         });
     }
     GroundMesh {
         positions,
         triangles,
         surfaces,
+        pavings,
         extent,
         texture: None,
     }

@@ -26,6 +26,8 @@ pub struct TerrainStats {
     /// Degenerate triangles repaired out of the mesh (edges collapsed, slivers flipped) and
     /// those left.
     pub repaired: crate::geometry::mesh_repair::Repaired,
+    /// Triangles of the kerbs' faces, stepping the sheet up to the raised walkways.
+    pub kerb_faces: u64,
     /// The picture: "hillshade" or "imagery FILE", its size, and its pixels from the imagery.
     pub texture: String,
     pub texture_size: [usize; 2],

@@ -125,6 +125,7 @@ pub fn run(cx: &mut Context, b: &mut Built, cuts: Cuts) -> Result<(), BuildError
             roundabout,
             all_way_stop: false,
             ilanes: Vec::new(),
+            raised: Vec::new(),
             forbidden: Vec::new(),
         });
     }

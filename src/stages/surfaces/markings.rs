@@ -9,7 +9,7 @@ use roadgen_ir::{Network, Point2, Road, TriMesh};
 /// Line width, the height above the surface, the inset of edge lines from the outer lane edge,
 /// and the broken line's dash and gap (metres).
 const WIDTH: f64 = 0.15;
-const LIFT: f64 = 0.03;
+pub(super) const LIFT: f64 = 0.03;
 const EDGE_INSET: f64 = 0.25;
 const DASH: f64 = 3.0;
 const GAP: f64 = 6.0;
@@ -21,6 +21,11 @@ const TOLERANCE: f64 = 0.01;
 /// head), and a rail head's width (metres).
 const RAIL_CENTRES: f64 = 1.435 + 0.07;
 const RAIL_WIDTH: f64 = 0.07;
+/// A zebra's bars and the gaps between them (along the crossing), and what its bars leave free
+/// at each side of the crossing (metres).
+const ZEBRA_BAR: f64 = 0.5;
+const ZEBRA_GAP: f64 = 0.5;
+const STRIPE_MARGIN: f64 = 0.25;
 /// Classes with edge lines, and those with a centre line; residential and service streets
 /// get only the lines between lanes of one direction (as they are usually painted).
 const EDGE_LINED: &[&str] = &["motorway", "trunk", "primary", "secondary", "tertiary"];
@@ -35,7 +40,12 @@ const CENTRE_LINED: &[&str] = &[
 
 pub fn markings(net: &Network, road: &Road) -> TriMesh {
     let mut m = TriMesh::default();
-    let lanes: Vec<_> = net.lanes.iter().filter(|l| l.road == road.id).collect();
+    // The carriageway's lanes (cycle lanes included): nothing is painted on a walkway or verge.
+    let lanes: Vec<_> = net
+        .lanes
+        .iter()
+        .filter(|l| l.road == road.id && !l.kind.is_walkway() && !l.kind.is_raised())
+        .collect();
     if lanes.is_empty() || road.seg_axis.len() < 2 {
         return m;
     }
@@ -110,6 +120,90 @@ pub fn rails(net: &Network, road: &Road) -> TriMesh {
         }
     }
     m
+}
+
+/// The coloured surface of the cycle lanes of `road`, under its lines.
+pub fn cycle_lanes(net: &Network, road: &Road) -> TriMesh {
+    let mut m = TriMesh::default();
+    let lanes: Vec<(f64, f64)> = net
+        .lanes
+        .iter()
+        .filter(|l| l.road == road.id && l.kind == roadgen_ir::LaneKind::CycleLane)
+        .map(|l| (l.offset, l.width))
+        .collect();
+    if lanes.is_empty() || road.seg_axis.len() < 2 {
+        return m;
+    }
+    let height = lifted_height(road);
+    let axis = sample_axis(&road.seg_axis, &height);
+    for (centre, width) in lanes {
+        let line = offset_line(&axis, centre);
+        // Half as high as the lines, so the lines beside it stay on top.
+        let pts: Vec<(Point2, f64)> = line
+            .iter()
+            .map(|&(p, s)| (p, height(s) - LIFT / 2.0))
+            .collect();
+        strip(&mut m, &pts, width);
+    }
+    m
+}
+
+/// The stripes of the marked crossings of Intersection `x`, flat at its height, over the
+/// carriageway between the walkways: a zebra's bars along the traffic, a signalised crossing's
+/// two broken lines at its sides; none on an unmarked crossing.
+pub fn crossing_stripes(net: &Network, x: &roadgen_ir::Intersection) -> TriMesh {
+    let mut m = TriMesh::default();
+    let h = x.height.unwrap_or(0.0) + LIFT;
+    let on_walkway = |p: Point2| {
+        x.raised
+            .iter()
+            .any(|r| crate::geometry::polygon::contains(r, p))
+    };
+    for c in net.crossings.iter().filter(|c| c.intersection == x.id) {
+        let centre: Vec<(Point2, f64)> = c.centre.iter().map(|&p| (p, h)).collect();
+        if centre.len() < 2 {
+            continue;
+        }
+        let across = c.width / 2.0 - STRIPE_MARGIN;
+        let bars: Vec<Vec<(Point2, f64)>> = match c.kind {
+            roadgen_ir::CrossingKind::Unmarked => continue,
+            roadgen_ir::CrossingKind::Zebra => pieces(&centre, ZEBRA_BAR, ZEBRA_GAP)
+                .into_iter()
+                .filter(|bar| !on_walkway(bar[0].0.lerp(bar[bar.len() - 1].0, 0.5)))
+                .collect(),
+            roadgen_ir::CrossingKind::Signals => [-across, across]
+                .iter()
+                .flat_map(|&d| pieces(&offset_line(&centre, d), ZEBRA_BAR, ZEBRA_BAR))
+                .filter(|dash| !on_walkway(dash[0].0))
+                .collect(),
+        };
+        let width = match c.kind {
+            roadgen_ir::CrossingKind::Zebra => 2.0 * across,
+            _ => WIDTH,
+        };
+        for bar in bars {
+            strip(&mut m, &bar, width);
+        }
+    }
+    m
+}
+
+/// The pieces `on` long every `on + off` along the points, from the start (a zebra's bars, a
+/// line's dashes).
+fn pieces(pts: &[(Point2, f64)], on: f64, off: f64) -> Vec<Vec<(Point2, f64)>> {
+    let line: Vec<Point2> = pts.iter().map(|(p, _)| *p).collect();
+    let h = pts[0].1;
+    let length = roadgen_ir::polyline_length(&line);
+    let mut out = Vec::new();
+    let mut s = off / 2.0;
+    while s + on <= length {
+        let piece = crate::geometry::polyline::slice(&line, s, s + on);
+        if piece.len() >= 2 {
+            out.push(piece.into_iter().map(|p| (p, h)).collect());
+        }
+        s += on + off;
+    }
+    out
 }
 
 /// The rails of the I_Lanes that admit trams through Intersection `x`, flat at its height: the

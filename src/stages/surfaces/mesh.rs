@@ -10,18 +10,37 @@ pub(super) fn add_polygon(
     height: impl Fn(Point2) -> f64,
     up: bool,
 ) {
-    let ring = match ring {
-        [first, .., last] if first == last => &ring[..ring.len() - 1],
-        _ => ring,
+    add_polygon_with_holes(m, ring, &[], height, up);
+}
+
+/// [`add_polygon`] with holes (rings inside it, any orientation, apart from each other).
+pub(super) fn add_polygon_with_holes(
+    m: &mut TriMesh,
+    outer: &[Point2],
+    holes: &[Vec<Point2>],
+    height: impl Fn(Point2) -> f64,
+    up: bool,
+) {
+    let open = |ring: &[Point2]| -> Vec<Point2> {
+        match ring {
+            [first, .., last] if first == last => ring[..ring.len() - 1].to_vec(),
+            _ => ring.to_vec(),
+        }
     };
+    let mut ring = open(outer);
     if ring.len() < 3 {
         return;
+    }
+    let mut starts: Vec<u32> = Vec::new();
+    for h in holes.iter().map(|h| open(h)).filter(|h| h.len() >= 3) {
+        starts.push(ring.len() as u32);
+        ring.extend(h);
     }
     let base = m.positions.len() as u32;
     let flat: Vec<[f64; 2]> = ring.iter().map(|p| [p.x, p.y]).collect();
     let mut tris: Vec<u32> = Vec::new();
-    earcut::Earcut::new().earcut(flat.iter().copied(), &[], &mut tris);
-    for p in ring {
+    earcut::Earcut::new().earcut(flat.iter().copied(), &starts, &mut tris);
+    for p in &ring {
         m.positions.push([p.x, p.y, height(*p)]);
     }
     for t in tris.chunks(3) {

@@ -6,10 +6,10 @@
 mod markings;
 mod mesh;
 mod structures;
+mod walkways;
 
 use crate::BuildError;
 use crate::stages::{Built, Context};
-use mesh::add_polygon;
 use rayon::prelude::*;
 use roadgen_ir::{Intersection, Network, Part, PartKind, Road, Scene, Surface, TriMesh};
 use std::collections::BTreeSet;
@@ -30,17 +30,11 @@ pub fn run(_: &mut Context, b: &mut Built) -> Result<(), BuildError> {
     let intersections = net
         .intersections
         .par_iter()
-        .map(|i| intersection_surface(net, i, &in_ground))
-        .collect();
-    let intersection_rails = net
-        .intersections
-        .par_iter()
-        .map(|i| markings::intersection_rails(net, i))
+        .map(|i| intersection_parts(net, i, &in_ground))
         .collect();
     net.scene = Some(Scene {
         roads,
         intersections,
-        intersection_rails,
     });
     Ok(())
 }
@@ -56,9 +50,30 @@ fn road_parts(net: &Network, r: &Road, in_ground: &BTreeSet<Surface>) -> Vec<Par
         }
     };
     let links = [r.left_link, r.right_link];
+    // Each Link's surface with its walkways and kerbs carved out, at the profile's heights.
+    let decks = || {
+        let carved: Vec<walkways::Carved> = links
+            .iter()
+            .map(|l| {
+                let link = &net.links[*l];
+                walkways::carve(&link.polygon, &link.raised, |p| {
+                    r.surface_height(p).unwrap_or(0.0)
+                })
+            })
+            .collect();
+        let mut out: Vec<(PartKind, TriMesh)> = Vec::new();
+        let (mut walkway, mut kerb) = (TriMesh::default(), TriMesh::default());
+        for c in carved {
+            out.push((PartKind::Carriageway, c.carriageway));
+            walkway.append(c.walkway);
+            kerb.append(c.kerb);
+        }
+        out.extend([(PartKind::Walkway, walkway), (PartKind::Kerb, kerb)]);
+        out
+    };
     if r.attrs.tunnel {
-        for link in links {
-            push(PartKind::Carriageway, structures::deck(net, r, link));
+        for (kind, mesh) in decks() {
+            push(kind, mesh);
         }
         let (wall, mouth) = structures::portals(net, r);
         push(PartKind::PortalWall, wall);
@@ -67,8 +82,8 @@ fn road_parts(net: &Network, r: &Road, in_ground: &BTreeSet<Surface>) -> Vec<Par
     }
     let on_ground = links.iter().any(|l| in_ground.contains(&Surface::Link(*l)));
     if r.attrs.is_elevated() || !on_ground {
-        for link in links {
-            push(PartKind::Carriageway, structures::deck(net, r, link));
+        for (kind, mesh) in decks() {
+            push(kind, mesh);
         }
     }
     if r.attrs.is_elevated() {
@@ -78,29 +93,35 @@ fn road_parts(net: &Network, r: &Road, in_ground: &BTreeSet<Surface>) -> Vec<Par
             push(PartKind::DeckSide, sides);
         }
     }
+    push(PartKind::CycleLane, markings::cycle_lanes(net, r));
     push(PartKind::Marking, markings::markings(net, r));
     push(PartKind::Rail, markings::rails(net, r));
     parts
 }
 
-/// An Intersection's flat surface where the ground mesh does not carry it; none under the
-/// mountain (every leg in a tunnel) when there is a terrain.
-fn intersection_surface(
-    net: &Network,
-    i: &Intersection,
-    in_ground: &BTreeSet<Surface>,
-) -> Option<TriMesh> {
-    if in_ground.contains(&Surface::Intersection(i.id)) {
-        return None;
-    }
+/// An Intersection's parts: its flat surface with its walkways and kerbs where the ground mesh
+/// does not carry it (none under the mountain, every leg in a tunnel, when there is a terrain),
+/// its crossings' stripes and its rails.
+fn intersection_parts(net: &Network, i: &Intersection, in_ground: &BTreeSet<Surface>) -> Vec<Part> {
     let underground = i
         .links
         .iter()
         .all(|(l, _)| net.roads[net.links[*l].road.index()].attrs.tunnel);
-    if underground && net.ground_mesh.is_some() {
-        return None;
+    let mut parts = Vec::new();
+    let mut push = |kind, mesh: TriMesh| {
+        if !mesh.is_empty() {
+            parts.push(Part { kind, mesh });
+        }
+    };
+    let drawn_elsewhere = in_ground.contains(&Surface::Intersection(i.id))
+        || (underground && net.ground_mesh.is_some());
+    if !drawn_elsewhere {
+        let c = walkways::carve(&i.polygon, &i.raised, |_| i.height.unwrap_or(0.0));
+        push(PartKind::Carriageway, c.carriageway);
+        push(PartKind::Walkway, c.walkway);
+        push(PartKind::Kerb, c.kerb);
     }
-    let mut m = TriMesh::default();
-    add_polygon(&mut m, &i.polygon, |_| i.height.unwrap_or(0.0), true);
-    Some(m)
+    push(PartKind::Marking, markings::crossing_stripes(net, i));
+    push(PartKind::Rail, markings::intersection_rails(net, i));
+    parts
 }

@@ -17,14 +17,6 @@ fn height(road: &Road, p: Point2) -> f64 {
     road.surface_height(p).unwrap_or(0.0)
 }
 
-/// A Link's surface at its road's profile heights.
-pub fn deck(net: &Network, road: &Road, link: LinkId) -> TriMesh {
-    let mut m = TriMesh::default();
-    let l = &net.links[link];
-    add_polygon(&mut m, &l.polygon, |p| height(road, p), true);
-    m
-}
-
 /// Under one Link of a bridge deck: its underside, and its outer side with the parapet.
 pub fn deck_structure(net: &Network, road: &Road, link: LinkId) -> (TriMesh, TriMesh) {
     let l = &net.links[link];
