@@ -60,11 +60,9 @@ pub fn check_raised(net: &Network) -> Violations {
         )
     });
     for (name, owner, raised) in links.chain(intersections) {
-        let mut outline = owner.clone();
-        outline.extend(owner.first().copied());
         for ring in raised {
             let inside = ring.iter().all(|p| {
-                polygon::contains(owner, *p) || roadgen_ir::polyline_project(&outline, *p).1 <= 1e-3
+                polygon::contains(owner, *p) || polygon::distance_to_boundary(owner, *p) <= 1e-3
             });
             if ring.len() < 3 || polygon::signed_area2(ring) <= 0.0 || !polygon::is_simple(ring) {
                 v.add(|| format!("{name}: a raised part is not a simple counter-clockwise ring"));

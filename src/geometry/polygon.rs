@@ -12,6 +12,16 @@ pub fn area(ring: &[Point2]) -> f64 {
     signed_area2(ring).abs() / 2.0
 }
 
+/// The distance from `p` to the ring's outline (its closing edge included).
+pub fn distance_to_boundary(ring: &[Point2], p: Point2) -> f64 {
+    match ring {
+        [] => f64::INFINITY,
+        [only] => only.distance(p),
+        [first, .., last] => super::polyline::distance_to(ring, p)
+            .min(super::polyline::distance_to(&[*last, *first], p)),
+    }
+}
+
 /// Makes a ring counter-clockwise.
 pub fn make_ccw(ring: &mut [Point2]) {
     if signed_area2(ring) < 0.0 {

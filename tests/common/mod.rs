@@ -242,16 +242,10 @@ pub fn ground_degenerate_f32(net: &roadgen_ir::Network) -> usize {
         .iter()
         .filter(|t| {
             let [a, b, c] = t.map(|i| g.positions[i as usize].map(|v| f64::from(v as f32)));
-            let (u, w) = (
-                [0, 1, 2].map(|k| b[k] - a[k]),
-                [0, 1, 2].map(|k| c[k] - a[k]),
-            );
-            let n = [
-                u[1] * w[2] - u[2] * w[1],
-                u[2] * w[0] - u[0] * w[2],
-                u[0] * w[1] - u[1] * w[0],
-            ];
-            a == b || b == c || a == c || (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt() < 2e-6
+            a == b
+                || b == c
+                || a == c
+                || roadgen::geometry::mesh_repair::triangle_area(a, b, c) < 1e-6
         })
         .count()
 }

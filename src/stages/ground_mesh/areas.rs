@@ -3,6 +3,7 @@
 //! them is kept below the deck). Tunnels are not here: the terrain runs over them.
 
 use crate::geometry::nearest::PolylineIndex;
+use crate::geometry::polygon;
 use roadgen_ir::{Network, Point2, Surface};
 use rstar::primitives::{GeomWithData, Rectangle};
 use rstar::{AABB, RTree};
@@ -152,19 +153,10 @@ impl Areas {
                 continue;
             }
             let ring = &self.list[k].ring;
-            if crate::geometry::polygon::contains(ring, p) || distance_to_ring(ring, p) <= tolerance
-            {
+            if polygon::contains(ring, p) || polygon::distance_to_boundary(ring, p) <= tolerance {
                 found = Some(k);
             }
         }
         found
     }
-}
-
-fn distance_to_ring(ring: &[Point2], p: Point2) -> f64 {
-    let mut closed = ring.to_vec();
-    if let Some(first) = ring.first() {
-        closed.push(*first);
-    }
-    roadgen_ir::polyline_project(&closed, p).1
 }

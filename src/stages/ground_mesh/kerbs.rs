@@ -15,10 +15,14 @@ use std::collections::HashMap;
 /// Lifts the raised faces of `mesh` and adds the kerbs' faces; returns how many triangles those
 /// are.
 pub(super) fn step_up(mesh: &mut GroundMesh) -> usize {
+    let flush_road = |m: &GroundMesh, t: usize| {
+        m.pavings[t] == Paving::Flush && m.surfaces[t] != Surface::Terrain
+    };
+    let raised = |m: &GroundMesh, t: usize| m.pavings[t] == Paving::Raised;
     let n = mesh.positions.len();
     let mut touches = vec![false; n];
     for (t, tri) in mesh.triangles.iter().enumerate() {
-        if mesh.pavings[t] == Paving::Raised {
+        if raised(mesh, t) {
             for &v in tri {
                 touches[v as usize] = true;
             }
@@ -32,9 +36,6 @@ pub(super) fn step_up(mesh: &mut GroundMesh) -> usize {
             }
         }
     }
-    let flush_road = |m: &GroundMesh, t: usize| {
-        m.pavings[t] == Paving::Flush && m.surfaces[t] != Surface::Terrain
-    };
     // Kerb edges as (raised face, its slots of the edge's two ends, the road face, its ends).
     let mut kerb_edges: Vec<(usize, [usize; 2], usize, [u32; 2])> = Vec::new();
     let mut vertices: Vec<u32> = around.keys().copied().collect();
@@ -64,11 +65,11 @@ pub(super) fn step_up(mesh: &mut GroundMesh) -> usize {
             let pair = &by_edge[&w];
             let [a, b] = pair[..] else { continue };
             let (ta, tb) = (faces[a], faces[b]);
-            let raised = |t: usize| mesh.pavings[t] == Paving::Raised;
-            let kerb = (raised(ta) && flush_road(mesh, tb)) || (raised(tb) && flush_road(mesh, ta));
+            let kerb = (raised(mesh, ta) && flush_road(mesh, tb))
+                || (raised(mesh, tb) && flush_road(mesh, ta));
             if kerb {
                 if v < w {
-                    let (r, f) = if raised(ta) { (ta, tb) } else { (tb, ta) };
+                    let (r, f) = if raised(mesh, ta) { (ta, tb) } else { (tb, ta) };
                     let slot = |x: u32| {
                         mesh.triangles[r]
                             .iter()

@@ -43,13 +43,12 @@ pub(super) fn carve(
             true,
         );
     }
-    let mut outline = polygon.to_vec();
-    outline.push(polygon[0]);
     for r in raised {
         add_polygon(&mut out.walkway, r, |p| height(p) + KERB_HEIGHT, true);
         for k in 0..r.len() {
             let (a, b) = (r[k], r[(k + 1) % r.len()]);
-            if roadgen_ir::polyline_project(&outline, a.lerp(b, 0.5)).1 <= ON_OUTLINE {
+            if crate::geometry::polygon::distance_to_boundary(polygon, a.lerp(b, 0.5)) <= ON_OUTLINE
+            {
                 continue;
             }
             // The ring is counter-clockwise: the walkway on the edge's left, the face looks right.
@@ -81,12 +80,7 @@ mod tests {
             .iter()
             .map(|t| {
                 let [a, b, c] = t.map(|i| m.positions[i as usize]);
-                let cross = [
-                    (b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
-                    (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
-                    (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]),
-                ];
-                0.5 * cross.iter().map(|v| v * v).sum::<f64>().sqrt()
+                crate::geometry::mesh_repair::triangle_area(a, b, c)
             })
             .sum()
     }
