@@ -417,6 +417,13 @@ pub fn table(s: &Summary) -> String {
         q.overlapping_intersections,
         q.seam_gaps
     );
+    let _ = writeln!(
+        t,
+        "                 as a GIS check sees them: {} overlapping pairs over {} m² ({} of them ground Links under junctions on bridges)",
+        q.gis_overlapping_pairs,
+        crate::measure::GIS_OVERLAP,
+        q.gis_pairs_under_raised_intersections
+    );
     if s.network.passes.terrain.is_some() {
         let _ = writeln!(
             t,

@@ -533,10 +533,17 @@ fn a_walkway_under_a_road_mapped_past_the_corner_gives_way() {
     assert_eq!(
         (
             q.overlapping_links,
-            q.links_overlapping_foreign_intersections,
-            q.overlapping_intersections
+            q.overlapping_intersections,
+            q.gis_overlapping_pairs
         ),
         (0, 0, 0),
+        "{q:?}"
+    );
+    // The service road's last cut, which puts its Seg_Axis end back, is refused where the
+    // rounding check cannot vouch for it (a spike there folds once written): a sliver of it
+    // stays over the junction, under what a GIS check counts.
+    assert!(
+        q.max_foreign_overlap < roadgen::measure::GIS_OVERLAP,
         "{q:?}"
     );
 }

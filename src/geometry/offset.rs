@@ -60,8 +60,9 @@ pub fn point_at(points: &[Point2], s: f64, distance: f64) -> Point2 {
     p + (t.left() * distance)
 }
 
-/// `points` with the loops cut out, as [`offset`] cuts them (its first and last points stay): for a
-/// line assembled from an offset and exact end points computed apart from it.
+/// `points` with the loops cut out, as [`offset`] cuts them (its first and last points stay), and
+/// the far ones too: for a Link's outline, assembled from an offset and exact end points computed
+/// apart from it, which must be a simple polygon.
 pub fn without_loops(points: Vec<Point2>) -> Vec<Point2> {
     let st = super::polyline::stations(&points);
     let pts = points
@@ -69,7 +70,10 @@ pub fn without_loops(points: Vec<Point2>) -> Vec<Point2> {
         .zip(st)
         .map(|(p, s)| OffsetPoint { p, s })
         .collect();
-    remove_loops(pts).into_iter().map(|o| o.p).collect()
+    remove_far_loops(remove_loops(pts))
+        .into_iter()
+        .map(|o| o.p)
+        .collect()
 }
 
 /// Cuts out the loops of an offset line: where piece i crosses a later piece j, the vertices in
@@ -98,6 +102,48 @@ fn remove_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
         i += 1;
     }
     pts.dedup_by(|b, a| a.p.distance(b.p) < 1e-6);
+    pts
+}
+
+/// Cuts out the loops the window above does not reach: on the inside of a hairpin whose arms run
+/// closer than the offset's twice for longer than `LOOP_REACH` (way 6249800 in Andorra: 120 m of
+/// axis between the crossing pieces), as [`remove_loops`] does, with the pieces found through an
+/// index. Rare, so the index is rebuilt after each cut.
+fn remove_far_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
+    // A line that crosses itself holds a loop, a piece of it that turns through more than half a
+    // turn one way: the spread of its running turn says whether any piece does (most do not).
+    let (mut turn, mut low, mut high) = (0.0f64, 0.0f64, 0.0f64);
+    for w in pts.windows(3) {
+        let (u, v) = (w[1].p - w[0].p, w[2].p - w[1].p);
+        turn += u.cross(v).atan2(u.dot(v));
+        (low, high) = (low.min(turn), high.max(turn));
+    }
+    if high - low < std::f64::consts::PI {
+        return pts;
+    }
+    let mut i = 0;
+    'index: while pts.len() >= 4 {
+        let index =
+            super::segment_index::SegmentIndex::new(pts.windows(2).map(|w| (w[0].p, w[1].p)));
+        while i + 3 < pts.len() {
+            let (a, b) = (pts[i].p, pts[i + 1].p);
+            let mut later: Vec<usize> = index.near(a, b).filter(|&j| j >= i + 2).collect();
+            later.sort_unstable_by(|x, y| y.cmp(x));
+            let cut = later.into_iter().find_map(|j| {
+                let (t, u) = super::intersect::segments(a, b, pts[j].p, pts[j + 1].p)?;
+                let s = pts[j].s + u * (pts[j + 1].s - pts[j].s);
+                Some((j, OffsetPoint { p: a.lerp(b, t), s }))
+            });
+            if let Some((j, crossing)) = cut {
+                pts.splice(i + 1..=j, std::iter::once(crossing));
+                pts.dedup_by(|b, a| a.p.distance(b.p) < 1e-6);
+                i += 1;
+                continue 'index;
+            }
+            i += 1;
+        }
+        break;
+    }
     pts
 }
 
@@ -153,5 +199,37 @@ mod tests {
             }
         }
         assert!(inner.windows(2).all(|w| w[0].s <= w[1].s));
+    }
+
+    #[test]
+    fn far_loops_are_removed_from_outlines() {
+        // A hairpin whose arms open from 4 to 7 m over 100 m, finely sampled: the insides at 3 m
+        // cross where the arms are 6 m apart, 67 m from the tip, farther than the window looks,
+        // which an outline must not keep.
+        let mut l: Vec<Point2> = (0..=200).map(|k| p(k as f64 * 0.5, 0.0)).collect();
+        l.extend(
+            (0..=200)
+                .rev()
+                .map(|k| p(k as f64 * 0.5, 7.0 - k as f64 * 0.015)),
+        );
+        l.dedup();
+        let crossings = |pts: &[Point2]| {
+            (0..pts.len() - 1)
+                .flat_map(|a| (a + 2..pts.len() - 1).map(move |b| (a, b)))
+                .filter(|&(a, b)| {
+                    crate::geometry::intersect::segments(pts[a], pts[a + 1], pts[b], pts[b + 1])
+                        .is_some()
+                })
+                .count()
+        };
+        let windowed: Vec<Point2> = offset(&l, 3.0).iter().map(|o| o.p).collect();
+        assert!(
+            crossings(&windowed) > 0,
+            "the window alone leaves the far loop"
+        );
+        let outline = without_loops(offset(&l, 3.0).iter().map(|o| o.p).collect());
+        assert_eq!(crossings(&outline), 0, "{outline:?}");
+        assert_eq!(outline.first(), windowed.first());
+        assert_eq!(outline.last(), windowed.last());
     }
 }

@@ -10,7 +10,7 @@ mod polygons;
 mod quality;
 mod seams;
 
-pub use quality::Quality;
+pub use quality::{GIS_OVERLAP, Quality};
 use roadgen_ir::{Network, RoadGraph};
 
 /// Every measure. The costly ones (simplicity, polygon overlaps) run in parallel; the counters and

@@ -4,7 +4,7 @@
 //! only the cut line), and Intersections over each other. The pairs GEOS finds over 0.5 m² in the
 //! GeoJSON (`check-geojson`) are among these.
 
-use super::quality::{Quality, example, node_of};
+use super::quality::{GIS_OVERLAP, Quality, example, node_of};
 use crate::geometry::overlay::{OVERLAP_TOLERANCE, envelope, to_geo};
 use rayon::prelude::*;
 use roadgen_ir::{IntersectionId, Network, RoadGraph};
@@ -75,6 +75,9 @@ pub(super) fn between_links(
             let rb = &net.roads[net.links[b].road];
             q.overlapping_links += 1;
             q.max_link_overlap = q.max_link_overlap.max(o);
+            if o > GIS_OVERLAP {
+                q.gis_overlapping_pairs += 1;
+            }
             let shared = [ra.start, ra.end]
                 .into_iter()
                 .flatten()
@@ -102,32 +105,54 @@ pub(super) fn links_over_intersections(
     tree: &IntersectionIndex,
     q: &mut Quality,
 ) {
-    let hits: Vec<Vec<(roadgen_ir::IntersectionId, f64)>> = net
+    let ground = (0, false, false);
+    let level_of = |l: roadgen_ir::LinkId| net.roads[net.links[l].road.index()].attrs.level();
+    // Per Link, the Intersections it overlaps: on a level of theirs, or (as a GIS check takes
+    // every Intersection) on the ground.
+    let hits: Vec<Vec<(roadgen_ir::IntersectionId, f64, bool)>> = net
         .links
         .par_iter()
         .enumerate()
         .map(|(li, link)| {
             let r = &net.roads[link.road];
+            let on_ground = r.attrs.level() == ground;
             tree.0
                 .locate_in_envelope_intersecting(envelope(&link.polygon))
                 .filter_map(|hit| {
                     let id = hit.data;
                     let inter = &net.intersections[id];
-                    let same_level = inter.links.iter().any(|(l, _)| {
-                        net.roads[net.links[*l].road.index()].attrs.level() == r.attrs.level()
-                    });
-                    if !same_level {
+                    let same_level = inter
+                        .links
+                        .iter()
+                        .any(|(l, _)| level_of(*l) == r.attrs.level());
+                    if !same_level && !on_ground {
                         return None;
                     }
                     let o = overlap(&link_polys[li], &to_geo(&inter.polygon));
-                    (o > OVERLAP_TOLERANCE).then_some((id, o))
+                    (o > OVERLAP_TOLERANCE).then_some((id, o, same_level))
                 })
                 .collect()
         })
         .collect();
     for (li, hits) in hits.into_iter().enumerate() {
         let r = &net.roads[net.links[li].road];
-        for (id, o) in hits {
+        for (id, o, same_level) in hits {
+            if r.attrs.level() == ground && o > GIS_OVERLAP {
+                q.gis_overlapping_pairs += 1;
+                if !same_level {
+                    q.gis_pairs_under_raised_intersections += 1;
+                    example(q, "gis_pairs_under_raised_intersections", || {
+                        format!(
+                            "way {} under the junction at node {}: {o:.2} m²",
+                            r.way_id,
+                            node_of(net, graph, id)
+                        )
+                    });
+                }
+            }
+            if !same_level {
+                continue;
+            }
             if r.start == Some(id) || r.end == Some(id) {
                 q.links_overlapping_own_intersections += 1;
                 q.max_own_overlap = q.max_own_overlap.max(o);

@@ -21,6 +21,14 @@ pub struct Quality {
     /// Pairs of Intersections sharing a level whose polygons overlap, and the largest such area.
     pub overlapping_intersections: u64,
     pub max_intersection_overlap: f64,
+    /// The pairs a GIS check sees (check-geojson's rules, on our coordinates before the writers
+    /// round them): Links on one level and Links on the ground level against any Intersection,
+    /// overlapping by more than [`GIS_OVERLAP`]. It takes every Intersection to be on the ground,
+    /// so it counts a ground Link under a junction on a bridge; those are also counted apart.
+    pub gis_overlapping_pairs: u64,
+    /// Of those, ground Links under an Intersection none of whose legs is on the ground level
+    /// (over each other by design).
+    pub gis_pairs_under_raised_intersections: u64,
     /// Link cut points that are not vertices of their Intersection's polygon.
     pub seam_gaps: u64,
     /// Intersection areas (m²): median, 95th percentile, largest.
@@ -36,6 +44,9 @@ pub struct Quality {
 }
 
 const MAX_EXAMPLES: usize = 50;
+
+/// The overlap (m²) check-geojson lets a pair of surfaces have.
+pub const GIS_OVERLAP: f64 = 0.5;
 
 pub(super) fn example(q: &mut Quality, counter: &str, what: impl FnOnce() -> String) {
     let list = q.examples.entry(counter.to_owned()).or_default();

@@ -410,6 +410,12 @@ fn cut_back(net: &mut Network, a: Surface, by: Surface) -> Option<(f64, f64)> {
                 boundary = b;
                 cut = ring;
             }
+            // A point put back can double back along the Seg_Axis beyond the cut (a spike,
+            // simple in f64, that the writers' rounding folds: way 547248607 in Andorra): no
+            // worse than before then.
+            if restored && !written_ok(&cut) && written_ok(ring(net, a)) {
+                return None;
+            }
             net.links[l].boundary = boundary;
             net.links[l].polygon = cut;
         }
