@@ -419,10 +419,10 @@ pub fn table(s: &Summary) -> String {
     );
     let _ = writeln!(
         t,
-        "                 as a GIS check sees them: {} overlapping pairs over {} m² ({} of them ground Links under junctions on bridges)",
+        "                 as a GIS check sees them: {} overlapping pairs over {} m² ({} of them ground Links by junctions on bridges or in tunnels)",
         q.gis_overlapping_pairs,
         crate::measure::GIS_OVERLAP,
-        q.gis_pairs_under_raised_intersections
+        q.gis_pairs_off_ground_intersections
     );
     if s.network.passes.terrain.is_some() {
         let _ = writeln!(

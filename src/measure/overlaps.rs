@@ -140,10 +140,10 @@ pub(super) fn links_over_intersections(
             if r.attrs.level() == ground && o > GIS_OVERLAP {
                 q.gis_overlapping_pairs += 1;
                 if !same_level {
-                    q.gis_pairs_under_raised_intersections += 1;
-                    example(q, "gis_pairs_under_raised_intersections", || {
+                    q.gis_pairs_off_ground_intersections += 1;
+                    example(q, "gis_pairs_off_ground_intersections", || {
                         format!(
-                            "way {} under the junction at node {}: {o:.2} m²",
+                            "way {} by the junction at node {} off the ground: {o:.2} m²",
                             r.way_id,
                             node_of(net, graph, id)
                         )

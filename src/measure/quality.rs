@@ -24,11 +24,12 @@ pub struct Quality {
     /// The pairs a GIS check sees (check-geojson's rules, on our coordinates before the writers
     /// round them): Links on one level and Links on the ground level against any Intersection,
     /// overlapping by more than [`GIS_OVERLAP`]. It takes every Intersection to be on the ground,
-    /// so it counts a ground Link under a junction on a bridge; those are also counted apart.
+    /// so it counts a ground Link under a junction on a bridge or over one in a tunnel; those are
+    /// also counted apart.
     pub gis_overlapping_pairs: u64,
-    /// Of those, ground Links under an Intersection none of whose legs is on the ground level
-    /// (over each other by design).
-    pub gis_pairs_under_raised_intersections: u64,
+    /// Of those, ground Links under or over an Intersection none of whose legs is on the ground
+    /// level (a junction on a bridge or in a tunnel: over each other by design).
+    pub gis_pairs_off_ground_intersections: u64,
     /// Link cut points that are not vertices of their Intersection's polygon.
     pub seam_gaps: u64,
     /// Intersection areas (m²): median, 95th percentile, largest.
