@@ -114,8 +114,7 @@ fn remove_far_loops(mut pts: Vec<OffsetPoint>) -> Vec<OffsetPoint> {
     // turn one way: the spread of its running turn says whether any piece does (most do not).
     let (mut turn, mut low, mut high) = (0.0f64, 0.0f64, 0.0f64);
     for w in pts.windows(3) {
-        let (u, v) = (w[1].p - w[0].p, w[2].p - w[1].p);
-        turn += u.cross(v).atan2(u.dot(v));
+        turn += super::signed_angle(w[1].p - w[0].p, w[2].p - w[1].p);
         (low, high) = (low.min(turn), high.max(turn));
     }
     if high - low < std::f64::consts::PI {

@@ -11,6 +11,11 @@ use roadgen_ir::{IntersectionId, Network, RoadGraph};
 use rstar::RTree;
 use rstar::primitives::{GeomWithData, Rectangle};
 
+/// The level of a Link's road.
+fn level_of(net: &Network, l: roadgen_ir::LinkId) -> (i8, bool, bool) {
+    net.roads[net.links[l].road.index()].attrs.level()
+}
+
 fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
     use geo::{Area, BooleanOps};
     a.intersection(b).unsigned_area()
@@ -106,7 +111,6 @@ pub(super) fn links_over_intersections(
     q: &mut Quality,
 ) {
     let ground = (0, false, false);
-    let level_of = |l: roadgen_ir::LinkId| net.roads[net.links[l].road.index()].attrs.level();
     // Per Link, the Intersections it overlaps: on a level of theirs, or (as a GIS check takes
     // every Intersection) on the ground.
     let hits: Vec<Vec<(roadgen_ir::IntersectionId, f64, bool)>> = net
@@ -124,7 +128,7 @@ pub(super) fn links_over_intersections(
                     let same_level = inter
                         .links
                         .iter()
-                        .any(|(l, _)| level_of(*l) == r.attrs.level());
+                        .any(|(l, _)| level_of(net, *l) == r.attrs.level());
                     if !same_level && !on_ground {
                         return None;
                     }
@@ -193,7 +197,7 @@ pub(super) fn between_intersections(
     let levels = |x: &roadgen_ir::Intersection| {
         x.links
             .iter()
-            .map(|(l, _)| net.roads[net.links[*l].road.index()].attrs.level())
+            .map(|(l, _)| level_of(net, *l))
             .collect::<std::collections::BTreeSet<_>>()
     };
     for (a, x) in net.intersections.iter().enumerate() {
