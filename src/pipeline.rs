@@ -8,8 +8,8 @@ use crate::geometry::overlay::OVERLAP_TOLERANCE;
 use crate::stages::ground_mesh::alone;
 use crate::stages::intersections::cuts::{self, Cuts};
 use crate::stages::{
-    Built, Context, PassId, Stats, clearance, conflicts, elevation, ground_mesh, grouping, ilanes,
-    intersections, junctions, kerbs, lanes, links, merge, outlines, roads, stops, surfaces,
+    Built, Context, PassId, Stats, aside, clearance, conflicts, elevation, ground_mesh, grouping,
+    ilanes, intersections, junctions, kerbs, lanes, links, merge, outlines, roads, stops, surfaces,
     topology, walking, widths,
 };
 use crate::summary::{SourceSummary, Summary};
@@ -68,6 +68,7 @@ pub fn build(
     let graph = run.graph_stages(&source)?;
     drop(source);
     let mut b = run.make(PassId::Roads, |cx| roads::run(cx, graph))?;
+    run.apply(PassId::Aside, &mut b, aside::run)?;
     run.apply(PassId::Widths, &mut b, widths::run)?;
     let cuts = run.merge_short_roads(&mut b)?;
     let mut b = run.make_room(b, cuts)?;

@@ -7,6 +7,7 @@
 //! | [`topology`] | the source ways and nodes | the [`roadgen_ir::RoadGraph`] |
 //! | [`junctions`] | the graph | junction nodes joined into junctions |
 //! | [`roads`] | the graph | a [`Built`]: the graph, each segment's smoothed [`Axes`], the [`roadgen_ir::Network`]'s Roads |
+//! | [`aside`] | the roads | paths mapped on a road's surface moved out beside it |
 //! | [`widths`] | the roads | roads mapped too close narrowed |
 //! | [`merge`] (driven by the pipeline) | the roads and their planned cuts | junctions at too short roads merged; the final [`intersections::cuts::Cuts`] |
 //! | [`intersections`] | the cuts | Seg_Axes and Intersection polygons |
@@ -26,6 +27,7 @@
 //! [`roads::roads_of`], [`intersections::cuts::plan`]) are plain functions, and the pipeline
 //! drives the one fixed point (merging short roads).
 
+pub mod aside;
 pub mod clearance;
 pub mod conflicts;
 pub mod elevation;

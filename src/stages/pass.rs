@@ -10,6 +10,8 @@ pub enum PassId {
     Junctions,
     /// A Road per segment, its axis smoothed: the network begins.
     Roads,
+    /// Paths mapped on a road's surface moved out beside it.
+    Aside,
     /// Roads mapped closer than their widths narrowed.
     Widths,
     /// Junctions joined by a road too short for both Intersections merged (a fixed point).
@@ -51,6 +53,7 @@ impl PassId {
             PassId::Topology => "topology",
             PassId::Junctions => "junctions",
             PassId::Roads => "roads",
+            PassId::Aside => "aside",
             PassId::Widths => "widths",
             PassId::MergeShortRoads => "merging junctions at short roads",
             PassId::Intersections => "intersections",

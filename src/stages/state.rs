@@ -47,6 +47,10 @@ pub struct Stats {
     pub short_roads: u64,
     /// Junctions merged because the road between them was too short for both Intersections.
     pub merged_for_short_roads: u64,
+    /// Paths moved out beside the road they were mapped on, and the largest move (metres)
+    /// (`aside` stage).
+    pub paths_moved_aside: u64,
+    pub max_path_move: f64,
     /// Intersections cut back where they reached over a road passing by that they do not join.
     pub clipped_intersections: u64,
     /// Outline points the `outlines` stage dropped (merged, spikes, back and forth).
@@ -72,6 +76,11 @@ impl Axes {
     /// One axis per segment, in segment order.
     pub fn new(axes: Vec<Vec<Point2>>) -> Self {
         Self(axes)
+    }
+
+    /// A segment's axis moved (the `aside` stage).
+    pub fn set(&mut self, id: SegmentId, axis: Vec<Point2>) {
+        self.0[id.index()] = axis;
     }
 }
 
