@@ -49,6 +49,23 @@ fn flag(tags: &Tags, key: &str) -> bool {
         .is_some_and(|v| !matches!(v.as_str(), "no" | "false" | "0"))
 }
 
+/// A way's `layer` (0 where untagged), None where it cannot be read or lies outside -5..=5.
+fn layer(tags: &Tags) -> Option<i8> {
+    match tags.get("layer") {
+        Some(v) => v.trim().parse::<i8>().ok().filter(|l| (-5..=5).contains(l)),
+        None => Some(0),
+    }
+}
+
+/// The level a way is on, as [`roadgen_ir::RoadAttrs::level`] has it (an unreadable layer is 0).
+pub fn level(tags: &Tags) -> (i8, bool, bool) {
+    (
+        layer(tags).unwrap_or(0),
+        flag(tags, "bridge"),
+        flag(tags, "tunnel"),
+    )
+}
+
 /// What [`road_attrs`] reads a way's tags with.
 pub struct Way<'a> {
     pub id: i64,
@@ -195,17 +212,14 @@ pub fn road_attrs(
         width
     };
     let speed_kmh = speeds.road;
-    let layer = match tags.get("layer") {
-        Some(v) => match v.trim().parse::<i8>() {
-            Ok(l) if (-5..=5).contains(&l) => l,
-            _ => {
-                diag.warn("unreadable layer (0 used)", || {
-                    format!("way {way_id}: layer={v}")
-                });
-                0
-            }
-        },
-        None => 0,
+    let layer = match (tags.get("layer"), layer(tags)) {
+        (Some(v), None) => {
+            diag.warn("unreadable layer (0 used)", || {
+                format!("way {way_id}: layer={v}")
+            });
+            0
+        }
+        (_, l) => l.unwrap_or(0),
     };
     let turn = |dir: &str| tags.get(&format!("turn:lanes:{dir}")).cloned();
     let (turn_lanes_forward, turn_lanes_backward) = if oneway {

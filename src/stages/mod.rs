@@ -28,6 +28,7 @@
 //! drives the one fixed point (merging short roads).
 
 pub mod aside;
+pub mod at_grade;
 pub mod clearance;
 pub mod conflicts;
 pub mod elevation;

@@ -47,6 +47,9 @@ pub struct Stats {
     pub short_roads: u64,
     /// Junctions merged because the road between them was too short for both Intersections.
     pub merged_for_short_roads: u64,
+    /// Crossings of a path and another way on one level, mapped without a shared node, joined
+    /// (`topology` stage, [`super::at_grade`]).
+    pub joined_at_grade: u64,
     /// Paths moved out beside the road they were mapped on, and the largest move (metres)
     /// (`aside` stage).
     pub paths_moved_aside: u64,

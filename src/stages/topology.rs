@@ -3,14 +3,15 @@
 //! itself), so that segments meet only at their ends. Dead ends are kept.
 
 use super::Context;
+use super::at_grade;
 use super::grouping;
 use crate::BuildError;
 use crate::options::BuildOptions;
 use crate::projection::{LocalProjection, ToLonLat};
 use crate::tags::{self, Direction};
 use roadgen_ir::{
-    BBox, Diagnostics, Location, Node, NodeId, Point2, ReadError, RoadGraph, Segment, SegmentId,
-    SourceData, SourceWay,
+    BBox, Diagnostics, Location, Mode, Node, NodeId, Point2, ReadError, RoadGraph, Segment,
+    SegmentId, SourceData, SourceWay,
 };
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
@@ -32,11 +33,12 @@ pub fn run(cx: &mut Context, source: &SourceData) -> Result<RoadGraph, BuildErro
         source,
     };
     let mut diag = Diagnostics::default();
-    let ways = select_ways(b, &mut diag);
+    let mut ways = select_ways(b, &mut diag);
     if ways.is_empty() {
         return Err(no_roads(b));
     }
-    let positions = project(b, &ways)?;
+    let mut positions = project(b, &ways)?;
+    cx.stats.joined_at_grade = join_at_grade(b, &mut ways, &mut positions.local, &mut diag);
     // The rule of the road, from where the data is: the tags are read under it (which kerb a
     // bus lane is at).
     let side = crate::driving_side::decide(cx.options.driving_side, &positions.georef.lonlat_bbox);
@@ -134,6 +136,32 @@ fn select_ways<'a>(b: &'a Input, diag: &mut Diagnostics) -> Vec<Chosen<'a>> {
         });
     }
     chosen
+}
+
+/// Ways crossing on one level without a shared node joined where they cross ([`at_grade`]).
+fn join_at_grade(
+    b: &Input,
+    ways: &mut [Chosen],
+    pos: &mut HashMap<i64, Point2>,
+    diag: &mut Diagnostics,
+) -> u64 {
+    let typemap = &b.options.typemap;
+    let lowest = b.source.nodes.iter().map(|n| n.id).min().unwrap_or(0);
+    let mut repair: Vec<at_grade::Way> = ways
+        .iter_mut()
+        .map(|w| at_grade::Way {
+            way: w.way,
+            path: typemap.class(w.class).is_some_and(|s| {
+                let (on_foot, cycling) = (
+                    s.allow.contains(Mode::Pedestrian),
+                    s.allow.contains(Mode::Bicycle),
+                );
+                !s.allow.contains(Mode::Car) && (on_foot || cycling)
+            }),
+            nodes: &mut w.nodes,
+        })
+        .collect();
+    at_grade::join(&mut repair, pos, lowest, diag)
 }
 
 fn no_roads(b: &Input) -> BuildError {
@@ -366,19 +394,17 @@ fn split(
     let mut nodes = Vec::with_capacity(node_ids.len());
     for (i, (&sid, nid)) in node_ids.iter_mut().enumerate() {
         *nid = NodeId::new(i);
-        let source = b
-            .source
-            .node(sid)
-            .expect("positions exist only for present nodes");
-        let crossing = crossing_kind(&source.tags).filter(|_| b.options.sidewalks);
+        // A node the at-grade repair added has no tags.
+        let no_tags = roadgen_ir::Tags::default();
+        let tags = b.source.node(sid).map_or(&no_tags, |n| &n.tags);
+        let crossing = crossing_kind(tags).filter(|_| b.options.sidewalks);
         nodes.push(Node {
             id: *nid,
             source_id: sid,
             pos: pos[&sid],
             // A crossing with its own lights, mapped apart from any junction's signals.
-            traffic_signals: is_signal(&source.tags)
-                || crossing == Some(roadgen_ir::CrossingKind::Signals),
-            sign: priority_sign(&source.tags, sid),
+            traffic_signals: is_signal(tags) || crossing == Some(roadgen_ir::CrossingKind::Signals),
+            sign: priority_sign(tags, sid),
             crossing,
             junction: roadgen_ir::JunctionId::new(0),
         });
