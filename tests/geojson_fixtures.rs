@@ -112,3 +112,61 @@ fn a_fast_slip_road_merging_at_a_shallow_angle_overlaps_nothing() {
         assert_eq!(r["result"], "PASS", "{}", r["output"]);
     }
 }
+
+/// A T junction of two bridges over a residential street, and a ground road joining one bridge's
+/// far end: the Intersections say the level their roads share (the T's), or null (the bridge's
+/// end, where a ground road and a bridge meet).
+#[test]
+fn intersections_say_their_level() {
+    use common::{osm_node, osm_way};
+    let mut s = String::from("<osm version=\"0.6\">\n");
+    for (id, x, y) in [
+        (1, -100.0, 0.0),
+        (2, 0.0, 0.0),
+        (3, 100.0, 0.0),
+        (4, 0.0, 100.0),
+        (5, -30.0, -80.0),
+        (6, 30.0, 80.0),
+        (7, 100.0, -100.0),
+        (8, 200.0, 0.0),
+    ] {
+        s += &osm_node(id, x, y);
+    }
+    let bridge = [("highway", "primary"), ("bridge", "yes"), ("layer", "1")];
+    s += &osm_way(10, &[1, 2, 3], &bridge);
+    s += &osm_way(11, &[2, 4], &bridge);
+    s += &osm_way(12, &[5, 6], &[("highway", "residential")]);
+    s += &osm_way(13, &[3, 7], &[("highway", "primary")]);
+    s += &osm_way(14, &[3, 8], &[("highway", "primary")]);
+    s += "</osm>\n";
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("levels.osm");
+    std::fs::write(&input, s).unwrap();
+    let outcome = build(&input, &BuildOptions::default(), &Silent).unwrap();
+    let formats: Vec<_> = OUTPUTS.iter().filter(|f| f.name == "geojson").collect();
+    let written = write_outputs(
+        dir.path(),
+        "levels",
+        &formats,
+        &outcome,
+        &OutputOptions::default(),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(&written[0]).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let levels: Vec<(serde_json::Value, serde_json::Value)> = json["features"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| &f["properties"])
+        .filter(|p| p["layer"] == "intersections")
+        .map(|p| (p["layer_index"].clone(), p["bridge"].clone()))
+        .collect();
+    let on_bridge = (serde_json::json!(1), serde_json::json!(true));
+    let mixed = (serde_json::Value::Null, serde_json::Value::Null);
+    assert_eq!(levels.len(), 2, "{levels:?}");
+    assert!(
+        levels.contains(&on_bridge) && levels.contains(&mixed),
+        "{levels:?}"
+    );
+}

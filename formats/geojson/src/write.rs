@@ -76,6 +76,15 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
             .iter()
             .map(|(l, s)| format!("{}{}", l.index(), sign(*s)))
             .collect();
+        // The level its roads share (a junction on a bridge lies over what passes under it, as
+        // the Seg_Axes' levels say for roads); null where its legs are on different levels (the
+        // end of a bridge).
+        let mut levels = i
+            .links
+            .iter()
+            .map(|(l, _)| net.roads[net.links[*l].road].attrs.level());
+        let first_level = levels.next();
+        let level = first_level.filter(|f| levels.all(|x| x == *f));
         feature(
             out,
             polygon(f, &i.polygon),
@@ -84,6 +93,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
                 "clamped_corners": i.clamped_corners, "convex_fallback": i.convex_fallback,
                 "traffic_signals": i.traffic_signals, "roundabout": i.roundabout, "ilanes": i.ilanes.len(),
                 "all_way_stop": i.all_way_stop,
+                "layer_index": level.map(|x| x.0), "bridge": level.map(|x| x.1), "tunnel": level.map(|x| x.2),
             }),
         )?;
     }
