@@ -11,11 +11,6 @@ use roadgen_ir::{IntersectionId, Network, RoadGraph};
 use rstar::RTree;
 use rstar::primitives::{GeomWithData, Rectangle};
 
-/// The level of a Link's road.
-fn level_of(net: &Network, l: roadgen_ir::LinkId) -> (i8, bool, bool) {
-    net.roads[net.links[l].road.index()].attrs.level()
-}
-
 fn overlap(a: &geo::Polygon<f64>, b: &geo::Polygon<f64>) -> f64 {
     use geo::{Area, BooleanOps};
     a.intersection(b).unsigned_area()
@@ -128,7 +123,7 @@ pub(super) fn links_over_intersections(
                     let same_level = inter
                         .links
                         .iter()
-                        .any(|(l, _)| level_of(net, *l) == r.attrs.level());
+                        .any(|(l, _)| net.link_level(*l) == r.attrs.level());
                     if !same_level && !on_ground {
                         return None;
                     }
@@ -197,7 +192,7 @@ pub(super) fn between_intersections(
     let levels = |x: &roadgen_ir::Intersection| {
         x.links
             .iter()
-            .map(|(l, _)| level_of(net, *l))
+            .map(|(l, _)| net.link_level(*l))
             .collect::<std::collections::BTreeSet<_>>()
     };
     for (a, x) in net.intersections.iter().enumerate() {

@@ -13,6 +13,8 @@
 //! ends (its junction nodes, shared with other roads, stay where they are). Roads closer than a
 //! path can be pushed are left to the `widths` stage, which runs next.
 
+// Room left between the surfaces and what runs alongside: as the widths stage has them.
+use super::widths::{ALONGSIDE, GAP};
 use super::{Built, Context};
 use crate::BuildError;
 use crate::geometry::polyline;
@@ -21,10 +23,6 @@ use roadgen_ir::{Mode, Point2, Road};
 use rstar::RTree;
 use rstar::primitives::{GeomWithData, Line};
 
-/// Room left between the two surfaces (metres), as the widths stage leaves.
-const GAP: f64 = 0.2;
-/// Axis pieces meeting at less than this angle (radians) run alongside each other.
-const ALONGSIDE: f64 = 0.5;
 /// How fast a push tapers off along the path (metres per metre): 1 in 4, a gentle bend.
 const TAPER: f64 = 0.25;
 /// A push larger than this (metres) is not made: the path is not beside the road but a

@@ -12,6 +12,7 @@
 //! there is a missing `bridge` or `layer` tag, and joining them would let traffic turn where it
 //! cannot.
 
+use crate::geometry::intersect;
 use crate::tags;
 use roadgen_ir::{Diagnostics, Point2, SourceWay};
 use rstar::primitives::{GeomWithData, Line};
@@ -132,7 +133,10 @@ fn find(ways: &[Way], pos: &HashMap<i64, Point2>, diag: &mut Diagnostics) -> Vec
             }
             let [p, q] = [piece.geom().from, piece.geom().to].map(|c| Point2::new(c[0], c[1]));
             let [r, s] = [other.geom().from, other.geom().to].map(|c| Point2::new(c[0], c[1]));
-            let Some((ta, tb)) = proper_crossing(p, q, r, s) else {
+            // Strictly inside both: a crossing at a piece's end is at a node already.
+            let inside = |x: f64| x > 0.0 && x < 1.0;
+            let crossing = intersect::segments(p, q, r, s).filter(|&(t, u)| inside(t) && inside(u));
+            let Some((ta, tb)) = crossing else {
                 continue;
             };
             let at = p + (q - p) * ta;
@@ -162,20 +166,6 @@ fn find(ways: &[Way], pos: &HashMap<i64, Point2>, diag: &mut Diagnostics) -> Vec
             .then(x.a.2.total_cmp(&y.a.2))
     });
     out
-}
-
-/// Where segment `p q` crosses segment `r s` strictly inside both (parameters along each), or
-/// None if they touch, overlap or miss.
-fn proper_crossing(p: Point2, q: Point2, r: Point2, s: Point2) -> Option<(f64, f64)> {
-    let (d, e) = (q - p, s - r);
-    let denom = d.cross(e);
-    if denom.abs() < 1e-12 {
-        return None;
-    }
-    let t = (r - p).cross(e) / denom;
-    let u = (r - p).cross(d) / denom;
-    let inside = |x: f64| x > 0.0 && x < 1.0;
-    (inside(t) && inside(u)).then_some((t, u))
 }
 
 #[cfg(test)]

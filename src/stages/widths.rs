@@ -17,7 +17,7 @@ use rstar::{AABB, RTree};
 /// The narrowest lane a road is narrowed to (metres).
 pub const MIN_LANE_WIDTH: f64 = 2.5;
 /// Road pieces meeting at less than this angle (radians) count as running alongside each other.
-const ALONGSIDE: f64 = 0.5;
+pub const ALONGSIDE: f64 = 0.5;
 /// The narrowest cycle lane kept (metres): a bicycle's width with a little room.
 const MIN_CYCLE_WIDTH: f64 = 1.0;
 
@@ -26,7 +26,7 @@ const NEAR_SHARED_JUNCTION: f64 = MAX_CUT;
 /// Axis pieces are compared in lengths of at most this (metres).
 const PIECE: f64 = 10.0;
 /// Room left between the two roads after narrowing (metres).
-const GAP: f64 = 0.2;
+pub const GAP: f64 = 0.2;
 
 type Piece = GeomWithData<Line<[f64; 2]>, (usize, f64, f64)>;
 

@@ -79,10 +79,7 @@ pub fn write_geojson(net: &Network, to_lonlat: ToLonLat, out: &mut dyn Write) ->
         // The level its roads share (a junction on a bridge lies over what passes under it, as
         // the Seg_Axes' levels say for roads); null where its legs are on different levels (the
         // end of a bridge).
-        let mut levels = i
-            .links
-            .iter()
-            .map(|(l, _)| net.roads[net.links[*l].road].attrs.level());
+        let mut levels = i.links.iter().map(|(l, _)| net.link_level(*l));
         let first_level = levels.next();
         let level = first_level.filter(|f| levels.all(|x| x == *f));
         feature(

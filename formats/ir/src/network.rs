@@ -40,6 +40,11 @@ pub struct Network {
 }
 
 impl Network {
+    /// The level of Link `l`'s road: Links on different levels pass over or under each other.
+    pub fn link_level(&self, l: crate::LinkId) -> (i8, bool, bool) {
+        self.roads[self.links[l.index()].road.index()].attrs.level()
+    }
+
     /// Whether I_Lane `il` turns (not straight on) onto `road` from another road: vehicles that do
     /// give way to pedestrians crossing the road they turn into.
     pub fn turns_onto(&self, il: crate::ILaneId, road: crate::RoadId) -> bool {
