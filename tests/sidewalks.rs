@@ -425,12 +425,20 @@ fn mapped_zebra_and_signalised_crossings_are_walked_over() {
 
 /// A road pedestrians may walk that has no sidewalk gets verges they walk on, level with its
 /// carriageway (closed to them); a living street's carriageway is theirs to share, a
-/// `sidewalk=separate` road leaves them to its footway, and a trunk road admits none.
+/// `sidewalk=separate` road leaves them to its footway; a trunk road has verges too (OSM's default
+/// access admits walkers there), a motorroad admits none.
 #[test]
 fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
     let dir = tempfile::tempdir().unwrap();
     let mut s = String::from("<osm version=\"0.6\">\n");
-    for (id, x) in [(1, -200.0), (2, 0.0), (3, 200.0), (4, 400.0), (5, 600.0)] {
+    for (id, x) in [
+        (1, -200.0),
+        (2, 0.0),
+        (3, 200.0),
+        (4, 400.0),
+        (5, 600.0),
+        (6, 800.0),
+    ] {
         s += &osm_node(id, x, 0.0);
     }
     s += &osm_way(20, &[1, 2], &[("highway", "secondary")]);
@@ -441,6 +449,7 @@ fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
         &[("highway", "secondary"), ("sidewalk", "separate")],
     );
     s += &osm_way(23, &[4, 5], &[("highway", "trunk")]);
+    s += &osm_way(24, &[5, 6], &[("highway", "trunk"), ("motorroad", "yes")]);
     s += "</osm>\n";
     let input = dir.path().join("verges.osm");
     std::fs::write(&input, s).unwrap();
@@ -460,14 +469,29 @@ fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
             (false, 0, 4.0, 1.5, Verge),
         ]
     );
-    for l in net.lanes.iter().filter(|l| net.roads[l.road].way_id == 20) {
+    assert_eq!(
+        lanes_of(net, 23),
+        vec![
+            (true, 0, -7.75, 1.5, Verge),
+            (true, 1, -5.25, 3.5, Traffic),
+            (true, 2, -1.75, 3.5, Traffic),
+            (false, 2, 1.75, 3.5, Traffic),
+            (false, 1, 5.25, 3.5, Traffic),
+            (false, 0, 7.75, 1.5, Verge),
+        ]
+    );
+    for l in net
+        .lanes
+        .iter()
+        .filter(|l| [20, 23].contains(&net.roads[l.road].way_id))
+    {
         assert_eq!(
             l.allowed.contains(Mode::Pedestrian),
             l.kind == Verge,
             "{l:?}"
         );
     }
-    for way in [21, 22, 23] {
+    for way in [21, 22, 24] {
         let lanes = lanes_of(net, way);
         assert!(lanes.iter().all(|l| l.4 == Traffic), "way {way}: {lanes:?}");
     }
@@ -477,7 +501,7 @@ fn roads_without_sidewalks_get_verges_unless_shared_or_closed() {
             .filter(|l| net.roads[l.road].way_id == way)
             .any(|l| l.allowed.contains(Mode::Pedestrian))
     };
-    assert!(walks(21) && walks(22) && !walks(23));
+    assert!(walks(21) && walks(22) && walks(23) && !walks(24));
 }
 
 /// A T-junction of two residential streets with sidewalks (way 10 along x, way 11 north from
