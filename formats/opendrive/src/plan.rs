@@ -93,7 +93,8 @@ impl ReferenceLine {
         (u, i)
     }
 
-    /// The nearest point to `q` on pieces `lo..hi`: its distance, arc length and piece.
+    /// The nearest point to `q` on pieces `lo..hi`: its distance, arc length and piece. Pieces
+    /// are compared by squared distance: `hypot` on every piece was a twentieth of a whole build.
     fn project_range(&self, q: Point2, lo: usize, hi: usize) -> (f64, f64, usize) {
         let mut best = (f64::INFINITY, 0.0, lo);
         for (k, w) in self.points[lo..=hi.max(lo + 1).min(self.points.len() - 1)]
@@ -108,12 +109,13 @@ impl ReferenceLine {
             } else {
                 0.0
             };
-            let d = q.distance(Point2::new(w[0].x + f * dx, w[0].y + f * dy));
-            if d < best.0 {
-                best = (d, self.u[i] + f * (self.u[i + 1] - self.u[i]), i);
+            let (ex, ey) = (w[0].x + f * dx - q.x, w[0].y + f * dy - q.y);
+            let d2 = ex * ex + ey * ey;
+            if d2 < best.0 {
+                best = (d2, self.u[i] + f * (self.u[i + 1] - self.u[i]), i);
             }
         }
-        best
+        (best.0.sqrt(), best.1, best.2)
     }
 
     /// Position and heading of the reference line at `s`, as a reader computes them.
